@@ -1,0 +1,144 @@
+"""What a derivation returns: named expressions, kernels to emit, and checked claims.
+
+A derivation is a function of SymPy symbols returning a :class:`Derivation`. Claims come
+in two kinds:
+
+* :func:`identity`: a statement of ours (e.g. "the metric does not depend on theta"). If it
+  fails, the derivation is wrong and :class:`IdentityFailed` stops the run, naming it.
+* :func:`paper_claim`: a formula printed in the paper compared with the derived one. The
+  author of the derivation states the verdict they expect and, for ``differs``, the factor
+  or convention that explains it. If SymPy's comparison contradicts the stated verdict the
+  run stops: the ledger never carries a verdict nobody checked.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import sympy as sp
+
+
+class IdentityFailed(AssertionError):
+    """One of our own identities does not hold: the derivation is wrong."""
+
+
+class VerdictChanged(AssertionError):
+    """A paper claim's computed verdict contradicts the one the derivation states."""
+
+
+@dataclass(frozen=True)
+class Kernel:
+    """A function to emit: explicit argument order, one scalar expression per output."""
+
+    name: str
+    args: tuple[sp.Symbol, ...]
+    outputs: tuple[sp.Expr, ...]
+    doc: str
+    output_names: tuple[str, ...] = ()
+
+    def __post_init__(self):
+        free = set().union(*(sp.sympify(e).free_symbols for e in self.outputs))
+        missing = free - set(self.args)
+        if missing:
+            names = ", ".join(sorted(map(str, missing)))
+            raise ValueError(f"kernel {self.name}: outputs use symbols not in args: {names}")
+        if self.output_names and len(self.output_names) != len(self.outputs):
+            raise ValueError(f"kernel {self.name}: output_names does not match outputs")
+
+
+@dataclass(frozen=True)
+class Claim:
+    """One ledger row."""
+
+    id: str
+    section: str
+    statement: str
+    paper: str
+    derived: str
+    verdict: str  # "matches", "differs", or "ours" (an identity of our own that holds)
+    note: str = ""
+
+
+@dataclass
+class Derivation:
+    """The record of one derivation module."""
+
+    name: str
+    title: str
+    expressions: dict[str, sp.Expr] = field(default_factory=dict)
+    kernels: list[Kernel] = field(default_factory=list)
+    claims: list[Claim] = field(default_factory=list)
+
+
+def is_zero(expr) -> bool:
+    """Exact zero test for the trigonometric-polynomial-rational expressions used here.
+
+    Rewrites trig functions as exponentials, so that an identity between trig
+    polynomials becomes one between Laurent polynomials, which ``cancel`` decides.
+    """
+    expr = sp.sympify(expr)
+    if expr == 0:
+        return True
+    candidate = sp.cancel(sp.expand(sp.sympify(expr).rewrite(sp.exp)))
+    if candidate == 0:
+        return True
+    return sp.simplify(candidate) == 0
+
+
+def _equal(a, b) -> bool:
+    a, b = sp.Matrix([a]) if not isinstance(a, sp.MatrixBase) else a, (
+        sp.Matrix([b]) if not isinstance(b, sp.MatrixBase) else b
+    )
+    if a.shape != b.shape:
+        return False
+    return all(is_zero(x - y) for x, y in zip(a, b))
+
+
+def _show(expr) -> str:
+    """One-line text of an expression; a column vector as (a, b, c), a matrix as rows."""
+    if isinstance(expr, str):
+        return expr
+    if isinstance(expr, sp.MatrixBase):
+        rows = [", ".join(_show(e) for e in expr.row(i)) for i in range(expr.rows)]
+        if expr.cols == 1:
+            return "(" + ", ".join(rows) + ")"
+        return "[" + "; ".join(rows) + "]"
+    return sp.sstr(expr, order="lex")
+
+
+def identity(id: str, section: str, statement: str, lhs, rhs, *, note: str = "") -> Claim:
+    """An identity of ours; raises :class:`IdentityFailed` when it does not hold."""
+    if not _equal(lhs, rhs):
+        raise IdentityFailed(f"identity {id!r} fails: {statement}\n  lhs = {lhs}\n  rhs = {rhs}")
+    return Claim(id, section, statement, "", _show(rhs), "ours", note)
+
+
+def paper_claim(
+    id: str,
+    section: str,
+    statement: str,
+    paper,
+    derived,
+    *,
+    expect: str = "matches",
+    because: str = "",
+    paper_text: str | None = None,
+) -> Claim:
+    """Compare a formula printed in the paper with the derived one.
+
+    ``expect`` is the verdict the author states ("matches" or "differs"); ``because`` is
+    required for "differs" and names the factor or convention that explains it.
+    """
+    if expect not in ("matches", "differs"):
+        raise ValueError(f"claim {id!r}: expect must be 'matches' or 'differs'")
+    if expect == "differs" and not because:
+        raise ValueError(f"claim {id!r}: a 'differs' verdict needs its explanation")
+    found = "matches" if _equal(paper, derived) else "differs"
+    if found != expect:
+        raise VerdictChanged(
+            f"claim {id!r}: stated verdict {expect!r} but SymPy finds {found!r}\n"
+            f"  paper   = {paper}\n  derived = {derived}"
+        )
+    return Claim(
+        id, section, statement, paper_text or _show(paper), _show(derived), found, because
+    )

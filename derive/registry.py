@@ -1,0 +1,10 @@
+"""Every derivation that `enneper-sym regenerate` runs, in ledger order.
+
+Each entry: output module name -> (derivation module, keyword arguments of its derive()).
+The derivation module's source is hashed into the header of what it emits.
+"""
+
+DERIVATIONS = {
+    "geometry_n1": ("geometry", {"order": 1}),
+    "geometry_n2": ("geometry", {"order": 2}),
+}

@@ -1,0 +1,65 @@
+"""Generated Numba kernels against ``sympy.lambdify(..., "numpy", cse=True)``.
+
+Both evaluate the same derived expressions on the same points; time is the minimum over
+repeats, the Numba compile (or cache load) excluded and reported apart.
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+
+def _best(fn, repeats):
+    best = np.inf
+    for _ in range(repeats):
+        start = time.perf_counter()
+        fn()
+        best = min(best, time.perf_counter() - start)
+    return best
+
+
+def compare(points=10**6, repeats=5, seed=0):
+    """Rows (kernel, numba s, lambdify s, ratio, max |difference| relative to max |value|)."""
+    import sympy as sp
+
+    from enneper_sym import geometry
+    from enneper_sym.derive import geometry as derivation
+
+    record = derivation.derive(1)
+    rng = np.random.default_rng(seed)
+    c, R = 0.7, 0.12
+    r = rng.uniform(0, 1.5 * R, points)
+    phi = rng.uniform(0, 2 * np.pi, points)
+    theta = rng.uniform(-np.pi, np.pi, points)
+    rows = []
+    for kernel in record.kernels:
+        if kernel.name not in ("surface_rigid", "unit_normal_rigid", "curvatures",
+                               "second_fundamental_form"):
+            continue
+        lam = sp.lambdify(kernel.args, list(kernel.outputs), "numpy", cse=True)
+        reference = lambda: np.stack(np.broadcast_arrays(*lam(r, phi, theta, c, R)), -1)  # noqa: E731
+        width = len(kernel.outputs)
+        start = time.perf_counter()
+        ours = geometry._evaluate(kernel.name, width, r[:2], phi[:2], theta[:2], c, R, 1)
+        first = time.perf_counter() - start
+        run = lambda: geometry._evaluate(kernel.name, width, r, phi, theta, c, R, 1)  # noqa: E731
+        t_numba, t_lambdify = _best(run, repeats), _best(reference, repeats)
+        expected = reference()
+        ours = run().reshape(expected.shape)
+        scale = np.max(np.abs(expected))
+        rows.append((kernel.name, first, t_numba, t_lambdify, t_lambdify / t_numba,
+                     float(np.max(np.abs(ours - expected)) / scale)))
+    return rows
+
+
+def main(points=10**6):
+    rows = compare(points)
+    print(f"generated kernels vs sympy.lambdify(numpy, cse=True) on {points:,} points "
+          "(min of 5 runs; first call = compile or cache load, excluded)")
+    print(f"{'kernel':<26}{'first call s':>13}{'numba s':>10}{'lambdify s':>12}{'ratio':>8}"
+          f"{'max rel diff':>14}")
+    for name, first, tn, tl, ratio, diff in rows:
+        print(f"{name:<26}{first:>13.3f}{tn:>10.4f}{tl:>12.4f}{ratio:>7.1f}x{diff:>14.2e}")
+    return rows

@@ -1,0 +1,176 @@
+"""Enneper associate family of order n = 1 and its constrained motion.
+
+GENERATED FILE: DO NOT EDIT. Regenerate with `enneper-sym regenerate`.
+Derivation: derive/geometry.py derive(order=1)
+Derivation source sha256: e24a938bd0b82e1c
+SymPy 1.14.0, generator 1
+"""
+
+import math
+
+import numba
+
+
+@numba.njit(cache=True)
+def surface_bare(r, phi, theta, c, R):
+    """X(theta) of the bare associate family. Returns (x, y, z)."""
+    t0 = phi + theta
+    t1 = c*r
+    t2 = 3.0*phi + theta
+    t3 = (0.3333333333333333)*c*(r*r*r)/(R*R)
+    return (t1*math.cos(t0) - t3*math.cos(t2), -t1*math.sin(t0) - t3*math.sin(t2), c*(r*r)*math.cos(2.0*phi + theta)/R,)
+
+
+@numba.njit(cache=True)
+def surface_bare_array(r, phi, theta, c, R, out):
+    """surface_bare over 1-D arrays of equal length n; out has shape (n, 3)."""
+    for i in range(r.shape[0]):
+        v = surface_bare(r[i], phi[i], theta[i], c[i], R[i])
+        out[i, 0] = v[0]
+        out[i, 1] = v[1]
+        out[i, 2] = v[2]
+
+
+@numba.njit(cache=True)
+def surface_rigid(r, phi, theta, c, R):
+    """R_z(theta) X(theta): the constrained motion (radial tangent at the origin fixed). Returns (x, y, z)."""
+    t0 = c*r
+    t1 = 3.0*phi + 2.0*theta
+    t2 = (0.3333333333333333)*c*(r*r*r)/(R*R)
+    return (t0*math.cos(phi) - t2*math.cos(t1), -t0*math.sin(phi) - t2*math.sin(t1), c*(r*r)*math.cos(2.0*phi + theta)/R,)
+
+
+@numba.njit(cache=True)
+def surface_rigid_array(r, phi, theta, c, R, out):
+    """surface_rigid over 1-D arrays of equal length n; out has shape (n, 3)."""
+    for i in range(r.shape[0]):
+        v = surface_rigid(r[i], phi[i], theta[i], c[i], R[i])
+        out[i, 0] = v[0]
+        out[i, 1] = v[1]
+        out[i, 2] = v[2]
+
+
+@numba.njit(cache=True)
+def unit_normal_bare(r, phi, theta, c, R):
+    """Unit normal of the bare family. Returns (x, y, z)."""
+    t0 = (1.0/((R*R) + (r*r)))
+    t1 = 2.0*R*r*t0
+    return (t1*math.cos(phi), t1*math.sin(phi), t0*(-R + r)*(R + r),)
+
+
+@numba.njit(cache=True)
+def unit_normal_bare_array(r, phi, theta, c, R, out):
+    """unit_normal_bare over 1-D arrays of equal length n; out has shape (n, 3)."""
+    for i in range(r.shape[0]):
+        v = unit_normal_bare(r[i], phi[i], theta[i], c[i], R[i])
+        out[i, 0] = v[0]
+        out[i, 1] = v[1]
+        out[i, 2] = v[2]
+
+
+@numba.njit(cache=True)
+def unit_normal_rigid(r, phi, theta, c, R):
+    """Unit normal of the constrained motion. Returns (x, y, z)."""
+    t0 = phi + theta
+    t1 = (1.0/((R*R) + (r*r)))
+    t2 = 2.0*R*r*t1
+    return (t2*math.cos(t0), t2*math.sin(t0), t1*(-R + r)*(R + r),)
+
+
+@numba.njit(cache=True)
+def unit_normal_rigid_array(r, phi, theta, c, R, out):
+    """unit_normal_rigid over 1-D arrays of equal length n; out has shape (n, 3)."""
+    for i in range(r.shape[0]):
+        v = unit_normal_rigid(r[i], phi[i], theta[i], c[i], R[i])
+        out[i, 0] = v[0]
+        out[i, 1] = v[1]
+        out[i, 2] = v[2]
+
+
+@numba.njit(cache=True)
+def bonnet_velocity_rigid(r, phi, theta, c, R):
+    """dX/dtheta of the constrained motion (the Bonnet tangent field). Returns (x, y, z)."""
+    t0 = 3.0*phi + 2.0*theta
+    t1 = (0.6666666666666666)*c*(r*r*r)/(R*R)
+    return (t1*math.sin(t0), -t1*math.cos(t0), -c*(r*r)*math.sin(2.0*phi + theta)/R,)
+
+
+@numba.njit(cache=True)
+def bonnet_velocity_rigid_array(r, phi, theta, c, R, out):
+    """bonnet_velocity_rigid over 1-D arrays of equal length n; out has shape (n, 3)."""
+    for i in range(r.shape[0]):
+        v = bonnet_velocity_rigid(r[i], phi[i], theta[i], c[i], R[i])
+        out[i, 0] = v[0]
+        out[i, 1] = v[1]
+        out[i, 2] = v[2]
+
+
+@numba.njit(cache=True)
+def metric(r, phi, theta, c, R):
+    """g_rr, g_rphi, g_phiphi (independent of theta). Returns (g_rr, g_rphi, g_phiphi)."""
+    t0 = (r*r)
+    t1 = (c*c)*((1.0 + t0/(R*R))*(1.0 + t0/(R*R)))
+    return (t1, 0.0, t0*t1,)
+
+
+@numba.njit(cache=True)
+def metric_array(r, phi, theta, c, R, out):
+    """metric over 1-D arrays of equal length n; out has shape (n, 3)."""
+    for i in range(r.shape[0]):
+        v = metric(r[i], phi[i], theta[i], c[i], R[i])
+        out[i, 0] = v[0]
+        out[i, 1] = v[1]
+        out[i, 2] = v[2]
+
+
+@numba.njit(cache=True)
+def second_fundamental_form(r, phi, theta, c, R):
+    """b_rr, b_rphi, b_phiphi in the paper's polar coordinates. Returns (b_rr, b_rphi, b_phiphi)."""
+    t0 = 2.0*phi + theta
+    t1 = 2.0*c/R
+    t2 = t1*math.cos(t0)
+    return (-t2, r*t1*math.sin(t0), (r*r)*t2,)
+
+
+@numba.njit(cache=True)
+def second_fundamental_form_array(r, phi, theta, c, R, out):
+    """second_fundamental_form over 1-D arrays of equal length n; out has shape (n, 3)."""
+    for i in range(r.shape[0]):
+        v = second_fundamental_form(r[i], phi[i], theta[i], c[i], R[i])
+        out[i, 0] = v[0]
+        out[i, 1] = v[1]
+        out[i, 2] = v[2]
+
+
+@numba.njit(cache=True)
+def curvatures(r, phi, theta, c, R):
+    """H, K and the principal curvatures c_+ >= c_-. Returns (H, K, c_plus, c_minus)."""
+    t0 = (1.0/(R*R))
+    t1 = (r*r)*t0 + 1.0
+    t2 = 2.0/(R*c*(t1*t1))
+    return (0.0, -4.0*t0/((c*c)*(t1*t1*t1*t1)), t2, -t2,)
+
+
+@numba.njit(cache=True)
+def curvatures_array(r, phi, theta, c, R, out):
+    """curvatures over 1-D arrays of equal length n; out has shape (n, 4)."""
+    for i in range(r.shape[0]):
+        v = curvatures(r[i], phi[i], theta[i], c[i], R[i])
+        out[i, 0] = v[0]
+        out[i, 1] = v[1]
+        out[i, 2] = v[2]
+        out[i, 3] = v[3]
+
+
+@numba.njit(cache=True)
+def principal_direction_angle(r, phi, theta, c, R):
+    """Angle of the maximum principal direction from the reference phi = 0 axis."""
+    t0 = 2.0*c/R
+    return (0.5)*math.atan2(t0*math.sin(theta), -t0*math.cos(theta))
+
+
+@numba.njit(cache=True)
+def principal_direction_angle_array(r, phi, theta, c, R, out):
+    """principal_direction_angle over 1-D arrays of equal length n; out has shape (n,)."""
+    for i in range(r.shape[0]):
+        out[i] = principal_direction_angle(r[i], phi[i], theta[i], c[i], R[i])

@@ -1,0 +1,149 @@
+"""The derivation -> generated/ pipeline: check, determinism, the printer, the numba cache."""
+
+import math
+import os
+import subprocess
+import sys
+import textwrap
+from pathlib import Path
+
+import pytest
+import sympy as sp
+
+from enneper_sym.derive import build, codegen
+from enneper_sym.derive.record import (Derivation, IdentityFailed, Kernel, VerdictChanged,
+                                       identity, paper_claim)
+
+GENERATED = Path(build.__file__).resolve().parents[1] / "generated"
+CLI = [sys.executable, "-m", "enneper_sym.cli"]
+
+
+@pytest.mark.parametrize("seed", ["0", "4242"])
+def test_regenerate_check_is_clean_under_any_hash_seed(seed):
+    """Byte-identical output: the committed files equal what a fresh run derives."""
+    env = {**os.environ, "PYTHONHASHSEED": seed}
+    done = subprocess.run(CLI + ["regenerate", "--check"], env=env, capture_output=True,
+                          text=True, timeout=600)
+    assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-3000:]
+    assert "up to date" in done.stdout
+
+
+@pytest.fixture(scope="module")
+def geometry_files():
+    return build.build(["geometry_n1"], report=lambda _: None)
+
+
+def test_check_reports_stale_missing_and_unexpected_files(tmp_path, geometry_files):
+    (tmp_path / "geometry_n1.py").write_text(geometry_files["geometry_n1.py"])
+    assert build.check(tmp_path, geometry_files, complete=True) == []
+    (tmp_path / "geometry_n1.py").write_text(geometry_files["geometry_n1.py"] + "# edited\n")
+    (tmp_path / "orphan.py").write_text("x = 1\n")
+    problems = build.check(tmp_path, {**geometry_files, "absent.py": "y = 2\n"}, complete=True)
+    text = "".join(problems)
+    assert "-# edited" in text and "--- generated/geometry_n1.py" in text
+    assert "--- missing/absent.py" in text and "+y = 2" in text
+    assert "generated/orphan.py: not produced by any derivation" in text
+    assert build.write(tmp_path, geometry_files, complete=True) == [
+        "geometry_n1.py", "orphan.py (removed)"]
+    assert build.check(tmp_path, geometry_files, complete=True) == []
+
+
+def test_check_exit_status_and_unknown_names():
+    done = subprocess.run(CLI + ["regenerate", "--check", "--only", "nonesuch"],
+                          capture_output=True, text=True, timeout=300)
+    assert done.returncode == 2 and "unknown derivation(s): nonesuch" in done.stderr
+    assert "Traceback" not in done.stderr
+
+
+def test_header_names_source_versions_and_hash(geometry_files):
+    head = geometry_files["geometry_n1.py"].split('"""')[1]
+    assert "GENERATED FILE: DO NOT EDIT" in head
+    assert "derive/geometry.py derive(order=1)" in head
+    assert f"SymPy {sp.__version__}, generator {codegen.GENERATOR_VERSION}" in head
+    assert "sha256: " in head
+    assert not any(word in head.lower() for word in ("date", "time", "20"))
+
+
+def test_cancellation_free_rewrites_one_minus_cos():
+    x, k = sp.symbols("x k", positive=True)
+    assert codegen.cancellation_free(k - k * sp.cos(x)) == 2 * k * sp.sin(x / 2) ** 2
+    assert codegen.cancellation_free(1 + sp.cos(x)) == 2 * sp.cos(x / 2) ** 2
+    assert codegen.cancellation_free(3 - sp.cos(x)) == 3 - sp.cos(x)
+
+
+def _compile(tmp_path, kernel, name="tiny", **options):
+    source = codegen.module_source(Derivation(name, "A test module", kernels=[kernel]),
+                                   "tests", "0", **options)
+    (tmp_path / f"{name}.py").write_text(source)
+    sys.path.insert(0, str(tmp_path))
+    try:
+        module = __import__(name)
+    finally:
+        sys.path.remove(str(tmp_path))
+    return source, module
+
+
+def test_printer_emits_numba_float_code_that_keeps_accuracy(tmp_path):
+    x, y = sp.symbols("x y", real=True)
+    kernel = Kernel("energy", (x, y), (y * (1 - sp.cos(x)), sp.Rational(1, 3) * y**-2,
+                                       sp.sqrt(y) + x**7), "test kernel", ("a", "b", "c"))
+    source, module = _compile(tmp_path, kernel)
+    assert "sympy" not in source and "Rational" not in source
+    assert "0.3333333333333333" in source and "math.sin" in source
+    for angle in (1e-8, 1e-150):
+        a, b, c = module.energy(angle, 2.0)
+        assert a == pytest.approx(2.0 * 2 * math.sin(angle / 2) ** 2, rel=1e-15)
+        assert a == pytest.approx(angle**2, rel=1e-15)  # 1 - cos(x) = x^2/2 + O(x^4)
+    assert module.energy(0.5, 3.0)[1:] == pytest.approx((1 / 27, math.sqrt(3) + 0.5**7), rel=1e-15)
+    import numpy as np
+    out = np.empty((4, 3))
+    module.energy_array(np.full(4, 0.5), np.full(4, 3.0), out)
+    assert out[2] == pytest.approx(module.energy(0.5, 3.0), rel=0)
+
+
+def test_kernel_refuses_symbols_missing_from_its_arguments():
+    x, y = sp.symbols("x y")
+    with pytest.raises(ValueError, match="not in args: y"):
+        Kernel("bad", (x,), (x + y,), "")
+
+
+def test_claims_fail_loudly():
+    x = sp.Symbol("x")
+    with pytest.raises(IdentityFailed, match="broken"):
+        identity("broken", "s", "a false identity", sp.sin(x) ** 2, 1 - sp.cos(x) ** 2 + x)
+    assert identity("ok", "s", "true", sp.sin(x) ** 2, 1 - sp.cos(x) ** 2).verdict == "ours"
+    with pytest.raises(VerdictChanged, match="stated verdict 'matches'"):
+        paper_claim("p", "s", "claimed", 2 * x, 3 * x)
+    with pytest.raises(ValueError, match="explanation"):
+        paper_claim("p", "s", "claimed", 2 * x, 3 * x, expect="differs")
+    row = paper_claim("p", "s", "claimed", 2 * x, 3 * x, expect="differs", because="factor 3/2")
+    assert row.verdict == "differs" and row.note == "factor 3/2"
+
+
+def test_ledger_has_the_geometry_rows_with_verdicts():
+    ledger = (GENERATED / "CLAIMS.md").read_text()
+    for row, verdict in [("geometry.family_xyz", "matches"), ("geometry.metric", "matches"),
+                         ("geometry.radial_tangent", "matches"),
+                         ("geometry.rotated_normal", "matches"), ("geometry.H_zero", "matches"),
+                         ("geometry.K_negative", "matches"),
+                         ("geometry.rotation_axis", "differs"),
+                         ("geometry.areal_shrinking.intro", "differs")]:
+        line = next(line for line in ledger.splitlines() if line.startswith(f"| {row} |"))
+        assert f"**{verdict}**" in line
+
+
+def test_kernels_load_from_a_cache_directory_outside_the_source_tree(tmp_path):
+    """As in a read-only install: NUMBA_CACHE_DIR holds the cache; a second process loads it."""
+    script = textwrap.dedent("""
+        from enneper_sym.generated import geometry_n1 as g
+        g.curvatures(0.05, 0.1, 0.2, 0.7, 0.12)
+        s = g.curvatures.stats
+        print(len(s.cache_hits), len(s.cache_misses))
+    """)
+    env = {**os.environ, "NUMBA_CACHE_DIR": str(tmp_path / "cache")}
+    runs = [subprocess.run([sys.executable, "-c", script], env=env, capture_output=True,
+                           text=True, timeout=300, check=True).stdout.split() for _ in range(2)]
+    assert runs[0] == ["0", "1"], runs  # first process compiles ...
+    assert runs[1] == ["1", "0"], runs  # ... the second only loads
+    cached = [p.name for p in (tmp_path / "cache").rglob("*") if p.is_file()]
+    assert any(n.startswith("geometry_n1.curvatures") and n.endswith(".nbi") for n in cached)
