@@ -4,9 +4,11 @@ from __future__ import annotations
 
 import difflib
 import importlib
+import multiprocessing
 import os
 import tempfile
 import time
+from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 from . import codegen
@@ -22,32 +24,48 @@ def derivation_source(module_name: str) -> tuple[str, str]:
     return f"derive/{path.name}", path.read_text()
 
 
-def build(only: list[str] | None = None, report=print) -> dict[str, str]:
-    """Run the derivations; return {file name in generated/: content}.
+def _run(name: str):
+    """One derivation: (its module text or None, its claims, seconds, kernel count)."""
+    module_name, kwargs = DERIVATIONS[name]
+    start = time.perf_counter()
+    origin, text = derivation_source(module_name)
+    module = importlib.import_module(f"{__package__}.{module_name}")
+    record = module.derive(**kwargs)
+    args = ", ".join(f"{k}={v!r}" for k, v in sorted(kwargs.items()))
+    source = None
+    if record.kernels:  # a derivation of claims alone emits no module
+        source = codegen.module_source(record, f"{origin} derive({args})",
+                                       codegen.source_hash(text))
+    return source, record.claims, time.perf_counter() - start, len(record.kernels)
 
-    With ``only``, just those derivations' modules (the ledger needs every derivation and
-    is left out).
+
+def build(only: list[str] | None = None, report=print, workers: int | None = None) -> dict[str, str]:
+    """Run the derivations (in parallel processes); return {file in generated/: content}.
+
+    Results are assembled in registry order, so the output does not depend on which
+    process finishes first. With ``only``, just those derivations' modules (the ledger
+    needs every derivation and is left out).
     """
     unknown = sorted(set(only or ()) - set(DERIVATIONS))
     if unknown:
         raise KeyError(f"unknown derivation(s): {', '.join(unknown)}; "
                        f"known: {', '.join(DERIVATIONS)}")
+    names = [n for n in DERIVATIONS if not only or n in only]
+    workers = min(len(names), workers or os.cpu_count() or 1)
+    if workers > 1:
+        context = multiprocessing.get_context("spawn")
+        with ProcessPoolExecutor(workers, mp_context=context) as pool:
+            results = dict(zip(names, pool.map(_run, names)))
+    else:
+        results = {name: _run(name) for name in names}
     files: dict[str, str] = {}
     claims = []
-    for name, (module_name, kwargs) in DERIVATIONS.items():
-        if only and name not in only:
-            continue
-        start = time.perf_counter()
-        origin, text = derivation_source(module_name)
-        module = importlib.import_module(f"{__package__}.{module_name}")
-        record = module.derive(**kwargs)
-        args = ", ".join(f"{k}={v!r}" for k, v in sorted(kwargs.items()))
-        files[f"{name}.py"] = codegen.module_source(
-            record, f"{origin} derive({args})", codegen.source_hash(text)
-        )
-        claims += record.claims
-        report(f"{name:<16} {time.perf_counter() - start:6.2f} s  "
-               f"{len(record.kernels)} kernels, {len(record.claims)} claims")
+    for name in names:
+        source, record_claims, seconds, kernels = results[name]
+        if source is not None:
+            files[f"{name}.py"] = source
+        claims += record_claims
+        report(f"{name:<16} {seconds:6.2f} s  {kernels} kernels, {len(record_claims)} claims")
     if not only:
         files["__init__.py"] = PACKAGE_INIT
         files[LEDGER] = codegen.ledger_source(claims)

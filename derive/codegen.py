@@ -89,6 +89,8 @@ class NumbaPrinter(PythonCodePrinter):
             else:
                 body = f"{b}**{abs(n)}"
             return body if n > 0 else f"(1.0/{body})"
+        if not exp.is_number:  # symbolic exponent, e.g. the Weierstrass order n
+            return f"{self.parenthesize(base, prec, strict=True)}**({self._print(exp)})"
         return f"{self.parenthesize(base, prec, strict=True)}**{self._print(sp.Float(exp))}"
 
 

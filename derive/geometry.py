@@ -287,6 +287,7 @@ def derive(order: int = 1) -> Derivation:
     d.expressions.update(
         surface_bare=_trig(family),
         surface_rigid=_trig(rigid),
+        surface_rigid_phases=rigid,
         unit_normal_bare=_trig(normal),
         unit_normal_rigid=_trig(rigid_normal),
         metric=metric,
@@ -299,6 +300,7 @@ def derive(order: int = 1) -> Derivation:
         conformal_factor=conformal,
         gauss_map=g_disk,
         bonnet_velocity_rigid=_trig(rigid.diff(q) * sp.I * q),
+        tangents_rigid=_trig(sp.Matrix.vstack(rigid_x_r, (rot * x_phi).applyfunc(sp.cancel))),
         rigid_rotation=alpha,
     )
     e = d.expressions
@@ -314,6 +316,9 @@ def derive(order: int = 1) -> Derivation:
     kernel("unit_normal_rigid", e["unit_normal_rigid"], "Unit normal of the constrained motion.", xyz)
     kernel("bonnet_velocity_rigid", e["bonnet_velocity_rigid"],
            "dX/dtheta of the constrained motion (the Bonnet tangent field).", xyz)
+    kernel("tangents_rigid", e["tangents_rigid"],
+           "X_r and X_phi of the constrained motion.",
+           ("x_r", "y_r", "z_r", "x_phi", "y_phi", "z_phi"))
     # Kernels use the scale-free closed forms proven equal above (no R**6 overflow).
     kernel("metric", [conformal, 0, conformal * r**2],
            "g_rr, g_rphi, g_phiphi (independent of theta).", ("g_rr", "g_rphi", "g_phiphi"))

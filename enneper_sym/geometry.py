@@ -61,6 +61,12 @@ def bonnet_velocity(r, phi, theta, c, R, *, order=1):
     return _evaluate("bonnet_velocity_rigid", 3, r, phi, theta, c, R, order)
 
 
+def tangents(r, phi, theta, c, R, *, order=1):
+    """(X_r, X_phi) of the constrained motion, shape (..., 2, 3)."""
+    out = _evaluate("tangents_rigid", 6, r, phi, theta, c, R, order)
+    return out.reshape(out.shape[:-1] + (2, 3))
+
+
 def metric(r, phi, theta, c, R, *, rigid=True, order=1):
     """g_ij in (r, phi), shape (..., 2, 2); independent of theta and of the rotation."""
     return _tensor(_evaluate("metric", 3, r, phi, theta, c, R, order))

@@ -2,7 +2,7 @@
 
 GENERATED FILE: DO NOT EDIT. Regenerate with `enneper-sym regenerate`.
 Derivation: derive/geometry.py derive(order=1)
-Derivation source sha256: e24a938bd0b82e1c
+Derivation source sha256: 046ca66d22d6baea
 SymPy 1.14.0, generator 1
 """
 
@@ -103,6 +103,37 @@ def bonnet_velocity_rigid_array(r, phi, theta, c, R, out):
         out[i, 0] = v[0]
         out[i, 1] = v[1]
         out[i, 2] = v[2]
+
+
+@numba.njit(cache=True)
+def tangents_rigid(r, phi, theta, c, R):
+    """X_r and X_phi of the constrained motion. Returns (x_r, y_r, z_r, x_phi, y_phi, z_phi)."""
+    t0 = c*math.cos(phi)
+    t1 = 3.0*phi + 2.0*theta
+    t2 = math.cos(t1)
+    t3 = (r*r)
+    t4 = (1.0/(R*R))
+    t5 = c*t4
+    t6 = t3*t5
+    t7 = c*math.sin(phi)
+    t8 = math.sin(t1)
+    t9 = 2.0*phi + theta
+    t10 = 2.0*c/R
+    t11 = (r*r*r)
+    return (t0 - t2*t6, -t6*t8 - t7, r*t10*math.cos(t9), c*t11*t4*t8 - r*t7, -r*t0 - t11*t2*t5, -t10*t3*math.sin(t9),)
+
+
+@numba.njit(cache=True)
+def tangents_rigid_array(r, phi, theta, c, R, out):
+    """tangents_rigid over 1-D arrays of equal length n; out has shape (n, 6)."""
+    for i in range(r.shape[0]):
+        v = tangents_rigid(r[i], phi[i], theta[i], c[i], R[i])
+        out[i, 0] = v[0]
+        out[i, 1] = v[1]
+        out[i, 2] = v[2]
+        out[i, 3] = v[3]
+        out[i, 4] = v[4]
+        out[i, 5] = v[5]
 
 
 @numba.njit(cache=True)

@@ -2,7 +2,7 @@
 
 GENERATED FILE: DO NOT EDIT. Regenerate with `enneper-sym regenerate`.
 Derivation: derive/geometry.py derive(order=2)
-Derivation source sha256: e24a938bd0b82e1c
+Derivation source sha256: 046ca66d22d6baea
 SymPy 1.14.0, generator 1
 """
 
@@ -108,6 +108,36 @@ def bonnet_velocity_rigid_array(r, phi, theta, c, R, out):
         out[i, 0] = v[0]
         out[i, 1] = v[1]
         out[i, 2] = v[2]
+
+
+@numba.njit(cache=True)
+def tangents_rigid(r, phi, theta, c, R):
+    """X_r and X_phi of the constrained motion. Returns (x_r, y_r, z_r, x_phi, y_phi, z_phi)."""
+    t0 = c*math.cos(phi)
+    t1 = 5.0*phi + 2.0*theta
+    t2 = math.cos(t1)
+    t3 = (1.0/(R*R*R*R))
+    t4 = c*t3
+    t5 = (r*r*r*r)*t4
+    t6 = c*math.sin(phi)
+    t7 = math.sin(t1)
+    t8 = 3.0*phi + theta
+    t9 = 2.0*c/(R*R)
+    t10 = r**5
+    return (t0 - t2*t5, -t5*t7 - t6, (r*r)*t9*math.cos(t8), c*t10*t3*t7 - r*t6, -r*t0 - t10*t2*t4, -(r*r*r)*t9*math.sin(t8),)
+
+
+@numba.njit(cache=True)
+def tangents_rigid_array(r, phi, theta, c, R, out):
+    """tangents_rigid over 1-D arrays of equal length n; out has shape (n, 6)."""
+    for i in range(r.shape[0]):
+        v = tangents_rigid(r[i], phi[i], theta[i], c[i], R[i])
+        out[i, 0] = v[0]
+        out[i, 1] = v[1]
+        out[i, 2] = v[2]
+        out[i, 3] = v[3]
+        out[i, 4] = v[4]
+        out[i, 5] = v[5]
 
 
 @numba.njit(cache=True)

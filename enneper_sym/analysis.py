@@ -1,0 +1,144 @@
+"""Analysis of trajectories: regime, phase locking, the Methods' free-dynamics fit, and the
+orientation angle the experiment measured."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from fractions import Fraction
+
+import numpy as np
+
+from . import geometry
+
+# Criterion for "spinning": after the transient the Bonnet angle goes over the top
+# (crosses an odd multiple of pi) at least this many times. One crossing is an escape
+# into the next well, not a rotation.
+SPINNING_CROSSINGS = 2
+
+
+def over_the_top_crossings(theta) -> int:
+    """How many times theta crosses an odd multiple of pi."""
+    sector = np.floor((np.asarray(theta) + np.pi) / (2 * np.pi))
+    return int(np.count_nonzero(np.diff(sector)))
+
+
+def regime(t, theta, transient=0.0) -> str:
+    """'spinning' if theta goes over the top at least SPINNING_CROSSINGS times after the
+    transient, else 'bounded'."""
+    keep = np.asarray(t) >= transient
+    return "spinning" if over_the_top_crossings(np.asarray(theta)[keep]) >= SPINNING_CROSSINGS \
+        else "bounded"
+
+
+def locking_ratio(t, theta, drive_frequency, transient=0.0, max_denominator=8):
+    """The paper's n/m in theta(t) = 2 pi (f/2) (n/m) t: the mean angular velocity of the
+    Bonnet angle after the transient over pi f, and its nearest fraction with a small
+    denominator. Returns (ratio, Fraction)."""
+    t, theta = np.asarray(t), np.asarray(theta)
+    keep = t >= transient
+    slope = np.polyfit(t[keep], theta[keep], 1)[0]
+    ratio = slope / (math.pi * drive_frequency)
+    return ratio, Fraction(abs(ratio)).limit_denominator(max_denominator) * (1 if ratio >= 0 else -1)
+
+
+@dataclass(frozen=True)
+class FreeFit:
+    """The Methods' estimates from the peaks of an underdamped relaxation."""
+
+    peak_times: np.ndarray
+    peak_values: np.ndarray
+    relaxation_time: float  # s, from an exponential fit to the peaks
+    damped_frequency: float  # Hz, N / (T_last - T_first)
+    natural_frequency: float  # Hz, from f_D and t_relax: omega_0^2 = omega_D^2 + 1/t_relax^2
+
+
+def free_dynamics_fit(t, theta, equilibrium=0.0) -> FreeFit:
+    """Materials and Methods: the times T_n of the peaks of delta theta, an exponential fit of
+    delta theta(T_n) = A exp(-T_n / t_relax), f_D = N / (T_last - T_first) with N the number
+    of periods between the first and last peak, and f_0 from the definition of f_D.
+
+    A peak is the maximum of one positive half-cycle (between zero crossings of delta theta),
+    so noise cannot add peaks; half-cycles shorter than a quarter of the median (noise near a
+    crossing) are dropped. Peak times are refined by a parabola through three samples.
+    """
+    t, x = np.asarray(t, float), np.asarray(theta, float) - equilibrium
+    crossings = np.flatnonzero(np.diff(np.signbit(x)))
+    lobes = [(a + 1, b + 1) for a, b in zip(crossings[:-1], crossings[1:]) if x[a + 1] > 0]
+    if lobes:
+        length = np.median([b - a for a, b in lobes])
+        lobes = [(a, b) for a, b in lobes if b - a >= 0.25 * length]
+    i = np.array([a + int(np.argmax(x[a:b])) for a, b in lobes], dtype=int)
+    i = i[(i > 0) & (i < x.size - 1)]
+    if i.size < 3:
+        raise ValueError(f"need at least 3 peaks for the fit, found {i.size}: "
+                         "is the motion underdamped?")
+    y0, y1, y2 = x[i - 1], x[i], x[i + 1]
+    shift = 0.5 * (y0 - y2) / (y0 - 2 * y1 + y2)
+    dt = t[i + 1] - t[i]
+    times = t[i] + shift * dt
+    values = y1 - 0.25 * (y0 - y2) * shift
+    slope, _ = np.polyfit(times, np.log(values), 1)
+    t_relax = -1.0 / slope
+    f_d = (times.size - 1) / (times[-1] - times[0])
+    f_0 = math.sqrt(f_d**2 + (1.0 / (2 * math.pi * t_relax)) ** 2)
+    return FreeFit(times, values, t_relax, f_d, f_0)
+
+
+def _silhouette_grid(r_edge, n_r=32, n_phi=96):
+    nodes, weights = np.polynomial.legendre.leggauss(n_r)
+    r = 0.5 * r_edge * (nodes + 1)
+    wr = 0.5 * r_edge * weights
+    phi = np.arange(n_phi) * (2 * np.pi / n_phi)
+    return r[:, None], phi[None, :], wr[:, None] * (2 * np.pi / n_phi)
+
+
+def silhouette_moments(theta, c, R, r_edge, camera_height=None, order=1, n_r=32, n_phi=96):
+    """Area, centroid (x, y) and covariance (xx, yy, xy) of the plate's top-view silhouette
+    for each Bonnet angle in ``theta``.
+
+    The silhouette is the projection of the plate onto the horizontal plane, orthographic or
+    through a pinhole camera at ``camera_height`` above the mount; its moments are
+    quadratures of the projected area element |det d(x', y')/d(r, phi)| (Gauss–Legendre in
+    r, periodic in phi), valid while the projection does not fold (checked).
+    """
+    theta = np.atleast_1d(np.asarray(theta, float))
+    r, phi, w = _silhouette_grid(r_edge, n_r, n_phi)
+    th = theta[:, None, None]
+    X = geometry.surface(r, phi, th, c, R, order=order)
+    T = geometry.tangents(r, phi, th, c, R, order=order)
+    x, y, z = X[..., 0], X[..., 1], X[..., 2]
+    if camera_height is None:
+        s = np.ones_like(z)
+        ds = np.zeros(z.shape + (2,))
+    else:
+        if np.any(z >= camera_height):
+            raise ValueError("the camera is not above the plate")
+        s = camera_height / (camera_height - z)
+        ds = (s**2 / camera_height)[..., None] * T[..., :, 2]  # d s / d(r, phi)
+    # Jacobian of (s x, s y) with respect to (r, phi).
+    jx = s[..., None] * T[..., :, 0] + x[..., None] * ds
+    jy = s[..., None] * T[..., :, 1] + y[..., None] * ds
+    det = jx[..., 0] * jy[..., 1] - jx[..., 1] * jy[..., 0]
+    if np.any(det > 0) and np.any(det < 0):
+        raise ValueError("the top view folds over: its silhouette is not a simple projection")
+    weight = np.abs(det) * w
+    xp, yp = s * x, s * y
+    area = weight.sum(axis=(1, 2))
+    mx, my = (weight * xp).sum(axis=(1, 2)) / area, (weight * yp).sum(axis=(1, 2)) / area
+    dx, dy = xp - mx[:, None, None], yp - my[:, None, None]
+    cov = [(weight * a * b).sum(axis=(1, 2)) / area for a, b in ((dx, dx), (dy, dy), (dx, dy))]
+    return area, np.stack([mx, my], -1), np.stack(cov, -1)
+
+
+def orientation_angle(theta, c, R, r_edge, camera_height=None, order=1):
+    """The experiment's orientation angle (rad): the major axis of the second-moment ellipse
+    of the top-view silhouette, unwrapped along ``theta``. Returns (angle, eccentricity
+    1 - minor/major axis); eccentricity zero means the orientation is undefined, as it is
+    for the orthographic view (ledger: observables.orthographic_isotropic)."""
+    _, _, cov = silhouette_moments(theta, c, R, r_edge, camera_height, order)
+    cxx, cyy, cxy = cov[:, 0], cov[:, 1], cov[:, 2]
+    angle = 0.5 * np.unwrap(np.arctan2(2 * cxy, cxx - cyy))
+    spread = np.hypot(cxx - cyy, 2 * cxy)
+    major, minor = 0.5 * (cxx + cyy + spread), 0.5 * (cxx + cyy - spread)
+    return angle, 1 - np.sqrt(np.maximum(minor, 0) / major)

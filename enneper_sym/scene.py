@@ -1,0 +1,358 @@
+"""Scenes: one experiment as a TOML file, validated completely before anything runs.
+
+A scene names the sheet, its initial state, the effects it calls for, the solver, the
+duration and the observables. Numbers are SI; strings carry units ("5 cm", "4 Hz",
+"90 deg") and are converted by pint. Every refusal is a :class:`SceneError` naming the
+file, the key and the reason.
+"""
+
+from __future__ import annotations
+
+import math
+import tomllib
+from dataclasses import dataclass, field
+from importlib import resources
+from pathlib import Path
+from typing import Any
+
+from .sheet import ParameterError, Sheet
+
+
+class SceneError(ValueError):
+    """A scene that cannot run: which file, which key, and why."""
+
+    def __init__(self, source: str, key: str, reason: str):
+        super().__init__(f"{source}: {key}: {reason}")
+        self.source, self.key, self.reason = source, key, reason
+
+
+@dataclass(frozen=True)
+class Field:
+    """One scene key: its kind, SI unit (for quantities), range and default."""
+
+    kind: str  # "quantity", "int", "bool", "choice", "quantity_list"
+    unit: str = ""
+    default: Any = None
+    low: float | None = None
+    high: float | None = None
+    low_open: bool = False
+    high_open: bool = False
+    choices: tuple = ()
+    required: bool = False
+
+
+Q = Field
+METHODS = ("auto", "dopri5", "dop853", "rk4", "symplectic")
+
+# The whole schema. Sections marked optional are effects: present means "called for".
+SCHEMA: dict[str, dict[str, Field]] = {
+    # Units only: defaults and ranges are the Sheet's own (enneper_sym.sheet).
+    "sheet": {
+        "c": Q("quantity", ""),
+        "R": Q("quantity", "m"),
+        "r_edge": Q("quantity", "m"),
+        "thickness": Q("quantity", "m"),
+        "density": Q("quantity", "kg/m^3"),
+        "young": Q("quantity", "Pa"),
+        "poisson": Q("quantity", ""),
+        "viscosity": Q("quantity", "Pa*s"),
+        "aging": Q("quantity", ""),
+        "preferred_angle": Q("quantity", "rad"),
+        "order": Q("int", ""),
+        "inertia_aging": Q("quantity", "kg*m^2"),
+    },
+    "state": {
+        "theta": Q("quantity", "rad", math.pi / 2),
+        "omega": Q("quantity", "rad/s", 0.0),
+    },
+    "damping": {},
+    "magnet": {
+        "m1": Q("quantity", "A*m^2", required=True, low=0, low_open=True),
+        "m2": Q("quantity", "A*m^2", required=True, low=0, low_open=True),
+        "d": Q("quantity", "m", required=True, low=0, low_open=True),
+        "f": Q("quantity", "Hz", required=True, low=0, low_open=True),
+        "r_m": Q("quantity", "m", None, 0, None, low_open=True),
+        "phi_m": Q("quantity", "rad", 0.0),
+        "phase": Q("quantity", "rad", 0.0),
+        "moment": Q("choice", default="normal", choices=("normal", "tangent")),
+        "plane": Q("choice", default="vertical", choices=("vertical", "horizontal")),
+    },
+    "shaking": {
+        "amplitude": Q("quantity", "m", required=True, low=0),
+        "f": Q("quantity", "Hz", required=True, low=0, low_open=True),
+        "direction": Q("choice", default="vertical", choices=("vertical", "horizontal")),
+    },
+    "gravity": {
+        "g": Q("quantity", "m/s^2", 9.80665, 0, None),
+    },
+    "solver": {
+        "method": Q("choice", default="auto", choices=METHODS),
+        "rtol": Q("quantity", "", 1e-9, 0, 1, low_open=True, high_open=True),
+        "atol": Q("quantity", "", 1e-12, 0, None, low_open=True),
+        "dt": Q("quantity", "s", None, 0, None, low_open=True),
+        "max_steps": Q("int", "", 10_000_000, 1, None),
+    },
+    "time": {
+        "duration": Q("quantity", "s", required=True, low=0, low_open=True),
+        "output_step": Q("quantity", "s", 1e-3, 0, None, low_open=True),
+        "transient": Q("quantity", "s", 0.0, 0, None),
+    },
+    "observables": {
+        "orientation": Q("bool", default=False),
+        "camera_height": Q("quantity", "m", None, 0, None, low_open=True),
+        "edge_points": Q("quantity_list", "rad", ()),
+        "snapshots": Q("quantity_list", "s", ()),
+        "energies": Q("bool", default=False),
+    },
+    "sweep": {
+        "over": Q("str_list", default=()),
+    },
+}
+EFFECTS = ("damping", "magnet", "shaking", "gravity")
+ALWAYS = ("sheet", "state", "solver", "time", "observables", "sweep")
+SCENE_DIR = "scenes"
+DEFAULT_SCENE = "paper-free-aged"
+
+
+@dataclass
+class Scene:
+    """A validated scene: plain SI floats, one dict per section; absent effects are None."""
+
+    source: str
+    name: str
+    description: str
+    sheet: Sheet
+    state: dict
+    solver: dict
+    time: dict
+    observables: dict
+    effects: dict = field(default_factory=dict)  # effect name -> parameters (called for only)
+    sweep: dict = field(default_factory=dict)
+
+
+_UREG = None
+
+
+def _units():
+    global _UREG
+    if _UREG is None:
+        import pint
+
+        _UREG = pint.UnitRegistry()
+    return _UREG
+
+
+def to_si(value, unit: str, where: str, source: str) -> float:
+    """A number (already SI) or a string with units, as an SI float in ``unit``."""
+    if isinstance(value, bool) or not isinstance(value, (int, float, str)):
+        raise SceneError(source, where, f"expected a number or a string with units, "
+                         f"got {type(value).__name__}")
+    if isinstance(value, str):
+        import pint
+
+        ureg = _units()
+        try:
+            quantity = ureg.Quantity(value)
+        except (pint.errors.PintError, ValueError, TypeError, AttributeError, SyntaxError) as err:
+            raise SceneError(source, where, f"cannot read {value!r} as a quantity ({err})")
+        target = ureg.Quantity(1, unit or "dimensionless")
+        if quantity.dimensionality != target.dimensionality:
+            raise SceneError(source, where, f"{value!r} is not in units of {unit or 'a pure number'}")
+        value = quantity.to(target.units).magnitude
+    value = float(value)
+    if not math.isfinite(value):
+        raise SceneError(source, where, "must be finite")
+    return value
+
+
+def _check_range(f: Field, value: float, where: str, source: str):
+    if f.low is not None and (value < f.low or (f.low_open and value == f.low)):
+        raise SceneError(source, where, f"{value:g} is out of range: must be "
+                         f"{'>' if f.low_open else '>='} {f.low:g}")
+    if f.high is not None and (value > f.high or (f.high_open and value == f.high)):
+        raise SceneError(source, where, f"{value:g} is out of range: must be "
+                         f"{'<' if f.high_open else '<='} {f.high:g}")
+
+
+def _value(f: Field, raw, where: str, source: str):
+    if f.kind == "quantity":
+        value = to_si(raw, f.unit, where, source)
+        _check_range(f, value, where, source)
+        return value
+    if f.kind == "int":
+        if isinstance(raw, bool) or not isinstance(raw, int):
+            raise SceneError(source, where, f"expected an integer, got {raw!r}")
+        if f.choices and raw not in f.choices:
+            raise SceneError(source, where, f"{raw} is not one of {', '.join(map(str, f.choices))}")
+        _check_range(f, raw, where, source)
+        return raw
+    if f.kind == "bool":
+        if not isinstance(raw, bool):
+            raise SceneError(source, where, f"expected true or false, got {raw!r}")
+        return raw
+    if f.kind == "choice":
+        if raw not in f.choices:
+            raise SceneError(source, where, f"{raw!r} is not one of {', '.join(f.choices)}")
+        return raw
+    if f.kind in ("quantity_list", "str_list"):
+        if not isinstance(raw, list):
+            raise SceneError(source, where, f"expected a list, got {raw!r}")
+        if f.kind == "str_list":
+            if not all(isinstance(v, str) for v in raw):
+                raise SceneError(source, where, "expected a list of strings")
+            return tuple(raw)
+        return tuple(to_si(v, f.unit, f"{where}[{i}]", source) for i, v in enumerate(raw))
+    raise AssertionError(f.kind)
+
+
+def _section(name: str, raw, source: str, label: str | None = None) -> dict:
+    schema, label = SCHEMA[name], label or name
+    if not isinstance(raw, dict):
+        raise SceneError(source, label, "expected a table")
+    unknown = sorted(set(raw) - set(schema))
+    if unknown:
+        raise SceneError(source, f"{label}.{unknown[0]}",
+                         f"unknown key (known: {', '.join(schema) or 'none'})")
+    out = {}
+    for key, f in schema.items():
+        where = f"{label}.{key}"
+        if key in raw:
+            out[key] = _value(f, raw[key], where, source)
+        elif f.required:
+            raise SceneError(source, where, "required key is missing")
+        else:
+            out[key] = f.default
+    return out
+
+
+def parse_override(text: str, source: str = "--set") -> tuple[list[str], Any]:
+    """``section.key=value`` with a TOML value; a bare word like 5 cm is taken as a string."""
+    if "=" not in text:
+        raise SceneError(source, text, "expected KEY=VALUE")
+    key, raw = (s.strip() for s in text.split("=", 1))
+    try:
+        value = tomllib.loads(f"v = {raw}")["v"]
+    except tomllib.TOMLDecodeError:
+        value = raw
+    path = key.split(".")
+    if not all(path):
+        raise SceneError(source, key, "expected section.key")
+    return path, value
+
+
+def apply_overrides(raw: dict, overrides, source="--set") -> dict:
+    raw = _deep_copy(raw)
+    for text in overrides:
+        path, value = parse_override(text, source)
+        node = raw
+        for part in path[:-1]:
+            if part in EFFECTS and part not in node:
+                node[part] = {}
+            node = node.setdefault(part, {})
+            if not isinstance(node, dict):
+                raise SceneError(source, ".".join(path), f"{part} is not a table")
+        node[path[-1]] = value
+    return raw
+
+
+def _deep_copy(raw):
+    return {k: _deep_copy(v) if isinstance(v, dict) else v for k, v in raw.items()}
+
+
+def locate(name_or_path: str | None) -> tuple[str, str]:
+    """(source label, TOML text) of a shipped scene name or a path."""
+    name_or_path = name_or_path or DEFAULT_SCENE
+    path = Path(name_or_path)
+    if path.suffix == ".toml" or path.exists():
+        try:
+            return str(path), path.read_text()
+        except OSError as err:
+            raise SceneError(str(path), "(file)", f"cannot read: {err.strerror or err}")
+    shipped = resources.files("enneper_sym") / SCENE_DIR / f"{name_or_path}.toml"
+    if not shipped.is_file():
+        raise SceneError(name_or_path, "(scene)", "no such file and no shipped scene of that "
+                         f"name (shipped: {', '.join(shipped_scenes())})")
+    return f"{name_or_path} (shipped)", shipped.read_text()
+
+
+def shipped_scenes() -> list[str]:
+    folder = resources.files("enneper_sym") / SCENE_DIR
+    return sorted(p.name[:-5] for p in folder.iterdir() if p.name.endswith(".toml"))
+
+
+def load(name_or_path: str | None = None, overrides=()) -> Scene:
+    source, text = locate(name_or_path)
+    try:
+        raw = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as err:
+        raise SceneError(source, "(syntax)", str(err))
+    return validate(apply_overrides(raw, overrides), source)
+
+
+def validate(raw: dict, source: str) -> Scene:
+    known = {"name", "description", "effects", *ALWAYS}
+    unknown = sorted(set(raw) - known)
+    if unknown:
+        raise SceneError(source, unknown[0], f"unknown section (known: {', '.join(sorted(known))})")
+    effects_raw = raw.get("effects", {})
+    if not isinstance(effects_raw, dict):
+        raise SceneError(source, "effects", "expected a table")
+    unknown = sorted(set(effects_raw) - set(EFFECTS))
+    if unknown:
+        raise SceneError(source, f"effects.{unknown[0]}",
+                         f"unknown effect (known: {', '.join(EFFECTS)})")
+    sections = {name: _section(name, raw.get(name, {}), source) for name in ALWAYS}
+    given = {k: v for k, v in sections["sheet"].items() if v is not None}
+    try:
+        sections["sheet"] = Sheet(**given)
+    except ParameterError as err:
+        raise SceneError(source, f"sheet.{err.parameter}", err.reason) from None
+    effects = {}
+    for name in EFFECTS:
+        value = effects_raw.get(name, False)
+        if value is False:
+            continue  # not called for
+        if not (value is True or isinstance(value, dict)):
+            raise SceneError(source, f"effects.{name}", "expected true, false or a table")
+        effects[name] = _section(name, {} if value is True else value, source,
+                                 f"effects.{name}")
+    for key in ("name", "description"):
+        if key in raw and not isinstance(raw[key], str):
+            raise SceneError(source, key, "expected a string")
+    scene = Scene(source=source, name=raw.get("name", Path(source).stem),
+                  description=raw.get("description", ""), effects=effects, **sections)
+    _consistency(scene)
+    return scene
+
+
+def _consistency(s: Scene):
+    """Physically or numerically inconsistent combinations, refused with the reason."""
+    sheet, src = s.sheet, s.source
+    if sheet.order == 1 and sheet.r_edge >= math.sqrt(3) * sheet.R:
+        raise SceneError(src, "sheet.r_edge", f"{sheet.r_edge:g} m reaches sqrt(3) R = "
+                         f"{math.sqrt(3) * sheet.R:g} m, where Enneper's surface "
+                         "intersects itself: no such plate")
+    if sheet.thickness >= 0.1 * sheet.R:
+        raise SceneError(src, "sheet.thickness", "the Kirchhoff–Love reduction needs a thin "
+                         f"sheet: thickness must be < R/10 = {0.1 * sheet.R:g} m")
+    magnet = s.effects.get("magnet")
+    if magnet is not None:
+        if magnet["r_m"] is None:
+            magnet["r_m"] = sheet.r_edge
+        if magnet["r_m"] > sheet.r_edge:
+            raise SceneError(src, "effects.magnet.r_m", f"{magnet['r_m']:g} m lies beyond the "
+                             f"plate's edge r_edge = {sheet.r_edge:g} m")
+    method = s.solver["method"]
+    if method == "symplectic":
+        driven = [e for e in ("damping", "magnet", "shaking") if e in s.effects]
+        if driven:
+            raise SceneError(src, "solver.method", "the symplectic integrator needs a "
+                             f"conservative scene, but it calls for {', '.join(driven)}")
+    if method in ("rk4", "symplectic") and s.solver["dt"] is None:
+        raise SceneError(src, "solver.dt", f"{method} is fixed-step: give a step dt")
+    if s.time["output_step"] > s.time["duration"]:
+        raise SceneError(src, "time.output_step", "longer than time.duration")
+    if s.time["transient"] >= s.time["duration"]:
+        raise SceneError(src, "time.transient", "must be shorter than time.duration")
+    if s.observables["camera_height"] is not None and not s.observables["orientation"]:
+        raise SceneError(src, "observables.camera_height", "only used with orientation = true")
