@@ -17,7 +17,7 @@ from sympy.printing.pycode import PythonCodePrinter
 
 from .record import Claim, Derivation, Kernel
 
-GENERATOR_VERSION = "1"
+GENERATOR_VERSION = "2"
 _CSE_PREFIX = "t"
 
 
@@ -112,7 +112,10 @@ def kernel_source(kernel: Kernel, printer: NumbaPrinter, *, cse: bool = True,
         )
     else:
         replacements, reduced = [], outputs
-    decorator = "@numba.njit(cache=True, fastmath=True)" if fastmath else "@numba.njit(cache=True)"
+    # error_model="numpy": a division by zero gives inf/nan, never an exception from compiled
+    # code (the integrators report non-finite states as a status).
+    flags = 'cache=True, error_model="numpy"' + (", fastmath=True" if fastmath else "")
+    decorator = f"@numba.njit({flags})"
     names = ", ".join(kernel.output_names) if kernel.output_names else ""
     returns = f"Returns ({names})." if len(outputs) > 1 and names else ""
     lines = [decorator, f"def {kernel.name}({', '.join(args)}):",

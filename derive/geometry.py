@@ -22,6 +22,8 @@ Conventions (stated once, used everywhere):
 
 from __future__ import annotations
 
+from functools import cache
+
 import sympy as sp
 
 from .phases import Phases
@@ -96,6 +98,7 @@ def solve_rigid_rotation(radial_tangent_at_origin):
     return sp.dsolve(ode, alpha(theta), ics={alpha(0): 0}).rhs, rotated
 
 
+@cache  # other derivations build on it: derive once per process (records are read-only)
 def derive(order: int = 1) -> Derivation:
     d = Derivation(
         name=f"geometry_n{order}",

@@ -7,6 +7,9 @@ The derivation module's source is hashed into the header of what it emits.
 DERIVATIONS = {
     "geometry_n1": ("geometry", {"order": 1}),
     "geometry_n2": ("geometry", {"order": 2}),
+    "magnet": ("magnet", {}),
+    "magnet_radial": ("magnet", {"moment": "radial"}),
+    "mathieu": ("mathieu", {}),
     "energy": ("energy", {}),
     "dynamics": ("dynamics", {}),
     "observables": ("observables", {}),

@@ -1,4 +1,8 @@
-"""Command line: `enneper-sym regenerate | figure | bench`."""
+"""Command line: `enneper-sym run | quantities | sweep | regenerate | figure | bench`.
+
+Bad input (a scene, a --set or --over value) is refused before anything runs or is written:
+one line naming the file, the key and the reason, exit status 2.
+"""
 
 from __future__ import annotations
 
@@ -36,6 +40,78 @@ def regenerate(args) -> int:
     return 0
 
 
+def _refused(err) -> int:
+    print(f"enneper-sym: {err}", file=sys.stderr)
+    return 2
+
+
+def run(args) -> int:
+    import json
+
+    from enneper_sym import engine, output, scene
+
+    try:
+        sc = scene.load(args.scene, args.set)
+    except scene.SceneError as err:
+        return _refused(err)
+    result = engine.simulate(sc)
+    out = Path(args.out or f"out/{sc.name}")
+    written = output.write_run(result, out)
+    summary = result.summary()
+    if args.json:
+        print(json.dumps(summary, indent=2))
+    else:
+        print(f"{sc.name}: {summary['regime']}, final theta {summary['final_theta']:.6g} rad, "
+              f"max |theta| {summary['max_abs_theta']:.6g} rad ({summary['method']}, "
+              f"{summary['nfev']} evaluations)")
+        for note in summary["notes"]:
+            print(f"  note: {note}")
+        print(f"wrote {', '.join(written)} to {out}")
+    return 0 if result.solution.success else 1
+
+
+def quantities(args) -> int:
+    import json
+
+    from enneper_sym import engine, scene
+
+    try:
+        sc = scene.load(args.scene, args.set)
+    except scene.SceneError as err:
+        return _refused(err)
+    values = engine.quantities(sc)
+    if args.json:
+        print(json.dumps(values, indent=2))
+    else:
+        for key, value in values.items():
+            print(f"{key:<24} {value}")
+    return 0
+
+
+def sweep(args) -> int:
+    from enneper_sym import output, scene
+    from enneper_sym import sweep as sweeps
+
+    try:
+        over = args.over or list(scene.load(args.scene).sweep["over"])
+        if not over:
+            raise scene.SceneError(args.scene, "--over", "nothing to sweep: give --over "
+                                   "KEY=START:STOP:N (the scene has no sweep.over)")
+        keys, points, built = sweeps.grid(args.scene, over, args.set)
+    except scene.SceneError as err:
+        return _refused(err)
+    rows = sweeps.run(keys, points, built, workers=args.workers, scheduler=args.scheduler,
+                      progress=not args.quiet)
+    out = Path(args.out or f"out/{built[0].name}-sweep")
+    written = output.write_sweep(rows, keys, out, f"{built[0].name}: regimes")
+    counts = {}
+    for row in rows:
+        counts[row["regime"]] = counts.get(row["regime"], 0) + 1
+    print(f"{len(rows)} points: " + ", ".join(f"{v} {k}" for k, v in sorted(counts.items())))
+    print(f"wrote {', '.join(written)} to {out}")
+    return 0
+
+
 def figure(args) -> int:
     from enneper_sym import plots
 
@@ -45,15 +121,40 @@ def figure(args) -> int:
 
 
 def bench(args) -> int:
-    from enneper_sym.bench import kernels
+    from enneper_sym.bench import effects, kernels
 
     kernels.main(points=args.points)
+    print()
+    effects.main()
     return 0
 
 
 def parser() -> argparse.ArgumentParser:
     top = argparse.ArgumentParser(prog="enneper-sym", description=__doc__)
     sub = top.add_subparsers(dest="command", required=True)
+    scene_help = "a scene file or a shipped scene's name (default: paper-free-aged)"
+    set_help = "override a scene key, e.g. --set sheet.aging=0.5 (validated like the file)"
+    p = sub.add_parser("run", help="simulate a scene; write its time series, plot and summary")
+    p.add_argument("scene", nargs="?", help=scene_help)
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help=set_help)
+    p.add_argument("--out", help="output folder (default out/SCENE)")
+    p.add_argument("--json", action="store_true", help="print the summary as JSON")
+    p.set_defaults(func=run)
+    p = sub.add_parser("quantities", help="the derived model quantities of a scene")
+    p.add_argument("scene", nargs="?", help=scene_help)
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help=set_help)
+    p.add_argument("--json", action="store_true")
+    p.set_defaults(func=quantities)
+    p = sub.add_parser("sweep", help="a scene over a grid of values: table and phase diagram")
+    p.add_argument("scene", help=scene_help)
+    p.add_argument("--over", action="append", metavar="KEY=START:STOP:N",
+                   help="a swept key (repeat for a grid; default: the scene's sweep.over)")
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help=set_help)
+    p.add_argument("--out", help="output folder (default out/SCENE-sweep)")
+    p.add_argument("--workers", type=int, help="local processes (default: all cores)")
+    p.add_argument("--scheduler", metavar="ADDRESS", help="run on a dask.distributed cluster")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.set_defaults(func=sweep)
     p = sub.add_parser("regenerate", help="run the derivations and rewrite generated/")
     p.add_argument("--check", action="store_true",
                    help="write nothing; exit 1 with a unified diff if generated/ is stale")

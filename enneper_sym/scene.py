@@ -42,7 +42,8 @@ class Field:
 
 
 Q = Field
-METHODS = ("auto", "dopri5", "dop853", "rk4", "symplectic")
+METHODS = ("auto", "dopri5", "dop853", "rk4", "verlet", "yoshida4", "symplectic")
+SYMPLECTIC = ("verlet", "yoshida4", "symplectic")  # "symplectic" means yoshida4
 
 # The whole schema. Sections marked optional are effects: present means "called for".
 SCHEMA: dict[str, dict[str, Field]] = {
@@ -67,15 +68,15 @@ SCHEMA: dict[str, dict[str, Field]] = {
     },
     "damping": {},
     "magnet": {
-        "m1": Q("quantity", "A*m^2", required=True, low=0, low_open=True),
-        "m2": Q("quantity", "A*m^2", required=True, low=0, low_open=True),
+        "m1": Q("quantity", "A*m^2", required=True, low=0),
+        "m2": Q("quantity", "A*m^2", required=True, low=0),
         "d": Q("quantity", "m", required=True, low=0, low_open=True),
         "f": Q("quantity", "Hz", required=True, low=0, low_open=True),
         "r_m": Q("quantity", "m", None, 0, None, low_open=True),
         "phi_m": Q("quantity", "rad", 0.0),
-        "phase": Q("quantity", "rad", 0.0),
+        "plane": Q("choice", default="vertical", choices=("vertical", "axial", "horizontal")),
+        # The sheet magnet's moment: along the local normal, or the material radial tangent.
         "moment": Q("choice", default="normal", choices=("normal", "tangent")),
-        "plane": Q("choice", default="vertical", choices=("vertical", "horizontal")),
     },
     "shaking": {
         "amplitude": Q("quantity", "m", required=True, low=0),
@@ -343,16 +344,18 @@ def _consistency(s: Scene):
             raise SceneError(src, "effects.magnet.r_m", f"{magnet['r_m']:g} m lies beyond the "
                              f"plate's edge r_edge = {sheet.r_edge:g} m")
     method = s.solver["method"]
-    if method == "symplectic":
+    if method in SYMPLECTIC:
         driven = [e for e in ("damping", "magnet", "shaking") if e in s.effects]
         if driven:
             raise SceneError(src, "solver.method", "the symplectic integrator needs a "
                              f"conservative scene, but it calls for {', '.join(driven)}")
-    if method in ("rk4", "symplectic") and s.solver["dt"] is None:
+    if (method == "rk4" or method in SYMPLECTIC) and s.solver["dt"] is None:
         raise SceneError(src, "solver.dt", f"{method} is fixed-step: give a step dt")
     if s.time["output_step"] > s.time["duration"]:
         raise SceneError(src, "time.output_step", "longer than time.duration")
     if s.time["transient"] >= s.time["duration"]:
         raise SceneError(src, "time.transient", "must be shorter than time.duration")
-    if s.observables["camera_height"] is not None and not s.observables["orientation"]:
-        raise SceneError(src, "observables.camera_height", "only used with orientation = true")
+    if s.observables["orientation"] and s.observables["camera_height"] is None:
+        raise SceneError(src, "observables.camera_height", "the orientation angle needs the "
+                         "camera's height: seen orthographically the silhouette's second "
+                         "moments are isotropic (ledger observables.orthographic_isotropic)")

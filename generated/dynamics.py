@@ -3,7 +3,7 @@
 GENERATED FILE: DO NOT EDIT. Regenerate with `enneper-sym regenerate`.
 Derivation: derive/dynamics.py derive()
 Derivation source sha256: 242297592f399813
-SymPy 1.14.0, generator 1
+SymPy 1.14.0, generator 2
 """
 
 import math
@@ -11,13 +11,13 @@ import math
 import numba
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def pendulum_rhs(theta, omega, I, beta, k):
     """Right-hand side of I theta'' + 2 beta theta' + k sin(theta) = 0 as a first-order system in (theta, omega). Returns (dtheta, domega)."""
     return (omega, (-2.0*beta*omega - k*math.sin(theta))/I,)
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def pendulum_rhs_array(theta, omega, I, beta, k, out):
     """pendulum_rhs over 1-D arrays of equal length n; out has shape (n, 2)."""
     for i in range(theta.shape[0]):
@@ -26,47 +26,47 @@ def pendulum_rhs_array(theta, omega, I, beta, k, out):
         out[i, 1] = v[1]
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def kinetic_energy(omega, I):
     """T = I omega^2 / 2 [J]."""
     return (0.5)*I*(omega*omega)
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def kinetic_energy_array(omega, I, out):
     """kinetic_energy over 1-D arrays of equal length n; out has shape (n,)."""
     for i in range(omega.shape[0]):
         out[i] = kinetic_energy(omega[i], I[i])
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def dissipation_rate(omega, beta):
     """Rate of energy loss 2 D = 2 beta omega^2 [W]."""
     return 2.0*beta*(omega*omega)
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def dissipation_rate_array(omega, beta, out):
     """dissipation_rate over 1-D arrays of equal length n; out has shape (n,)."""
     for i in range(omega.shape[0]):
         out[i] = dissipation_rate(omega[i], beta[i])
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def damping(r_edge, R, h, tau, n):
     """beta = (tau h^3/6) int(-K) dA [J s] (order n)."""
     t0 = (r_edge/R)**(2.0*n)
     return (0.6666666666666666)*math.pi*(h*h*h)*n*t0*tau/(t0 + 1.0)
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def damping_array(r_edge, R, h, tau, n, out):
     """damping over 1-D arrays of equal length n; out has shape (n,)."""
     for i in range(r_edge.shape[0]):
         out[i] = damping(r_edge[i], R[i], h[i], tau[i], n[i])
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def inertia_n1(c, R, r_edge, h, rho, delta, I_delta):
     """Moment of inertia of the Bonnet mode, order n = 1, exact in h/R within KL kinematics, plus the aging term I_delta delta^2 [kg m^2]; and its leading (membrane, O(h)) part. Returns (I, I_leading)."""
     t0 = (r_edge*r_edge*r_edge*r_edge)
@@ -85,7 +85,7 @@ def inertia_n1(c, R, r_edge, h, rho, delta, I_delta):
     return (I_delta*(delta*delta) - 0.03333333333333333*h**5*t3*t8*(t6 + 3.0)/(t7*t7*t7) + (0.16666666666666666)*t0*t4*t5 - 0.018518518518518517*t1*t3*t5*(4.0*t11 + t12*t6 + t12 - 6.0*t6 - 3.0*t8)/t7 + t10*(2.0*t6 + 3.0)*(9.0*t6 + 4.0*t8 + 6.0), t10*(8.0*t11 + 39.0*t6 + 30.0*t8 + 18.0),)
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def inertia_n1_array(c, R, r_edge, h, rho, delta, I_delta, out):
     """inertia_n1 over 1-D arrays of equal length n; out has shape (n, 2)."""
     for i in range(c.shape[0]):
@@ -94,7 +94,7 @@ def inertia_n1_array(c, R, r_edge, h, rho, delta, I_delta, out):
         out[i, 1] = v[1]
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def inertia_n2(c, R, r_edge, h, rho, delta, I_delta):
     """Moment of inertia of the Bonnet mode, order n = 2, exact in h/R within KL kinematics, plus the aging term I_delta delta^2 [kg m^2]; and its leading (membrane, O(h)) part. Returns (I, I_leading)."""
     t0 = r_edge**6
@@ -113,7 +113,7 @@ def inertia_n2(c, R, r_edge, h, rho, delta, I_delta):
     return (I_delta*(delta*delta) - 0.06666666666666667*h**5*t2*t8*(t5 + 3.0)/(t6*t6*t6) + (0.1111111111111111)*t0*t3*t4 - 0.005925925925925926*t10*t2*t4*(-15.0*t11 + t12*t5 + t12 - 10.0*t0/R**6 + 12.0*r_edge**10/R**10)/t6 + t9, t9,)
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def inertia_n2_array(c, R, r_edge, h, rho, delta, I_delta, out):
     """inertia_n2 over 1-D arrays of equal length n; out has shape (n, 2)."""
     for i in range(c.shape[0]):
@@ -122,7 +122,7 @@ def inertia_n2_array(c, R, r_edge, h, rho, delta, I_delta, out):
         out[i, 1] = v[1]
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def pendulum_constants(I, beta, k):
     """f0 [Hz], t_relax = I/beta [s], f_D [Hz] (NaN when overdamped, k I < beta^2), and omega0 t_relax (> 1: underdamped). Returns (f0, t_relax, f_D, omega0_t_relax)."""
     t0 = math.sqrt(k)
@@ -132,7 +132,7 @@ def pendulum_constants(I, beta, k):
     return (t0*t2/t1, I*t3, t2*math.sqrt(I*k - (beta*beta))/I, t0*t1*t3,)
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def pendulum_constants_array(I, beta, k, out):
     """pendulum_constants over 1-D arrays of equal length n; out has shape (n, 4)."""
     for i in range(I.shape[0]):
@@ -143,13 +143,13 @@ def pendulum_constants_array(I, beta, k, out):
         out[i, 3] = v[3]
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def critical_aging(I, beta, k_1):
     """delta_c = beta^2/(k_1 I) at omega0 t_relax = 1 for I_delta = 0 (k = delta k_1)."""
     return (beta*beta)/(I*k_1)
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def critical_aging_array(I, beta, k_1, out):
     """critical_aging over 1-D arrays of equal length n; out has shape (n,)."""
     for i in range(I.shape[0]):

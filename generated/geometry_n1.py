@@ -2,8 +2,8 @@
 
 GENERATED FILE: DO NOT EDIT. Regenerate with `enneper-sym regenerate`.
 Derivation: derive/geometry.py derive(order=1)
-Derivation source sha256: 046ca66d22d6baea
-SymPy 1.14.0, generator 1
+Derivation source sha256: 6427d3dabb3d93af
+SymPy 1.14.0, generator 2
 """
 
 import math
@@ -11,7 +11,7 @@ import math
 import numba
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def surface_bare(r, phi, theta, c, R):
     """X(theta) of the bare associate family. Returns (x, y, z)."""
     t0 = phi + theta
@@ -21,7 +21,7 @@ def surface_bare(r, phi, theta, c, R):
     return (t1*math.cos(t0) - t3*math.cos(t2), -t1*math.sin(t0) - t3*math.sin(t2), c*(r*r)*math.cos(2.0*phi + theta)/R,)
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def surface_bare_array(r, phi, theta, c, R, out):
     """surface_bare over 1-D arrays of equal length n; out has shape (n, 3)."""
     for i in range(r.shape[0]):
@@ -31,7 +31,7 @@ def surface_bare_array(r, phi, theta, c, R, out):
         out[i, 2] = v[2]
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def surface_rigid(r, phi, theta, c, R):
     """R_z(theta) X(theta): the constrained motion (radial tangent at the origin fixed). Returns (x, y, z)."""
     t0 = c*r
@@ -40,7 +40,7 @@ def surface_rigid(r, phi, theta, c, R):
     return (t0*math.cos(phi) - t2*math.cos(t1), -t0*math.sin(phi) - t2*math.sin(t1), c*(r*r)*math.cos(2.0*phi + theta)/R,)
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def surface_rigid_array(r, phi, theta, c, R, out):
     """surface_rigid over 1-D arrays of equal length n; out has shape (n, 3)."""
     for i in range(r.shape[0]):
@@ -50,7 +50,7 @@ def surface_rigid_array(r, phi, theta, c, R, out):
         out[i, 2] = v[2]
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def unit_normal_bare(r, phi, theta, c, R):
     """Unit normal of the bare family. Returns (x, y, z)."""
     t0 = (1.0/((R*R) + (r*r)))
@@ -58,7 +58,7 @@ def unit_normal_bare(r, phi, theta, c, R):
     return (t1*math.cos(phi), t1*math.sin(phi), t0*(-R + r)*(R + r),)
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def unit_normal_bare_array(r, phi, theta, c, R, out):
     """unit_normal_bare over 1-D arrays of equal length n; out has shape (n, 3)."""
     for i in range(r.shape[0]):
@@ -68,7 +68,7 @@ def unit_normal_bare_array(r, phi, theta, c, R, out):
         out[i, 2] = v[2]
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def unit_normal_rigid(r, phi, theta, c, R):
     """Unit normal of the constrained motion. Returns (x, y, z)."""
     t0 = phi + theta
@@ -77,7 +77,7 @@ def unit_normal_rigid(r, phi, theta, c, R):
     return (t2*math.cos(t0), t2*math.sin(t0), t1*(-R + r)*(R + r),)
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def unit_normal_rigid_array(r, phi, theta, c, R, out):
     """unit_normal_rigid over 1-D arrays of equal length n; out has shape (n, 3)."""
     for i in range(r.shape[0]):
@@ -87,7 +87,7 @@ def unit_normal_rigid_array(r, phi, theta, c, R, out):
         out[i, 2] = v[2]
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def bonnet_velocity_rigid(r, phi, theta, c, R):
     """dX/dtheta of the constrained motion (the Bonnet tangent field). Returns (x, y, z)."""
     t0 = 3.0*phi + 2.0*theta
@@ -95,7 +95,7 @@ def bonnet_velocity_rigid(r, phi, theta, c, R):
     return (t1*math.sin(t0), -t1*math.cos(t0), -c*(r*r)*math.sin(2.0*phi + theta)/R,)
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def bonnet_velocity_rigid_array(r, phi, theta, c, R, out):
     """bonnet_velocity_rigid over 1-D arrays of equal length n; out has shape (n, 3)."""
     for i in range(r.shape[0]):
@@ -105,7 +105,7 @@ def bonnet_velocity_rigid_array(r, phi, theta, c, R, out):
         out[i, 2] = v[2]
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def tangents_rigid(r, phi, theta, c, R):
     """X_r and X_phi of the constrained motion. Returns (x_r, y_r, z_r, x_phi, y_phi, z_phi)."""
     t0 = c*math.cos(phi)
@@ -123,7 +123,7 @@ def tangents_rigid(r, phi, theta, c, R):
     return (t0 - t2*t6, -t6*t8 - t7, r*t10*math.cos(t9), c*t11*t4*t8 - r*t7, -r*t0 - t11*t2*t5, -t10*t3*math.sin(t9),)
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def tangents_rigid_array(r, phi, theta, c, R, out):
     """tangents_rigid over 1-D arrays of equal length n; out has shape (n, 6)."""
     for i in range(r.shape[0]):
@@ -136,7 +136,7 @@ def tangents_rigid_array(r, phi, theta, c, R, out):
         out[i, 5] = v[5]
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def metric(r, phi, theta, c, R):
     """g_rr, g_rphi, g_phiphi (independent of theta). Returns (g_rr, g_rphi, g_phiphi)."""
     t0 = (r*r)
@@ -144,7 +144,7 @@ def metric(r, phi, theta, c, R):
     return (t1, 0.0, t0*t1,)
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def metric_array(r, phi, theta, c, R, out):
     """metric over 1-D arrays of equal length n; out has shape (n, 3)."""
     for i in range(r.shape[0]):
@@ -154,7 +154,7 @@ def metric_array(r, phi, theta, c, R, out):
         out[i, 2] = v[2]
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def second_fundamental_form(r, phi, theta, c, R):
     """b_rr, b_rphi, b_phiphi in the paper's polar coordinates. Returns (b_rr, b_rphi, b_phiphi)."""
     t0 = 2.0*phi + theta
@@ -163,7 +163,7 @@ def second_fundamental_form(r, phi, theta, c, R):
     return (-t2, r*t1*math.sin(t0), (r*r)*t2,)
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def second_fundamental_form_array(r, phi, theta, c, R, out):
     """second_fundamental_form over 1-D arrays of equal length n; out has shape (n, 3)."""
     for i in range(r.shape[0]):
@@ -173,7 +173,7 @@ def second_fundamental_form_array(r, phi, theta, c, R, out):
         out[i, 2] = v[2]
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def curvatures(r, phi, theta, c, R):
     """H, K and the principal curvatures c_+ >= c_-. Returns (H, K, c_plus, c_minus)."""
     t0 = (1.0/(R*R))
@@ -182,7 +182,7 @@ def curvatures(r, phi, theta, c, R):
     return (0.0, -4.0*t0/((c*c)*(t1*t1*t1*t1)), t2, -t2,)
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def curvatures_array(r, phi, theta, c, R, out):
     """curvatures over 1-D arrays of equal length n; out has shape (n, 4)."""
     for i in range(r.shape[0]):
@@ -193,14 +193,14 @@ def curvatures_array(r, phi, theta, c, R, out):
         out[i, 3] = v[3]
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def principal_direction_angle(r, phi, theta, c, R):
     """Angle of the maximum principal direction from the reference phi = 0 axis."""
     t0 = 2.0*c/R
     return (0.5)*math.atan2(t0*math.sin(theta), -t0*math.cos(theta))
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def principal_direction_angle_array(r, phi, theta, c, R, out):
     """principal_direction_angle over 1-D arrays of equal length n; out has shape (n,)."""
     for i in range(r.shape[0]):

@@ -95,8 +95,8 @@ REFUSALS = [
     ("infinite value", BASE, ["state.theta=inf"], "state.theta", "finite"),
     ("override without =", BASE, ["sheet.aging"], "sheet.aging", "KEY=VALUE"),
     ("override into a value", BASE, ["time.duration.x=1"], "time.duration.x", "not a table"),
-    ("camera without orientation", BASE, ["observables.camera_height=0.4"],
-     "observables.camera_height", "orientation"),
+    ("orientation without camera", BASE, ["observables.orientation=true"],
+     "observables.camera_height", "isotropic"),
     ("bad TOML", BASE + "[[[", [], "(syntax)", ""),
 ]
 

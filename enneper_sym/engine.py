@@ -1,0 +1,199 @@
+"""From a scene to a trajectory: compose the requested effects, integrate, and compute only
+the observables the scene asks for."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import analysis, equation, geometry, integrators
+from .scene import Scene
+
+# What "auto" picks: an adaptive high-order method with error control for every scene; the
+# symplectic integrator is chosen explicitly (it cannot take damping or a drive).
+AUTO_METHOD = "dop853"
+SCENE_METHODS = {"symplectic": "yoshida4"}
+
+
+@dataclass
+class Run:
+    """A scene's trajectory and the observables it asked for."""
+
+    scene: Scene
+    solution: integrators.Solution
+    method: str
+    notes: list[str]
+    observables: dict = field(default_factory=dict)
+
+    @property
+    def t(self):
+        return self.solution.t
+
+    @property
+    def theta(self):
+        """Bonnet angle away from the preferred one (rad)."""
+        return self.solution.y[0]
+
+    def summary(self) -> dict:
+        s, t, theta = self.scene, self.t, self.theta
+        magnet = s.effects.get("magnet")
+        transient = s.time["transient"]
+        out = {
+            "scene": s.name,
+            "status": self.solution.status,
+            "message": self.solution.message,
+            "method": self.method,
+            "nfev": self.solution.nfev,
+            "effects": sorted(s.effects),
+            "regime": analysis.regime(t, theta, transient),
+            "final_theta": float(theta[-1]),
+            "max_abs_theta": float(np.max(np.abs(theta))),
+            "locking_ratio": None,
+            "notes": self.notes,
+        }
+        if magnet is not None:
+            ratio, frac = analysis.locking_ratio(t, theta, magnet["f"], transient)
+            out["locking_ratio"] = float(ratio)
+            out["locking_fraction"] = str(frac)
+        return out
+
+
+def effects_of(scene: Scene):
+    """The effects tuple for the equation of motion: only what the scene calls for."""
+    sheet = scene.sheet
+    called = scene.effects
+    damping = (sheet.damping,) if "damping" in called else None
+    drive = None
+    if "magnet" in called:
+        drive = equation.drive_parameters(called["magnet"]["moment"], **drive_parameters(scene))
+    shaking = gravity = None
+    if "shaking" in called:
+        sh = called["shaking"]
+        direction = (0.0, 0.0, 1.0) if sh["direction"] == "vertical" else (1.0, 0.0, 0.0)
+        shaking = (sh["amplitude"], sh["f"], *direction)
+    if "gravity" in called:
+        gravity = (0.0, 0.0, -called["gravity"]["g"])
+    return equation.make_effects((sheet.inertia, sheet.stiffness), damping, drive, shaking,
+                                 gravity)
+
+
+def placement(scene: Scene):
+    """The magnets of a driven scene (enneper_sym.drive conventions)."""
+    from . import drive
+
+    sheet, m = scene.sheet, scene.effects["magnet"]
+    return drive.Placement(sheet.c, sheet.R, m["r_m"], m["phi_m"], sheet.preferred_angle,
+                           m["d"], m["m1"], m["m2"], m["plane"])
+
+
+def drive_parameters(scene: Scene):
+    """The magnet's parameters in the order of the generated torque kernel: (f, placement)."""
+    values = (scene.effects["magnet"]["f"],) + placement(scene).args()
+    return dict(zip(equation.TORQUE_PARAMETERS, values))
+
+
+def output_times(scene: Scene) -> np.ndarray:
+    duration, step = scene.time["duration"], scene.time["output_step"]
+    n = int(math.floor(duration / step * (1 + 1e-12)))
+    times = np.arange(n + 1) * step
+    extra = [t for t in scene.observables["snapshots"] if 0 <= t <= duration]
+    return np.unique(np.concatenate([times, extra, [duration]]))
+
+
+def simulate(scene: Scene) -> Run:
+    notes = []
+    method = scene.solver["method"]
+    if method == "auto":
+        method = AUTO_METHOD
+        notes.append(f"solver: auto chose {AUTO_METHOD} (adaptive, error-controlled)")
+    method = SCENE_METHODS.get(method, method)
+    for name, claim in equation.DERIVED_ZERO.items():
+        if name in scene.effects:
+            notes.append(f"{name}: its generalized force on theta is derived to vanish "
+                         f"(ledger {claim}); it changes nothing")
+    t_eval = output_times(scene)
+    solution = integrators.solve(
+        method, (scene.state["theta"], scene.state["omega"]), (0.0, scene.time["duration"]),
+        t_eval=t_eval, effects=effects_of(scene), rtol=scene.solver["rtol"],
+        atol=scene.solver["atol"], dt=scene.solver["dt"], max_steps=scene.solver["max_steps"])
+    run = Run(scene, solution, method, notes)
+    run.observables = observables(run)
+    return run
+
+
+def observables(run: Run) -> dict:
+    """The observables the scene asks for, and nothing else."""
+    s, sheet = run.scene, run.scene.sheet
+    wanted = s.observables
+    total = run.theta + sheet.preferred_angle  # the geometry takes the total Bonnet angle
+    out = {}
+    if wanted["orientation"]:
+        angle, ecc = analysis.orientation_angle(total, sheet.c, sheet.R, sheet.r_edge,
+                                                wanted["camera_height"], sheet.order)
+        out["orientation"] = angle
+        out["orientation_eccentricity"] = ecc
+    for phi in wanted["edge_points"]:
+        out[f"edge_{math.degrees(phi):g}deg"] = geometry.surface(
+            sheet.r_edge, phi, total, sheet.c, sheet.R, order=sheet.order)
+    if wanted["snapshots"]:
+        r, phi = np.meshgrid(np.linspace(0, sheet.r_edge, 17), np.linspace(0, 2 * np.pi, 49),
+                             indexing="ij")
+        for t in wanted["snapshots"]:
+            k = int(np.argmin(np.abs(run.t - t)))
+            out[f"snapshot_{t:g}s"] = geometry.surface(r, phi, total[k], sheet.c, sheet.R,
+                                                       order=sheet.order)
+    if wanted["energies"]:
+        kinetic, elastic = equation.energy(run.solution.y, np.array([sheet.inertia,
+                                                                     sheet.stiffness]))
+        out["kinetic_energy"], out["elastic_energy"] = kinetic, elastic
+    return out
+
+
+def quantities(scene: Scene) -> dict:
+    """The derived model quantities of a scene (SI), and for a driven scene its Mathieu form."""
+    sheet = scene.sheet
+    out = {
+        "inertia": sheet.inertia,
+        "stiffness": sheet.stiffness,
+        "damping": sheet.damping,
+        "natural_frequency_hz": sheet.natural_frequency,
+        "relaxation_time_s": sheet.relaxation_time,
+        "damped_frequency_hz": sheet.damped_frequency,
+        "total_curvature": sheet.total_curvature,
+        "critical_aging": sheet.critical_aging,
+    }
+    if "magnet" in scene.effects:
+        out["mathieu"] = mathieu(scene)
+    return {k: (None if isinstance(v, float) and not math.isfinite(v) else v)
+            for k, v in out.items()}
+
+
+def mathieu(scene: Scene) -> dict:
+    """The small-angle forced Mathieu form of a driven scene and its 2:1 tongue (Hz)."""
+    from . import drive
+
+    sheet, f = scene.sheet, scene.effects["magnet"]["f"]
+    coef = drive.coefficients(placement(scene), I=sheet.inertia, beta=sheet.damping,
+                              k=sheet.stiffness, f=f)
+    ms = drive.tongue_multiple_scales(coef)
+    note = None
+    try:
+        fl = drive.tongue_floquet(coef)
+    except ValueError as err:  # the drive is too strong for an isolated 2:1 tongue
+        fl = drive.Tongue(math.nan, math.nan, coef.f0, "Floquet")
+        note = (f"no isolated 2:1 tongue: eps gamma = {coef.eps_gamma:.3g} is not small "
+                f"({err})")
+
+    def finite(v):
+        return float(v) if math.isfinite(v) else None
+
+    return {
+        "note": note,
+        "epsilon": coef.eps, "mu": coef.mu, "gamma": coef.gamma, "F": coef.F,
+        "phase_gamma": coef.phase_g, "phase_F": coef.phase_F, "w": finite(coef.w),
+        "f0_hz": coef.f0, "gamma_threshold": ms.gamma_c,
+        "tongue_hz": [finite(ms.f_minus), finite(ms.f_plus)],
+        "floquet_tongue_hz": [finite(fl.f_minus), finite(fl.f_plus)],
+    }

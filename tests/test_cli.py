@@ -1,0 +1,77 @@
+"""The command line as a user runs it: outputs, JSON, and refusals (exit 2, nothing written)."""
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+CLI = [sys.executable, "-m", "enneper_sym.cli"]
+
+
+def cli(*args, timeout=600):
+    return subprocess.run(CLI + list(args), capture_output=True, text=True, timeout=timeout)
+
+
+BAD_SETS = [
+    (["--set", "sheet.aging=1.5"], "sheet.aging: must be in [0, 1]"),
+    (["--set", "sheet.poisson=0.7"], "sheet.poisson: must be in (-1, 0.5]"),
+    (["--set", "sheet.thickness=-1e-3"], "sheet.thickness: must be > 0"),
+    (["--set", "sheet.R=12 Hz"], "sheet.R: '12 Hz' is not in units of m"),
+    (["--set", "sheet.colour=1"], "sheet.colour: unknown key"),
+    (["--set", "solver.method='euler'"], "solver.method: 'euler' is not one of"),
+    (["--set", "time.duration=-1"], "time.duration: -1 is out of range"),
+    (["--set", "sheet.r_edge=0.3"], "sheet.r_edge: 0.3 m reaches sqrt(3) R"),
+    (["--set", "solver.method='yoshida4'", "--set", "solver.dt=1e-3"],
+     "solver.method: the symplectic integrator needs a conservative scene"),
+    (["--set", "observables.camera_height=0"], "observables.camera_height: 0 is out of range"),
+    (["--set", "sheet.aging"], "--set: sheet.aging: expected KEY=VALUE"),
+    (["no-such-scene"], "no-such-scene: (scene): no such file and no shipped scene"),
+]
+
+
+@pytest.mark.parametrize("args,message", BAD_SETS, ids=[m.split(":")[0] for _, m in BAD_SETS])
+def test_run_refuses_bad_input_before_anything_runs(tmp_path, args, message):
+    out = tmp_path / "out"
+    done = cli("run", *args, "--out", str(out))
+    assert done.returncode == 2
+    assert message in done.stderr, done.stderr
+    assert "Traceback" not in done.stderr and len(done.stderr.strip().splitlines()) == 1
+    assert not out.exists() and list(tmp_path.iterdir()) == []
+
+
+def test_refusal_names_the_file(tmp_path):
+    scene = tmp_path / "mine.toml"
+    scene.write_text("[time]\nduration = '2 s'\n[sheet]\nyoung = '-3 MPa'\n")
+    done = cli("quantities", str(scene), "--json")
+    assert done.returncode == 2
+    assert done.stderr.startswith(f"enneper-sym: {scene}: sheet.young: must be > 0")
+
+
+def test_run_default_scene_writes_series_plot_and_summary(tmp_path):
+    out = tmp_path / "aged"
+    done = cli("run", "--out", str(out), "--json")
+    assert done.returncode == 0, done.stderr
+    summary = json.loads(done.stdout)
+    for key in ("regime", "locking_ratio", "final_theta", "max_abs_theta"):
+        assert key in summary
+    assert summary["regime"] == "bounded" and summary["scene"] == "paper-free-aged"
+    assert sorted(p.name for p in out.iterdir()) == [
+        "summary.json", "theta.png", "timeseries.csv", "timeseries.npz"]
+    header = (out / "timeseries.csv").read_text().splitlines()[0].split(",")
+    assert header == ["t", "theta", "omega", "orientation", "orientation_eccentricity",
+                      "kinetic_energy", "elastic_energy"]
+
+
+def test_quantities_json():
+    done = cli("quantities", "paper-free-aged", "--set", "sheet.aging=0.3", "--json")
+    assert done.returncode == 0, done.stderr
+    values = json.loads(done.stdout)
+    for key in ("inertia", "stiffness", "damping", "natural_frequency_hz",
+                "relaxation_time_s", "total_curvature"):
+        assert values[key] > 0
+    aged = json.loads(cli("quantities", "--json").stdout)
+    # k is linear in the aging delta and I does not depend on it (I_delta = 0):
+    assert values["stiffness"] / aged["stiffness"] == pytest.approx(0.3 / 0.42, rel=1e-12)
+    assert values["natural_frequency_hz"] / aged["natural_frequency_hz"] == pytest.approx(
+        (0.3 / 0.42) ** 0.5, rel=1e-12)
