@@ -12,7 +12,7 @@ from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 from . import codegen
-from .registry import DERIVATIONS
+from .registry import DERIVATIONS, SCHEDULE
 
 LEDGER = "CLAIMS.md"
 PACKAGE_INIT = '"""Kernels and the claims ledger emitted by `enneper-sym regenerate`. Do not edit."""\n'
@@ -51,11 +51,12 @@ def build(only: list[str] | None = None, report=print, workers: int | None = Non
         raise KeyError(f"unknown derivation(s): {', '.join(unknown)}; "
                        f"known: {', '.join(DERIVATIONS)}")
     names = [n for n in DERIVATIONS if not only or n in only]
+    order = sorted(names, key=lambda n: SCHEDULE.index(n) if n in SCHEDULE else len(SCHEDULE))
     workers = min(len(names), workers or os.cpu_count() or 1)
     if workers > 1:
         context = multiprocessing.get_context("spawn")
         with ProcessPoolExecutor(workers, mp_context=context) as pool:
-            results = dict(zip(names, pool.map(_run, names)))
+            results = dict(zip(order, pool.map(_run, order)))
     else:
         results = {name: _run(name) for name in names}
     files: dict[str, str] = {}

@@ -235,7 +235,11 @@ def derive() -> Derivation:
         "d/dt dL/dtheta_dot - dL/dtheta + dD/dtheta_dot = 0 with L = I theta_dot^2/2 - "
         "k (1 - cos theta), D = beta theta_dot^2 gives I theta'' + 2 beta theta' + k sin theta",
         eom, I_total * th.diff(t, 2) + 2 * beta_s * thd + k_s * sp.sin(th)))
-    accel = -(2 * beta_s * omega + k_s * sp.sin(theta)) / I_s
+    # The acceleration as the kernels use it: theta'' solved from the derived equation.
+    a_sym = sp.Symbol("a")
+    eom_state = (eom.subs(I_delta, 0).subs(th.diff(t, 2), a_sym).subs(thd, omega)
+                 .subs(th, theta))
+    (accel,) = sp.solve(eom_state, a_sym)
     power = sp.diff(I_s * omega**2 / 2 + k_s * (1 - sp.cos(theta)), omega) * accel + sp.diff(
         k_s * (1 - sp.cos(theta)), theta) * omega
     claims.append(identity(
@@ -390,8 +394,7 @@ def derive() -> Derivation:
         damped_frequency=omega_D / (2 * sp.pi), critical_aging=crit,
     )
     d.kernels += [
-        Kernel("pendulum_rhs", (theta, omega, I_s, beta_s, k_s),
-               (omega, -(2 * beta_s * omega + k_s * sp.sin(theta)) / I_s),
+        Kernel("pendulum_rhs", (theta, omega, I_s, beta_s, k_s), (omega, accel),
                "Right-hand side of I theta'' + 2 beta theta' + k sin(theta) = 0 as a first-order "
                "system in (theta, omega).", ("dtheta", "domega")),
         Kernel("kinetic_energy", (omega, I_s), (I_s * omega**2 / 2,),

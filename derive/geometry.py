@@ -330,7 +330,9 @@ def derive(order: int = 1) -> Derivation:
             e["second_fundamental_form"][1, 1]],
            "b_rr, b_rphi, b_phiphi in the paper's polar coordinates.",
            ("b_rr", "b_rphi", "b_phiphi"))
-    kernel("curvatures", [mean, k_closed, kappa_closed, -kappa_closed],
+    # K as -c_+ c_+ (proven above), c_+ kept whole: c^2 alone underflows for tiny c.
+    kernel("curvatures", [mean, -sp.UnevaluatedExpr(kappa_closed) ** 2, kappa_closed,
+                          -kappa_closed],
            "H, K and the principal curvatures c_+ >= c_-.",
            ("H", "K", "c_plus", "c_minus"))
     ref = e["second_fundamental_form_reference"]

@@ -34,6 +34,8 @@ Placement conventions (stated once, used by every kernel here and in :mod:`mathi
 
 from __future__ import annotations
 
+from functools import cache
+
 import mpmath
 import sympy as sp
 
@@ -117,6 +119,7 @@ def _unit_h(p0):
     return rho, sp.Matrix([p0[0] / rho, p0[1] / rho, 0])
 
 
+@cache  # magnet and mathieu both build on it: once per process (records are read-only)
 def model(moment: str = "normal"):
     """Position, moment direction, rotor placement and the energy of the drive.
 

@@ -14,3 +14,8 @@ DERIVATIONS = {
     "dynamics": ("dynamics", {}),
     "observables": ("observables", {}),
 }
+
+# The order regenerate starts them in, heaviest first (measured), so that two processes
+# finish together; it does not change the output, which follows DERIVATIONS.
+SCHEDULE = ("dynamics", "magnet", "mathieu", "energy", "magnet_radial", "geometry_n1",
+            "geometry_n2", "observables")

@@ -121,11 +121,18 @@ def figure(args) -> int:
 
 
 def bench(args) -> int:
-    from enneper_sym.bench import effects, kernels
+    if args.kernels_only:
+        from enneper_sym.bench import effects, kernels
 
-    kernels.main(points=args.points)
-    print()
-    effects.main()
+        kernels.main(points=args.points)
+        print()
+        effects.main()
+        return 0
+    from enneper_sym.bench import report
+
+    out = Path(args.out or ("out/bench-quick" if args.quick else "out/bench"))
+    command = "enneper-sym bench" + (" --quick" if args.quick else "") + f" --out {out}"
+    report.run(out, quick=args.quick, command=command, parts=args.only)
     return 0
 
 
@@ -166,8 +173,19 @@ def parser() -> argparse.ArgumentParser:
                    help="Bonnet angles in units of pi")
     p.add_argument("--order", type=int, default=1)
     p.set_defaults(func=figure)
-    p = sub.add_parser("bench", help="generated kernels against sympy.lambdify")
-    p.add_argument("--points", type=int, default=10**6)
+    p = sub.add_parser("bench", help="work-precision sets, alternatives, model hierarchy, "
+                       "codegen options and the performance targets: tables, PNGs, "
+                       "BENCHMARKS.md in --out")
+    p.add_argument("--quick", action="store_true",
+                   help="shortened scenes, fewer tolerances and repeats (a few minutes)")
+    p.add_argument("--out", help="output folder (default out/bench or out/bench-quick)")
+    p.add_argument("--only", nargs="+", metavar="PART",
+                   choices=("workprecision", "alternatives", "hierarchy", "codegen", "kernels",
+                            "sweep", "regenerate", "import"),
+                   help="run only these parts")
+    p.add_argument("--kernels-only", action="store_true",
+                   help="the old quick print: kernels vs lambdify and the cost of each effect")
+    p.add_argument("--points", type=int, default=10**6, help="points for --kernels-only")
     p.set_defaults(func=bench)
     return top
 

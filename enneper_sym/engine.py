@@ -11,10 +11,25 @@ import numpy as np
 from . import analysis, equation, geometry, integrators
 from .scene import Scene
 
-# What "auto" picks: an adaptive high-order method with error control for every scene; the
-# symplectic integrator is chosen explicitly (it cannot take damping or a drive).
+# What "auto" picks: an adaptive high-order method with error control for every scene
+# (except a stiff one, see STIFF_METHOD below); the symplectic integrator is chosen
+# explicitly (it cannot take damping or a drive).
 AUTO_METHOD = "dop853"
 SCENE_METHODS = {"symplectic": "yoshida4"}
+
+# When "auto" switches to an implicit method instead. Overdamped, the fast mode decays at
+# about 2/t_relax (t_relax = I/beta) while the motion the scene is about creeps at
+# k/(2 beta): an explicit method's step is held by stability to a few t_relax whatever the
+# tolerance, i.e. ~duration/t_relax steps (measured: dop853 takes ~6e5 steps for a
+# light sheet, density 1e-2 kg/m^3, over 3 s, and exhausts max_steps at 1e-4 kg/m^3).
+# The criterion is the stiffness ratio (2 beta)^2/(k I) = 4/(omega0 t_relax)^2 above
+# STIFF_RATIO *and* more than STIFF_RELAXATIONS relaxation times in the run; either alone
+# is harmless (a fresh plate, delta -> 0 at finite t_relax, is stiff in the ratio but its
+# fast mode is gone in a few steps; many relaxation times of an underdamped sheet are
+# oscillations an explicit method must resolve anyway). No shipped scene meets it.
+STIFF_METHOD = "radau"
+STIFF_RATIO = 400.0
+STIFF_RELAXATIONS = 1e4
 
 
 @dataclass
@@ -102,25 +117,84 @@ def output_times(scene: Scene) -> np.ndarray:
     return np.unique(np.concatenate([times, extra, [duration]]))
 
 
+def stiffness_ratio(scene: Scene) -> float:
+    """(2 beta)^2/(k I) of a damped scene (0 without damping; inf for k = 0)."""
+    if "damping" not in scene.effects:
+        return 0.0
+    sheet = scene.sheet
+    beta, k, inertia = sheet.damping, sheet.stiffness, sheet.inertia
+    if beta == 0.0:
+        return 0.0
+    return math.inf if k == 0.0 else (2.0 * beta) ** 2 / (k * inertia)
+
+
+def is_stiff(scene: Scene) -> bool:
+    """The criterion of STIFF_METHOD (see STIFF_RATIO and STIFF_RELAXATIONS)."""
+    if "damping" not in scene.effects or scene.sheet.damping == 0.0:
+        return False
+    relaxations = scene.time["duration"] / scene.sheet.relaxation_time
+    return stiffness_ratio(scene) > STIFF_RATIO and relaxations > STIFF_RELAXATIONS
+
+
 def simulate(scene: Scene) -> Run:
     notes = []
     method = scene.solver["method"]
     if method == "auto":
-        method = AUTO_METHOD
-        notes.append(f"solver: auto chose {AUTO_METHOD} (adaptive, error-controlled)")
+        if is_stiff(scene):
+            method = STIFF_METHOD
+            relaxations = scene.time["duration"] / scene.sheet.relaxation_time
+            notes.append(
+                f"solver: auto switched to {STIFF_METHOD} (implicit, scipy solve_ivp Radau IIA "
+                f"order 5): stiff, (2 beta)^2/(k I) = {stiffness_ratio(scene):.3g} > "
+                f"{STIFF_RATIO:g} over {relaxations:.3g} relaxation times I/beta "
+                f"(> {STIFF_RELAXATIONS:g}); {AUTO_METHOD} would be held to steps of "
+                f"~t_relax by stability")
+        else:
+            method = AUTO_METHOD
+            notes.append(f"solver: auto chose {AUTO_METHOD} (adaptive, error-controlled)")
     method = SCENE_METHODS.get(method, method)
     for name, claim in equation.DERIVED_ZERO.items():
         if name in scene.effects:
             notes.append(f"{name}: its generalized force on theta is derived to vanish "
                          f"(ledger {claim}); it changes nothing")
     t_eval = output_times(scene)
-    solution = integrators.solve(
-        method, (scene.state["theta"], scene.state["omega"]), (0.0, scene.time["duration"]),
-        t_eval=t_eval, effects=effects_of(scene), rtol=scene.solver["rtol"],
-        atol=scene.solver["atol"], dt=scene.solver["dt"], max_steps=scene.solver["max_steps"])
+    if method == STIFF_METHOD:
+        solution = _solve_implicit(scene, t_eval)
+    else:
+        solution = integrators.solve(
+            method, (scene.state["theta"], scene.state["omega"]),
+            (0.0, scene.time["duration"]), t_eval=t_eval, effects=effects_of(scene),
+            rtol=scene.solver["rtol"], atol=scene.solver["atol"], dt=scene.solver["dt"],
+            max_steps=scene.solver["max_steps"])
     run = Run(scene, solution, method, notes)
     run.observables = observables(run)
     return run
+
+
+def _solve_implicit(scene: Scene, t_eval) -> integrators.Solution:
+    """scipy's Radau IIA on the compiled right-hand side of the scene's effects.
+
+    The Jacobian is scipy's finite-difference one (no formula re-typed here). scipy reports
+    no step counts: ``nsteps`` and ``nrejected`` are -1; ``max_steps`` does not apply.
+    """
+    from scipy.integrate import solve_ivp
+
+    effects = effects_of(scene)
+    y0 = np.array([scene.state["theta"], scene.state["omega"]], dtype=np.float64)
+    t1 = scene.time["duration"]
+    rtol = max(scene.solver["rtol"], 100 * np.finfo(float).eps)  # scipy's floor
+    sol = solve_ivp(lambda t, y: equation.evaluate(t, y, effects), (0.0, t1), y0,
+                    method="Radau", t_eval=t_eval, rtol=rtol, atol=scene.solver["atol"])
+    status = (integrators._core.STATUS_SUCCESS if sol.status == 0
+              else integrators._core.STATUS_STEP_UNDERFLOW)
+    y = np.ascontiguousarray(sol.y)
+    return integrators.Solution(
+        t=sol.t, y=y, status=status,
+        message=sol.message if sol.status != 0 else integrators.MESSAGES[status],
+        nfev=int(sol.nfev), nsteps=-1, nrejected=-1, method=STIFF_METHOD,
+        t_final=float(sol.t[-1]) if sol.t.size else math.nan,
+        y_final=y[:, -1].copy() if sol.t.size else None, njev=int(sol.njev),
+        nlu=int(sol.nlu))
 
 
 def observables(run: Run) -> dict:

@@ -26,15 +26,27 @@ def _module(order: int):
     return importlib.import_module(f"enneper_sym.generated.geometry_n{order}")
 
 
+def _flat(value, shape, size):
+    """``value`` broadcast to ``shape`` as a contiguous 1-D array: no copy if it already has
+    that shape and is contiguous; a fill (not a strided copy) for a scalar."""
+    if value.shape == shape:
+        return np.ascontiguousarray(value).reshape(-1)
+    if value.size == 1:
+        return np.full(size, value.reshape(-1)[0])
+    return np.ascontiguousarray(np.broadcast_to(value, shape)).reshape(-1)
+
+
 def _evaluate(kernel: str, width: int, r, phi, theta, c, R, order):
-    arrays = np.broadcast_arrays(*(np.asarray(v, dtype=np.float64) for v in (r, phi, theta, c, R)))
-    shape = arrays[0].shape
-    if np.any(arrays[0] < 0):
+    values = [np.asarray(v, dtype=np.float64) for v in (r, phi, theta, c, R)]
+    shape = np.broadcast_shapes(*(v.shape for v in values))
+    # Checked on the inputs before broadcasting (same verdicts, no full-size temporaries).
+    if np.any(values[0] < 0):
         raise ValueError("r must be >= 0 (a polar radius on the reference disk)")
-    if np.any(arrays[3] <= 0) or np.any(arrays[4] <= 0):
+    if np.any(values[3] <= 0) or np.any(values[4] <= 0):
         raise ValueError("c and R must be > 0")
-    flat = [np.ascontiguousarray(a).ravel() for a in arrays]
-    out = np.empty((flat[0].size, width) if width > 1 else flat[0].size)
+    size = int(np.prod(shape, dtype=np.int64))
+    flat = [_flat(v, shape, size) for v in values]
+    out = np.empty((size, width) if width > 1 else size)
     getattr(_module(order), f"{kernel}_array")(*flat, out)
     return out.reshape(shape + ((width,) if width > 1 else ()))
 

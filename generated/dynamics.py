@@ -2,7 +2,7 @@
 
 GENERATED FILE: DO NOT EDIT. Regenerate with `enneper-sym regenerate`.
 Derivation: derive/dynamics.py derive()
-Derivation source sha256: 242297592f399813
+Derivation source sha256: 4150dbf1fc69a6c7
 SymPy 1.14.0, generator 2
 """
 
@@ -14,7 +14,7 @@ import numba
 @numba.njit(cache=True, error_model="numpy")
 def pendulum_rhs(theta, omega, I, beta, k):
     """Right-hand side of I theta'' + 2 beta theta' + k sin(theta) = 0 as a first-order system in (theta, omega). Returns (dtheta, domega)."""
-    return (omega, (-2.0*beta*omega - k*math.sin(theta))/I,)
+    return (omega, -(2.0*beta*omega + k*math.sin(theta))/I,)
 
 
 @numba.njit(cache=True, error_model="numpy")

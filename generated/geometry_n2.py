@@ -2,7 +2,7 @@
 
 GENERATED FILE: DO NOT EDIT. Regenerate with `enneper-sym regenerate`.
 Derivation: derive/geometry.py derive(order=2)
-Derivation source sha256: 6427d3dabb3d93af
+Derivation source sha256: d9d230cb987b5e66
 SymPy 1.14.0, generator 2
 """
 
@@ -179,10 +179,8 @@ def second_fundamental_form_array(r, phi, theta, c, R, out):
 @numba.njit(cache=True, error_model="numpy")
 def curvatures(r, phi, theta, c, R):
     """H, K and the principal curvatures c_+ >= c_-. Returns (H, K, c_plus, c_minus)."""
-    t0 = (1.0/(R*R*R*R))
-    t1 = (r*r*r*r)*t0 + 1.0
-    t2 = 4.0*r/((R*R)*c*(t1*t1))
-    return (0.0, -16.0*(r*r)*t0/((c*c)*(t1*t1*t1*t1)), t2, -t2,)
+    t0 = 4.0*r/((R*R)*c*((1.0 + (r*r*r*r)/(R*R*R*R))*(1.0 + (r*r*r*r)/(R*R*R*R))))
+    return (0.0, -(t0*t0), t0, -t0,)
 
 
 @numba.njit(cache=True, error_model="numpy")

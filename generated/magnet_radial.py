@@ -2,7 +2,7 @@
 
 GENERATED FILE: DO NOT EDIT. Regenerate with `enneper-sym regenerate`.
 Derivation: derive/magnet.py derive(moment='radial')
-Derivation source sha256: e850624546425717
+Derivation source sha256: 0cb04c7a6e96f6d2
 SymPy 1.14.0, generator 2
 """
 

@@ -147,3 +147,12 @@ def test_kernels_load_from_a_cache_directory_outside_the_source_tree(tmp_path):
     assert runs[1] == ["1", "0"], runs  # ... the second only loads
     cached = [p.name for p in (tmp_path / "cache").rglob("*") if p.is_file()]
     assert any(n.startswith("geometry_n1.curvatures") and n.endswith(".nbi") for n in cached)
+
+
+def test_no_top_level_derive_or_generated_is_installed(tmp_path):
+    """Only enneper_sym.derive and enneper_sym.generated exist once installed."""
+    script = ("import importlib.util as u, enneper_sym.derive, enneper_sym.generated; "
+              "print(u.find_spec('derive'), u.find_spec('generated'))")
+    done = subprocess.run([sys.executable, "-c", script], cwd=tmp_path, capture_output=True,
+                          text=True, timeout=120, check=True)
+    assert done.stdout.split() == ["None", "None"]

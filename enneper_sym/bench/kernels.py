@@ -11,13 +11,14 @@ import time
 import numpy as np
 
 
-def _best(fn, repeats):
-    best = np.inf
-    for _ in range(repeats):
-        start = time.perf_counter()
-        fn()
-        best = min(best, time.perf_counter() - start)
-    return best
+def sample_points(points, seed=0):
+    """Random (r, phi, theta) on and beyond the paper's plate, with its c and R."""
+    rng = np.random.default_rng(seed)
+    c, R = 0.7, 0.12
+    r = rng.uniform(0, 1.5 * R, points)
+    phi = rng.uniform(0, 2 * np.pi, points)
+    theta = rng.uniform(-np.pi, np.pi, points)
+    return r, phi, theta, c, R
 
 
 def compare(points=10**6, repeats=5, seed=0):
@@ -27,12 +28,10 @@ def compare(points=10**6, repeats=5, seed=0):
     from enneper_sym import geometry
     from enneper_sym.derive import geometry as derivation
 
+    from enneper_sym.bench.workprecision import best_time
+
     record = derivation.derive(1)
-    rng = np.random.default_rng(seed)
-    c, R = 0.7, 0.12
-    r = rng.uniform(0, 1.5 * R, points)
-    phi = rng.uniform(0, 2 * np.pi, points)
-    theta = rng.uniform(-np.pi, np.pi, points)
+    r, phi, theta, c, R = sample_points(points, seed)
     rows = []
     for kernel in record.kernels:
         if kernel.name not in ("surface_rigid", "unit_normal_rigid", "curvatures",
@@ -45,7 +44,7 @@ def compare(points=10**6, repeats=5, seed=0):
         ours = geometry._evaluate(kernel.name, width, r[:2], phi[:2], theta[:2], c, R, 1)
         first = time.perf_counter() - start
         run = lambda: geometry._evaluate(kernel.name, width, r, phi, theta, c, R, 1)  # noqa: E731
-        t_numba, t_lambdify = _best(run, repeats), _best(reference, repeats)
+        t_numba, t_lambdify = best_time(run, repeats)[1], best_time(reference, repeats)[1]
         expected = reference()
         ours = run().reshape(expected.shape)
         scale = np.max(np.abs(expected))

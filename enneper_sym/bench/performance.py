@@ -1,0 +1,129 @@
+"""The performance targets of issue 6, measured (never asserted):
+
+* generated kernels against ``sympy.lambdify(numpy, cse=True)`` on 10^6 points
+  (:mod:`enneper_sym.bench.kernels`);
+* one trajectory at rtol 1e-8 against ``solve_ivp(DOP853)`` with the lambdified right-hand
+  side (:mod:`enneper_sym.bench.alternatives`);
+* the ``paper-phase-diagram`` sweep at N x N points (subprocess, wall time), and where the
+  time of one point goes (scene load and validation, simulate, summary);
+* ``enneper-sym regenerate --check`` from a cold process (the derivations and the emission,
+  nothing written), wall time;
+* import plus the first call of a cached kernel, in a fresh interpreter.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+
+def _cli():
+    exe = Path(sys.executable).with_name("enneper-sym")
+    return [str(exe)] if exe.exists() else [sys.executable, "-m", "enneper_sym.cli"]
+
+
+def _wall(cmd, env=None, timeout=1800):
+    start = time.perf_counter()
+    proc = subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=timeout)
+    return time.perf_counter() - start, proc
+
+
+def sweep(n=100, workers=None):
+    """Wall time of ``enneper-sym sweep paper-phase-diagram`` over an n x n (d, f) grid."""
+    out = tempfile.mkdtemp(prefix="enneper-bench-sweep-")
+    cmd = _cli() + ["sweep", "paper-phase-diagram",
+                    "--over", f"effects.magnet.d=4cm:7cm:{n}",
+                    "--over", f"effects.magnet.f=1:6:{n}", "--quiet", "--out", out]
+    if workers:
+        cmd += ["--workers", str(workers)]
+    try:
+        seconds, proc = _wall(cmd)
+    finally:
+        shutil.rmtree(out, ignore_errors=True)
+    return dict(points=n * n, grid=f"{n}x{n}", seconds=seconds, returncode=proc.returncode,
+                per_point_ms=1e3 * seconds / (n * n), workers=workers or os.cpu_count(),
+                command=" ".join(["enneper-sym"] + cmd[len(_cli()):-2]),
+                stderr=proc.stderr[-500:] if proc.returncode else "")
+
+
+def sweep_breakdown(points=40):
+    """Seconds per point spent in each stage of a sweep point, in this process (1 core)."""
+    import numpy as np
+
+    from enneper_sym import engine
+    from enneper_sym import scene as scenes
+
+    ds = np.linspace(0.04, 0.07, points)
+    fs = np.linspace(1.0, 6.0, points)
+    engine.simulate(scenes.load("paper-phase-diagram"))  # compile / cache load
+    load = sim = summ = 0.0
+    nfev = 0
+    for d, f in zip(ds, fs):
+        t0 = time.perf_counter()
+        s = scenes.load("paper-phase-diagram", [f"effects.magnet.d={float(d)!r}",
+                                                f"effects.magnet.f={float(f)!r}"])
+        t1 = time.perf_counter()
+        run = engine.simulate(s)
+        t2 = time.perf_counter()
+        nfev += run.solution.nfev
+        run.summary()
+        t3 = time.perf_counter()
+        load, sim, summ = load + t1 - t0, sim + t2 - t1, summ + t3 - t2
+    # simulate = integrate + observables; split off the integration itself
+    s = scenes.load("paper-phase-diagram")
+    effects, t_eval = engine.effects_of(s), engine.output_times(s)
+    from enneper_sym.integrators import solve
+
+    t0 = time.perf_counter()
+    for _ in range(points):
+        solve("dop853", (0.0, 0.0), (0.0, s.time["duration"]), t_eval=t_eval, effects=effects,
+              rtol=s.solver["rtol"], atol=s.solver["atol"])
+    integ = time.perf_counter() - t0
+    return dict(points=points, load_ms=1e3 * load / points, simulate_ms=1e3 * sim / points,
+                integrate_ms=1e3 * integ / points, summary_ms=1e3 * summ / points,
+                nfev=nfev / points, ns_per_rhs=1e9 * sim / nfev)
+
+
+def regenerate_cold():
+    """Wall time of ``enneper-sym regenerate --check`` in a new process."""
+    seconds, proc = _wall(_cli() + ["regenerate", "--check"])
+    return dict(seconds=seconds, returncode=proc.returncode,
+                output=(proc.stdout.strip().splitlines() or [""])[-1][:200])
+
+
+IMPORT_SNIPPET = """
+import time
+t0 = time.perf_counter()
+from enneper_sym.generated.dynamics import pendulum_rhs
+t1 = time.perf_counter()
+pendulum_rhs(0.1, 0.0, 1.0, 0.0, 1.0)
+t2 = time.perf_counter()
+from enneper_sym.integrators import solve
+from enneper_sym import equation
+t3 = time.perf_counter()
+solve("dop853", (0.5, 0.0), (0.0, 1.0), effects=equation.make_effects((1.0, 1.0)))
+t4 = time.perf_counter()
+print(t1 - t0, t2 - t1, t3 - t2, t4 - t3)
+"""
+
+
+def import_first_call(repeats=3):
+    """Fresh interpreters: import of a generated module + first call of its (cached) kernel;
+    and import of the integrators + first solve(). Best of ``repeats``; the first, which may
+    compile into the cache, is discarded."""
+    best = None
+    for i in range(repeats + 1):
+        seconds, proc = _wall([sys.executable, "-c", IMPORT_SNIPPET])
+        if proc.returncode:
+            return dict(error=proc.stderr[-500:])
+        parts = [float(x) for x in proc.stdout.split()]
+        row = dict(process_s=seconds, import_kernel_s=parts[0], first_call_s=parts[1],
+                   import_integrators_s=parts[2], first_solve_s=parts[3])
+        if i and (best is None or row["process_s"] < best["process_s"]):
+            best = row
+    return best

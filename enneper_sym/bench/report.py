@@ -1,0 +1,356 @@
+"""`enneper-sym bench [--quick] [--out DIR]`: run every measurement, write the tables (CSV),
+the work-precision PNGs and ``BENCHMARKS.md`` (machine, versions, command, figures) in DIR."""
+
+from __future__ import annotations
+
+import csv
+import math
+import os
+import platform
+import sys
+import time
+from pathlib import Path
+
+WP_FIELDS = ("case", "solver", "method", "setting", "value", "status", "message", "nfev",
+             "first_s", "time_s", "compile_s", "err_final", "err_dense")
+
+
+def machine() -> dict:
+    import numba
+    import numpy
+    import scipy
+    import sympy
+
+    cpu = "unknown"
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    from enneper_sym import __version__ as ours
+
+    return {"nproc": os.cpu_count(), "cpu": cpu, "platform": platform.platform(),
+            "python": sys.version.split()[0], "numpy": numpy.__version__,
+            "scipy": scipy.__version__, "sympy": sympy.__version__, "numba": numba.__version__,
+            "numba SVML": bool(getattr(numba.config, "USING_SVML", False)),
+            "enneper_sym": ours}
+
+
+def write_csv(path: Path, rows, fields=None):
+    fields = fields or (list(rows[0]) if rows else [])
+    with open(path, "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=list(fields), extrasaction="ignore")
+        w.writeheader()
+        for r in rows:
+            w.writerow(r)
+
+
+def plot_workprecision(rows, out: Path) -> list[str]:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    files = []
+    for case in dict.fromkeys(r["case"] for r in rows):
+        fig, axes = plt.subplots(1, 2, figsize=(11, 4.5), sharey=False)
+        mine = [r for r in rows if r["case"] == case]
+        for solver in dict.fromkeys(r["solver"] for r in mine):
+            ok = [r for r in mine if r["solver"] == solver and r["status"] == "ok"
+                  and r["err_dense"] > 0]
+            if not ok:
+                continue
+            ok.sort(key=lambda r: r["time_s"])
+            style = "o-" if solver.startswith("enneper_sym") else "s--"
+            for ax, key in zip(axes, ("err_dense", "err_final")):
+                ax.loglog([r["time_s"] for r in ok], [max(r[key], 1e-17) for r in ok], style,
+                          label=solver, ms=4)
+        failed = sorted({r["solver"].split(".")[-1] for r in mine if r["status"] != "ok"})
+        for ax, title in zip(axes, ("max error over dense output", "error at final time")):
+            ax.set_xlabel("wall time (s, min over repeats; compile excluded)")
+            ax.set_ylabel("|theta - theta_ref| (rad)")
+            ax.set_title(title)
+            ax.grid(True, which="both", alpha=0.3)
+        axes[0].legend(fontsize=7)
+        fig.suptitle(f"work-precision: {case}" + (f"  (refused/failed: {', '.join(failed)})"
+                                                   if failed else ""), fontsize=10)
+        fig.tight_layout()
+        name = f"workprecision-{case}.png"
+        fig.savefig(out / name, dpi=110)
+        plt.close(fig)
+        files.append(name)
+    return files
+
+
+def plot_hierarchy(rows, out: Path) -> str:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    for model in dict.fromkeys(r["model"] for r in rows):
+        if model.startswith("full"):
+            continue
+        sel = [r for r in rows if r["model"] == model]
+        ax.loglog([r["amplitude"] for r in sel], [max(r["err_rel"], 1e-17) for r in sel], "o-",
+                  label=f"{model} ({sel[0]['scene']})")
+    ax.set_xlabel("amplitude: max |theta| of the full model (rad)")
+    ax.set_ylabel("max |theta - theta_full| / max |theta_full|")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    ax.set_title("model hierarchy against the full nonlinear pendulum")
+    fig.tight_layout()
+    fig.savefig(out / "hierarchy.png", dpi=110)
+    plt.close(fig)
+    return "hierarchy.png"
+
+
+def _g(x, digits=3):
+    if x is None:
+        return "-"
+    if isinstance(x, float):
+        if math.isnan(x):
+            return "nan"
+        return f"{x:.{digits}g}"
+    return str(x)
+
+
+def _table(rows, cols, headers=None):
+    lines = ["| " + " | ".join(headers or cols) + " |", "|" + "---|" * len(cols)]
+    for r in rows:
+        lines.append("| " + " | ".join(_g(r.get(c)) for c in cols) + " |")
+    return "\n".join(lines)
+
+
+def run(out: Path, quick=False, log=print, command=None, parts=None) -> dict:
+    """Run the measurements; write DIR/*.csv, DIR/*.png, DIR/BENCHMARKS.md. Returns results."""
+    from enneper_sym.bench import (alternatives, codegen_options, hierarchy, kernels,
+                                   performance, workprecision)
+
+    parts = set(parts or ("workprecision", "alternatives", "hierarchy", "codegen", "kernels",
+                          "sweep", "regenerate", "import"))
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    started = time.perf_counter()
+    res: dict = {"machine": machine(), "quick": quick, "command": command,
+                 "load_before": os.getloadavg()}
+    repeats = 2 if quick else 3
+
+    if "workprecision" in parts:
+        log("work-precision sets ...")
+        res["wp"], res["references"] = workprecision.run(quick=quick, repeats=repeats, log=log)
+        write_csv(out / "workprecision.csv", res["wp"], WP_FIELDS)
+        res["wp_png"] = plot_workprecision(res["wp"], out)
+    if "alternatives" in parts:
+        log("alternatives (solve_ivp) ...")
+        c = workprecision.case("paper-free-aged")  # always the shipped 2 s
+        theta_ref, _, _ = workprecision.reference(c)
+        res["alt"] = alternatives.measure(c, theta_ref, repeats=repeats + 2)
+        ladder = {"dop853": [("rtol", 10.0 ** -k) for k in range(6, 13)],
+                  "dopri5": [("rtol", 10.0 ** -k) for k in range(6, 13)]}
+        ours = workprecision.measure(c, theta_ref, methods=("dopri5", "dop853"),
+                                     repeats=max(repeats, 5), settings=ladder)
+        res["alt_ours"] = ours
+        res["trajectory_ratio"] = alternatives.trajectory_ratio(res["alt"], ours, c.name)
+        rows = res["alt"] + ours
+        write_csv(out / "alternatives.csv", rows, WP_FIELDS)
+        res["alt_png"] = plot_workprecision([dict(r, case="alternatives-" + r["case"])
+                                             for r in rows], out)
+    if "hierarchy" in parts:
+        log("model hierarchy ...")
+        res["hierarchy"] = hierarchy.run(quick=quick, repeats=repeats)
+        write_csv(out / "hierarchy.csv", res["hierarchy"])
+        res["hierarchy_png"] = plot_hierarchy(res["hierarchy"], out)
+    points = 2 * 10**5 if quick else 10**6
+    if "codegen" in parts:
+        log("codegen options ...")
+        res["codegen"] = codegen_options.run(points=points, repeats=repeats)
+        write_csv(out / "codegen_options.csv", res["codegen"])
+    if "kernels" in parts:
+        log("kernels vs lambdify (10^6 points) ...")
+        res["kernels"] = [dict(zip(("kernel", "first_s", "numba_s", "lambdify_s", "ratio",
+                                    "rel_diff"), row))
+                          for row in kernels.compare(10**6, repeats=repeats)]
+        write_csv(out / "kernels.csv", res["kernels"])
+    if "sweep" in parts:
+        n = 30 if quick else 100
+        log(f"sweep {n}x{n} ...")
+        res["sweep"] = performance.sweep(n)
+        res["sweep_breakdown"] = performance.sweep_breakdown(20 if quick else 40)
+    if "regenerate" in parts and not quick:
+        log("regenerate --check, cold ...")
+        res["regenerate"] = performance.regenerate_cold()
+    if "import" in parts:
+        log("import + first call ...")
+        res["import"] = performance.import_first_call(2 if quick else 3)
+    res["seconds"] = time.perf_counter() - started
+    res["load_after"] = os.getloadavg()
+    (out / "BENCHMARKS.md").write_text(markdown(res))
+    log(f"bench: wrote {out} in {res['seconds']:.0f} s")
+    return res
+
+
+def _targets(res) -> list[str]:
+    lines = []
+    k = res.get("kernels")
+    if k:
+        worst, best = min(r["ratio"] for r in k), max(r["ratio"] for r in k)
+        ok = worst >= 10
+        lines.append(f"- generated kernels vs `sympy.lambdify(numpy, cse=True)` on 10^6 points: "
+                     f"{worst:.1f}x to {best:.1f}x (target >= 10x: "
+                     f"{'met' if ok else f'MISSED by a factor {10 / worst:.1f} to {10 / best:.1f}'}"
+                     ").")
+    tr = res.get("trajectory_ratio")
+    if tr:
+        eq, same = tr["ours_equal_error"], tr["ours_same_rtol"]
+        text = (f"- one trajectory (paper-free-aged, 2 s) at rtol 1e-8: solve_ivp(DOP853) + lambdify rhs {tr['their_time_s'] * 1e3:.1f} ms "
+                f"(max error {tr['their_err']:.2g} rad)")
+        if same:
+            text += (f"; ours dop853 at rtol 1e-8 {same['time_s'] * 1e3:.3f} ms (error "
+                     f"{same['err']:.2g}): {same['ratio']:.0f}x")
+        if eq:
+            text += (f"; cheapest ours at equal or smaller error (rtol {eq['rtol']:.0e}) "
+                     f"{eq['time_s'] * 1e3:.3f} ms (error {eq['err']:.2g}): "
+                     f"**{eq['ratio']:.0f}x** (target >= 100x: "
+                     f"{'met' if eq['ratio'] >= 100 else 'MISSED'})")
+        lines.append(text + ".")
+    sw = res.get("sweep")
+    if sw:
+        extrap = sw["seconds"] * 10000 / sw["points"]
+        line = (f"- `{sw['command']}`: {sw['seconds']:.1f} s wall for {sw['grid']} points on "
+                f"{sw['workers']} workers ({sw['per_point_ms']:.1f} ms/point")
+        if sw["points"] != 10000:
+            line += f"; 100x100 extrapolated linearly: ~{extrap:.0f} s"
+        total = sw["seconds"] if sw["points"] == 10000 else extrap
+        line += (f"). Target 100x100 < 60 s: {'met' if total < 60 else f'MISSED by ~{total - 60:.0f} s'}"
+                 + ("" if sw["returncode"] == 0 else f" (exit {sw['returncode']})") + ".")
+        lines.append(line)
+        b = res.get("sweep_breakdown")
+        if b:
+            lines.append(
+                f"  Where one point's time goes (1 process, {b['points']} points along the "
+                f"d-f diagonal): scene load + validation {b['load_ms']:.1f} ms, simulate "
+                f"{b['simulate_ms']:.1f} ms ({b['nfev']:.0f} rhs evaluations, "
+                f"{b['ns_per_rhs']:.0f} ns each), summary {b['summary_ms']:.1f} ms; the bare "
+                f"integration of the base point (d = 5 cm, f = 4 Hz, spinning) "
+                f"{b['integrate_ms']:.1f} ms.")
+    rg = res.get("regenerate")
+    if rg:
+        lines.append(f"- `enneper-sym regenerate --check` from a cold process (every derivation "
+                     f"and emission, nothing written): {rg['seconds']:.1f} s wall (target < 60 s: "
+                     f"{'met' if rg['seconds'] < 60 else 'MISSED'}; exit {rg['returncode']}, "
+                     f"`{rg['output']}`).")
+    elif res.get("quick"):
+        lines.append("- `enneper-sym regenerate` cold: not measured by --quick (run the full "
+                     "bench).")
+    im = res.get("import")
+    if im and "error" not in im:
+        first = im["import_kernel_s"] + im["first_call_s"]
+        lines.append(f"- import + first call of a cached kernel (fresh interpreter): import "
+                     f"`generated.dynamics` {im['import_kernel_s']:.3f} s + first "
+                     f"`pendulum_rhs` call {im['first_call_s']:.3f} s = {first:.3f} s; whole "
+                     f"process including interpreter start and a first `solve()` "
+                     f"{im['process_s']:.2f} s (target < 1 s: "
+                     f"{'met' if first < 1 else 'MISSED'}).")
+    return lines
+
+
+def _loads(values):
+    return "-" if not values else ", ".join(f"{v:.2f}" for v in values)
+
+
+def markdown(res) -> str:
+    m = res["machine"]
+    parts = ["# Benchmarks", ""]
+    if res.get("quick"):
+        parts += ["**These are `--quick` figures** (shortened scenes, fewer tolerances and "
+                  "repeats, a 30x30 sweep extrapolated to 100x100, no cold regenerate). "
+                  "The full run is `enneper-sym bench --out DIR`.", ""]
+    parts += [f"Produced by `{res.get('command') or 'enneper-sym bench'}` in "
+              f"{res.get('seconds', 0):.0f} s.", "",
+              "Machine: " + ", ".join(f"{k} {v}" for k, v in m.items()), "",
+              "Timing: minimum over repeats, wall clock, compile (or cache load) excluded "
+              "and reported apart; the machine is shared, so small times carry noise of tens "
+              "of percent. Load average (1, 5, 15 min) at the start "
+              f"{_loads(res.get('load_before'))}, at the end {_loads(res.get('load_after'))}.",
+              "", "## Performance targets", ""]
+    parts += _targets(res)
+    parts.append("")
+    if res.get("kernels"):
+        parts += ["## Generated kernels vs lambdify (10^6 points)", "",
+                  _table(res["kernels"], ["kernel", "first_s", "numba_s", "lambdify_s",
+                                          "ratio", "rel_diff"]), "",
+                  "Why the ratio is small: both sides evaluate the same CSE'd expressions, "
+                  "dominated by sin/cos/sqrt. NumPy's ufuncs evaluate those with SIMD "
+                  "(vectorized) loops, while the generated Numba loop calls the scalar libm "
+                  "per point (LLVM does not vectorize across libm calls without Intel SVML; "
+                  f"numba SVML here: {m['numba SVML']}); fastmath does not change this (see "
+                  "codegen options). The wrapper `geometry._evaluate` adds two fills of the "
+                  "scalar c and R to full-size arrays (the generated array loops take arrays "
+                  "only): a few ms, most of what separates curvatures from the bare loop (see "
+                  "codegen options, same kernels without the wrapper). A 10x gain would need "
+                  "SIMD transcendental functions or multithreading (`parallel=True`), which "
+                  "the generator does not emit.", ""]
+    if res.get("wp"):
+        parts += ["## Work-precision sets", "",
+                  "Reference: SciPy `solve_ivp(DOP853, rtol=1e-13, atol=1e-16)` with the "
+                  "compiled right-hand side (an independent integrator implementation); "
+                  "its self-check is the max difference from the same solve at rtol 1e-12: errors "
+                  "below a case's self-check are not resolved by its reference.", "",
+                  _table([dict(case=k, **v) for k, v in res["references"].items()],
+                         ["case", "duration", "points", "seconds", "self_check", "note"]), "",
+                  "Adaptive methods: atol = 1e-3 rtol. Fixed-step methods: dt = period / "
+                  "steps_per_period (period = 1/f0). Errors in rad; `err_dense` = max over "
+                  "t_eval, `err_final` at the last time.", ""]
+        for png in res.get("wp_png", []):
+            parts.append(f"![{png}]({png})")
+        parts += ["", _table(res["wp"], ["case", "method", "setting", "value", "status",
+                                          "nfev", "time_s", "compile_s", "err_final",
+                                          "err_dense"]), ""]
+        bad = [r for r in res["wp"] if r["status"] != "ok"]
+        if bad:
+            parts += ["Refused or failed (listed, not hidden):", ""]
+            seen = set()
+            for r in bad:
+                key = (r["case"], r["method"], r["status"])
+                if key not in seen:
+                    seen.add(key)
+                    parts.append(f"- {r['case']} / {r['method']}: {r['status']}: {r['message']}")
+            parts.append("")
+    if res.get("alt"):
+        parts += ["## Alternatives: scipy.integrate.solve_ivp", "",
+                  "paper-free-aged (2 s, 2001 output times), rtol 1e-8, atol 1e-11; the "
+                  "lambdified rhs is `sympy.lambdify(args, outputs, 'numpy', cse=True)` of the "
+                  "derivation's `pendulum_rhs` expressions"
+                  + (" (written out in --quick to skip the 35 s derivation)" if res["quick"]
+                     else "") + ".", "",
+                  _table(res["alt"] + res["alt_ours"], ["solver", "value", "status", "nfev",
+                                                        "time_s", "err_final", "err_dense"]),
+                  ""]
+        for png in res.get("alt_png", []):
+            parts.append(f"![{png}]({png})")
+        parts.append("")
+    if res.get("hierarchy"):
+        parts += ["## Model hierarchy", "", hierarchy_doc(), "",
+                  f"![hierarchy]({res['hierarchy_png']})", "",
+                  _table(res["hierarchy"], ["model", "scene", "parameter", "amplitude",
+                                            "err_max", "err_rel", "time_s", "full_time_s"]),
+                  ""]
+    if res.get("codegen"):
+        parts += ["## Code generator options", "",
+                  "The geometry derivation (order 1) emitted with "
+                  "`module_source(..., cse=..., fastmath=...)` into a temporary directory; "
+                  f"array loops on {res['codegen'][0]['points']:,} points; error relative to "
+                  "the shipped module (CSE on, fastmath off).", "",
+                  _table(res["codegen"], ["options", "kernel", "time_s", "compile_s",
+                                          "rel_err"]), ""]
+    return "\n".join(parts) + "\n"
+
+
+def hierarchy_doc():
+    from enneper_sym.bench import hierarchy
+
+    return " ".join(hierarchy.__doc__.split("\n\n", 1)[1].split())

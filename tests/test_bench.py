@@ -1,0 +1,71 @@
+"""The bench machinery on a tiny configuration: every solver is in the table, errors are
+finite and decrease with tolerance. No timing assertions (timings are measurements)."""
+
+import math
+
+import numpy as np
+import pytest
+
+from enneper_sym.bench import alternatives, report, workprecision
+from enneper_sym.integrators import ADAPTIVE, METHODS
+
+
+@pytest.fixture(scope="module")
+def tiny():
+    c = workprecision.case("paper-free-aged", 0.2, "tiny-undamped", undamped=True)
+    theta_ref, seconds, check = workprecision.reference(c)
+    settings = {m: ([("rtol", 1e-4), ("rtol", 1e-7), ("rtol", 1e-10)] if m in ADAPTIVE
+                    else [("steps_per_period", 20), ("steps_per_period", 80),
+                          ("steps_per_period", 320)]) for m in METHODS}
+    rows = workprecision.measure(c, theta_ref, repeats=1, settings=settings)
+    return c, theta_ref, check, rows
+
+
+def test_every_solver_in_the_table(tiny):
+    _, _, check, rows = tiny
+    assert {r["method"] for r in rows} == set(METHODS)
+    assert all(r["status"] == "ok" for r in rows)
+    assert check < 1e-10
+
+
+def test_errors_finite_and_decreasing(tiny):
+    _, _, _, rows = tiny
+    for method in METHODS:
+        sel = [r for r in rows if r["method"] == method]
+        errs = [r["err_dense"] for r in sel]
+        assert all(math.isfinite(e) and math.isfinite(r["err_final"])
+                   for e, r in zip(errs, sel))
+        assert errs[0] > errs[1] > errs[2] or errs[2] < 1e-11, (method, errs)
+
+
+def test_refused_solvers_are_listed():
+    c = workprecision.case("paper-free-aged", 0.1)  # damped: the symplectic ones refuse
+    theta_ref = np.zeros_like(c.t_eval)
+    rows = workprecision.measure(c, theta_ref, repeats=1, methods=("rk4", "verlet", "yoshida4"),
+                                 settings={m: [("steps_per_period", 20)]
+                                           for m in ("rk4", "verlet", "yoshida4")})
+    status = {r["method"]: r["status"] for r in rows}
+    assert status == {"rk4": "ok", "verlet": "refused", "yoshida4": "refused"}
+    assert all(r["message"] for r in rows if r["status"] == "refused")
+
+
+def test_alternatives_and_markdown(tiny, tmp_path):
+    c, theta_ref, _, rows = tiny
+    alt = alternatives.measure(c, theta_ref, repeats=1)
+    assert {r["method"] for r in alt} == set(alternatives.SCIPY_METHODS)
+    assert len(alt) == 2 * len(alternatives.SCIPY_METHODS)
+    assert all(r["status"] == "ok" and math.isfinite(r["err_dense"]) for r in alt)
+    # lambdify and the generated rhs give the same trajectory
+    by = {r["solver"]: r["err_dense"] for r in alt}
+    for m in alternatives.SCIPY_METHODS:
+        a, b = by[f"solve_ivp.{m} + lambdify rhs"], by[f"solve_ivp.{m} + generated numba rhs"]
+        assert abs(a - b) <= 1e-9
+    ours = [dict(r, value=1e-8) if r["value"] == 1e-7 else r for r in rows]
+    tr = alternatives.trajectory_ratio([dict(r, value=1e-8) for r in alt], ours, c.name)
+    assert tr["their_time_s"] > 0
+    text = report.markdown(dict(machine=report.machine(), quick=True, wp=rows,
+                                references={c.name: dict(seconds=0.1, self_check=1e-13,
+                                                         duration=0.2, points=201, note="")},
+                                alt=alt, alt_ours=rows, trajectory_ratio=tr))
+    assert "## Work-precision sets" in text and "nproc" in text
+    assert report.plot_workprecision(rows, tmp_path)

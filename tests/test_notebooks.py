@@ -1,0 +1,49 @@
+"""The notebooks in notebooks/ (jupytext percent scripts) execute and produce their figures.
+
+Each script is converted with jupytext and run with nbclient on the venv's python3 kernel in
+a temporary directory; every figure it is expected to save must exist there and be
+non-empty. Figures are matplotlib Agg PNGs named after the notebook.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+import jupytext  # noqa: E402  (the test extra)
+import nbclient  # noqa: E402
+
+NOTEBOOKS = Path(__file__).resolve().parent.parent / "notebooks"
+CELL_TIMEOUT = 300  # s, per cell (a cold Numba cache compiles kernels on first use)
+
+FIGURES = {
+    "01-geometry.py": ["01-associate-family.png", "01-edge-paths.png",
+                       "01-principal-directions.png", "01-areal-shrinking.png",
+                       "01-curvature-maps.png"],
+    "02-energy-and-reduction.py": ["02-bending-energy.png", "02-ledger-verdicts.png"],
+    "03-free-dynamics-and-aging.py": ["03-aging-traces.png", "03-transition.png",
+                                      "03-methods-fit.png"],
+    "04-driving.py": ["04-mathieu-tongue.png", "04-phase-diagram.png",
+                      "04-orientation-traces.png", "04-phase-locking.png"],
+    "05-accuracy-costs.py": ["05-workprecision-paper-free-aged.png",
+                             "05-workprecision-paper-free-aged-undamped.png",
+                             "05-hierarchy.png", "05-kernels.png", "05-effects.png"],
+}
+
+
+def test_every_notebook_is_listed():
+    assert sorted(p.name for p in NOTEBOOKS.glob("[0-9][0-9]-*.py")) == sorted(FIGURES)
+
+
+@pytest.mark.parametrize("name", sorted(FIGURES))
+def test_notebook_runs_and_saves_its_figures(name, tmp_path, monkeypatch):
+    notebook = jupytext.read(NOTEBOOKS / name)
+    monkeypatch.setenv("MPLBACKEND", "Agg")
+    client = nbclient.NotebookClient(notebook, timeout=CELL_TIMEOUT, kernel_name="python3",
+                                     resources={"metadata": {"path": str(tmp_path)}})
+    client.execute()  # the kernel's working directory is resources["metadata"]["path"]
+    for figure in FIGURES[name]:
+        path = tmp_path / figure
+        assert path.is_file(), f"{name} did not save {figure}"
+        assert path.stat().st_size > 1000, f"{name} saved an empty {figure}"
