@@ -201,15 +201,6 @@ def coefficients(placement: Placement, *, I, beta, k, f=math.nan) -> MathieuCoef
                                math.nan if math.isnan(float(f)) else w, omega0 / (2 * math.pi))
 
 
-def coefficients_for_sheet(sheet, *, phi_m, d, m1, m2, f=math.nan, r_m=None,
-                           plane="vertical", mu0=mu_0) -> MathieuCoefficients:
-    """Coefficients for a :class:`enneper_sym.sheet.Sheet`: its c, R, preferred angle,
-    inertia, damping and stiffness; the magnet on its edge unless ``r_m`` is given."""
-    placement = Placement(sheet.c, sheet.R, sheet.r_edge if r_m is None else r_m, phi_m,
-                          sheet.preferred_angle, d, m1, m2, plane, mu0)
-    return coefficients(placement, I=sheet.inertia, beta=sheet.damping, k=sheet.stiffness, f=f)
-
-
 @dataclass(frozen=True)
 class Tongue:
     """Edges of the 2:1 tongue, in w = f/f0 and (if f0 is known) in Hz."""

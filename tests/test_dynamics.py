@@ -131,10 +131,14 @@ def test_inertia_against_quadrature(order, c, R, x, h):
 
 
 def test_inertia_paper_scaling():
-    """I / (c^4 h R^4 rho) -> F(r_edge/R) = pi x^6/6 + ... as h -> 0 (ledger row)."""
-    c, R, x, h, rho = 0.7, 0.12, 1e-1, 1e-7, 1000.0
-    _full, lead = D.inertia_n1(c, R, x * R, h, rho, 0.0, 0.0)
-    assert lead / (c**4 * h * R**4 * rho) == pytest.approx(math.pi * x**6 / 6, rel=0.05)
+    """Leading order I = c^4 h R^4 rho F(x), F(x) = pi x^6 (2x^2+3)(4x^4+9x^2+6)/108
+    (ledger row dynamics.inertia.leading: the paper's I ~ c^4 h R^4 rho omits F)."""
+    c, R, h, rho = 0.7, 0.12, 1e-4, 1000.0
+    for x in (1e-2, 0.1, 0.5, 1.2):
+        _full, lead = D.inertia_n1(c, R, x * R, h, rho, 0.0, 0.0)
+        F = math.pi * x**6 * (2 * x**2 + 3) * (4 * x**4 + 9 * x**2 + 6) / 108
+        assert lead / (c**4 * h * R**4 * rho) == pytest.approx(F, rel=1e-12)
+
 
 
 # -- dynamics ---------------------------------------------------------------------------------
