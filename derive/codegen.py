@@ -105,19 +105,27 @@ def kernel_source(kernel: Kernel, printer: NumbaPrinter, *, cse: bool = True,
                   fastmath: bool = False) -> str:
     """Source of the scalar kernel and its 1-D array loop."""
     args = [_identifier(a) for a in kernel.args]
-    outputs = [cancellation_free(e) for e in kernel.outputs]
-    if cse:
-        replacements, reduced = sp.cse(
-            outputs, symbols=sp.numbered_symbols(_CSE_PREFIX), order="canonical"
-        )
-    else:
-        replacements, reduced = [], outputs
+    temporaries = sp.numbered_symbols(_CSE_PREFIX)  # one numbering across stages and outputs
+
+    def reduce(expressions):
+        expressions = [cancellation_free(e) for e in expressions]
+        if not cse:
+            return [], expressions
+        return sp.cse(expressions, symbols=temporaries, order="canonical")
+
+    staged = []
+    for group in kernel.stages:
+        replacements, reduced = reduce([value for _, value in group])
+        staged += replacements
+        staged += [(_identifier(symbol), value) for (symbol, _), value in zip(group, reduced)]
+    replacements, reduced = reduce(kernel.outputs)
+    replacements = staged + replacements
     # error_model="numpy": a division by zero gives inf/nan, never an exception from compiled
     # code (the integrators report non-finite states as a status).
     flags = 'cache=True, error_model="numpy"' + (", fastmath=True" if fastmath else "")
     decorator = f"@numba.njit({flags})"
     names = ", ".join(kernel.output_names) if kernel.output_names else ""
-    returns = f"Returns ({names})." if len(outputs) > 1 and names else ""
+    returns = f"Returns ({names})." if len(kernel.outputs) > 1 and names else ""
     lines = [decorator, f"def {kernel.name}({', '.join(args)}):",
              f'    """{kernel.doc}{" " + returns if returns else ""}"""']
     for sym, value in replacements:

@@ -118,11 +118,16 @@ def stiffness_closed():
     return 2 * delta * h**3 * kbar * total_curvature_closed()
 
 
-def bending_density(L, metric_inv, nu_=nu):
-    """(h^3/24) A^{abcd} L_ab L_cd with the isotropic tensor on the metric (2x2 matrices)."""
+def plate_form(L, metric_inv, nu_=nu):
+    """A^{abcd} L_ab L_cd, the isotropic plane-stress tensor on the metric (2x2 matrices)."""
     tr = (metric_inv * L).trace()
     tr2 = (metric_inv * L * metric_inv * L).trace()
-    return h**3 / 24 * Y / (1 + nu_) * (nu_ / (1 - nu_) * tr**2 + tr2)
+    return Y / (1 + nu_) * (nu_ / (1 - nu_) * tr**2 + tr2)
+
+
+def bending_density(L, metric_inv, nu_=nu):
+    """(h^3/24) A(L, L): the ESK bending density."""
+    return h**3 / 24 * plate_form(L, metric_inv, nu_)
 
 
 def _per_order(order: int, claims: list):

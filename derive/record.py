@@ -28,17 +28,32 @@ class VerdictChanged(AssertionError):
 
 @dataclass(frozen=True)
 class Kernel:
-    """A function to emit: explicit argument order, one scalar expression per output."""
+    """A function to emit: explicit argument order, one scalar expression per output.
+
+    ``stages`` are named intermediates, groups of ``(symbol, expression)`` emitted in order
+    before the outputs (each group CSE'd on its own): a chain rule written as a sequence of
+    small steps, so that derivatives of a composite never have to be expanded.
+    """
 
     name: str
     args: tuple[sp.Symbol, ...]
     outputs: tuple[sp.Expr, ...]
     doc: str
     output_names: tuple[str, ...] = ()
+    stages: tuple[tuple[tuple[sp.Symbol, sp.Expr], ...], ...] = ()
 
     def __post_init__(self):
+        known = set(self.args)
+        for group in self.stages:
+            for symbol, value in group:
+                missing = sp.sympify(value).free_symbols - known
+                if missing:
+                    names = ", ".join(sorted(map(str, missing)))
+                    raise ValueError(f"kernel {self.name}: stage {symbol} uses symbols not yet "
+                                     f"defined: {names}")
+            known |= {symbol for symbol, _ in group}
         free = set().union(*(sp.sympify(e).free_symbols for e in self.outputs))
-        missing = free - set(self.args)
+        missing = free - known
         if missing:
             names = ", ".join(sorted(map(str, missing)))
             raise ValueError(f"kernel {self.name}: outputs use symbols not in args: {names}")

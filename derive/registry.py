@@ -13,9 +13,10 @@ DERIVATIONS = {
     "energy": ("energy", {}),
     "dynamics": ("dynamics", {}),
     "observables": ("observables", {}),
+    "shell": ("shell", {}),
 }
 
 # The order regenerate starts them in, heaviest first (measured), so that two processes
 # finish together; it does not change the output, which follows DERIVATIONS.
-SCHEDULE = ("dynamics", "magnet", "mathieu", "energy", "magnet_radial", "geometry_n1",
+SCHEDULE = ("dynamics", "magnet", "shell", "mathieu", "energy", "magnet_radial", "geometry_n1",
             "geometry_n2", "observables")

@@ -1,4 +1,4 @@
-"""Command line: `enneper-sym run | quantities | sweep | regenerate | figure | bench`.
+"""Command line: `enneper-sym run | quantities | sweep | modes | regenerate | figure | bench`.
 
 Bad input (a scene, a --set or --over value) is refused before anything runs or is written:
 one line naming the file, the key and the reason, exit status 2.
@@ -112,6 +112,50 @@ def sweep(args) -> int:
     return 0
 
 
+def modes(args) -> int:
+    import json
+
+    from enneper_sym import output, scene
+    from enneper_sym import modes as normal_modes
+
+    overrides = list(args.set)
+    overrides += [f"modes.mesh={args.mesh}"] if args.mesh is not None else []
+    overrides += [f"modes.count={args.count}"] if args.count is not None else []
+    try:
+        sc = scene.load(args.scene, overrides)
+    except scene.SceneError as err:
+        return _refused(err)
+    m = sc.modes
+    result = normal_modes.of_sheet(sc.sheet, m["mesh"], m["count"],
+                                   clamp_radius=m["clamp_radius"])
+    sheet = sc.sheet
+    summary = {
+        "scene": sc.name, "mesh_rings": m["mesh"], "free_dofs": int(result.shell.free.sum()),
+        "clamp_radius_m": m["clamp_radius"], "held_radius_m": result.shell.held_radius,
+        "aging": sheet.aging,
+        "reduced_f0_hz": sheet.natural_frequency,
+        "newton_iterations": result.statics.iterations,
+        "equilibrium_energy_j": result.statics.energy,
+        "equilibrium_residual_n": result.statics.residual,
+    }
+    out = Path(args.out or f"out/{sc.name}-modes")
+    written = output.write_modes(result, summary, out)
+    if args.json:
+        print(json.dumps({**summary, "modes": result.table()}, indent=2))
+    else:
+        print(f"{sc.name}: {m['mesh']} rings, {summary['free_dofs']} free dofs, clamp "
+              f"{1e3 * result.shell.held_radius:g} mm, aging {sheet.aging:g}; equilibrium in "
+              f"{result.statics.iterations} Newton steps (residual "
+              f"{result.statics.residual:.2g} N)")
+        print(f"reduced pendulum f0 = {sheet.natural_frequency:.4f} Hz")
+        print(f"{'mode':>4} {'f (Hz)':>10}  {'label':<24} {'m':>2} {'Bonnet overlap':>14}")
+        for row in result.table():
+            print(f"{row['rank']:>4} {row['frequency_hz']:>10.4f}  {row['label']:<24} "
+                  f"{row['harmonic']:>2} {row['bonnet_overlap']:>14.4f}")
+        print(f"wrote {', '.join(written)} to {out}")
+    return 0
+
+
 def figure(args) -> int:
     from enneper_sym import plots
 
@@ -162,6 +206,16 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--scheduler", metavar="ADDRESS", help="run on a dask.distributed cluster")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(func=sweep)
+    p = sub.add_parser("modes", help="normal modes of the sheet as a discrete shell: "
+                       "frequencies, labels, mode-shape PNGs")
+    p.add_argument("scene", nargs="?", help=scene_help)
+    p.add_argument("--mesh", type=int, help="rings of the disk mesh (default: the scene's "
+                   "modes.mesh, 40)")
+    p.add_argument("--count", type=int, help="number of modes (default: modes.count, 8)")
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help=set_help)
+    p.add_argument("--out", help="output folder (default out/SCENE-modes)")
+    p.add_argument("--json", action="store_true", help="print the table as JSON")
+    p.set_defaults(func=modes)
     p = sub.add_parser("regenerate", help="run the derivations and rewrite generated/")
     p.add_argument("--check", action="store_true",
                    help="write nothing; exit 1 with a unified diff if generated/ is stale")

@@ -113,3 +113,26 @@ def plot_phase_diagram(rows, keys, path, title):
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
+
+
+def write_modes(spectrum, summary: dict, directory: Path) -> list[str]:
+    """modes.csv (the frequency table), modes.json (table and run facts), modes.npz (the
+    equilibrium and the mode shapes), mode-K.png per mode."""
+    from .plots import mode_shape
+
+    table = spectrum.table()
+    with staged(directory) as tmp:
+        with open(tmp / "modes.csv", "w", newline="") as handle:
+            writer = csv.DictWriter(handle, fieldnames=list(table[0]))
+            writer.writeheader()
+            writer.writerows(table)
+        (tmp / "modes.json").write_text(json.dumps({**summary, "modes": table}, indent=2) + "\n")
+        np.savez_compressed(tmp / "modes.npz", equilibrium=spectrum.statics.x,
+                            shapes=np.stack([m.shape for m in spectrum.modes]),
+                            frequencies=np.array([m.frequency for m in spectrum.modes]),
+                            r=spectrum.shell.mesh.r, phi=spectrum.shell.mesh.phi,
+                            faces=spectrum.shell.mesh.faces)
+        for k in range(len(spectrum.modes)):
+            mode_shape(spectrum, k, tmp / f"mode-{k + 1:02d}.png")
+        names = sorted(p.name for p in tmp.iterdir())
+    return names

@@ -42,3 +42,41 @@ def plate_at_angles(path: Path, angles_over_pi, *, c=PAPER_C, R=PAPER_R, r_edge=
     fig.savefig(path, dpi=110, bbox_inches="tight")
     plt.close(fig)
     return path
+
+
+def mode_shape(spectrum, index: int, path: Path, *, amplitude: float = 0.15) -> Path:
+    """One normal mode: the equilibrium displaced along the mode (largest displacement
+    ``amplitude`` r_edge), coloured by the normal displacement, and its top view."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    shell, mode = spectrum.shell, spectrum.modes[index]
+    s = shell.sheet
+    x = spectrum.statics.x
+    normal = geometry.unit_normal(shell.mesh.r, shell.mesh.phi, s.preferred_angle, s.c, s.R,
+                                  order=s.order)
+    scale = amplitude * shell.mesh.r_edge / np.abs(mode.shape).max()
+    moved = 100 * (x + scale * mode.shape)
+    w = (mode.shape * normal).sum(1)
+    fig = plt.figure(figsize=(8.4, 3.8))
+    ax = fig.add_subplot(1, 2, 1, projection="3d")
+    ax.plot_trisurf(moved[:, 0], moved[:, 1], moved[:, 2], triangles=shell.mesh.faces,
+                    cmap="coolwarm", linewidth=0, antialiased=True, alpha=0.95)
+    ax.set_box_aspect((1, 1, 0.5))
+    ax.set_axis_off()
+    ax2 = fig.add_subplot(1, 2, 2)
+    top = ax2.tripcolor(100 * x[:, 0], 100 * x[:, 1], shell.mesh.faces, w, cmap="coolwarm",
+                        shading="gouraud")
+    ax2.set_aspect("equal")
+    ax2.set_xlabel("x (cm)")
+    ax2.set_ylabel("y (cm)")
+    fig.colorbar(top, ax=ax2, label="normal displacement (mode units)")
+    fig.suptitle(f"mode {index + 1}: {mode.frequency:.3f} Hz, {mode.label} (Bonnet overlap "
+                 f"{mode.bonnet_overlap:.3f})")
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=100, bbox_inches="tight")
+    plt.close(fig)
+    return path

@@ -108,9 +108,15 @@ SCHEMA: dict[str, dict[str, Field]] = {
     "sweep": {
         "over": Q("str_list", default=()),
     },
+    # Normal modes of the discrete shell of the scene's sheet (`enneper-sym modes`).
+    "modes": {
+        "mesh": Q("int", "", 40, 2, None),  # rings of the disk mesh
+        "count": Q("int", "", 8, 1, None),
+        "clamp_radius": Q("quantity", "m", 3e-3, 0, None, low_open=True),
+    },
 }
 EFFECTS = ("damping", "magnet", "shaking", "gravity")
-ALWAYS = ("sheet", "state", "solver", "time", "observables", "sweep")
+ALWAYS = ("sheet", "state", "solver", "time", "observables", "sweep", "modes")
 SCENE_DIR = "scenes"
 DEFAULT_SCENE = "paper-free-aged"
 
@@ -129,6 +135,7 @@ class Scene:
     observables: dict
     effects: dict = field(default_factory=dict)  # effect name -> parameters (called for only)
     sweep: dict = field(default_factory=dict)
+    modes: dict = field(default_factory=dict)
 
 
 _UREG = None
@@ -355,6 +362,15 @@ def _consistency(s: Scene):
         raise SceneError(src, "time.output_step", "longer than time.duration")
     if s.time["transient"] >= s.time["duration"]:
         raise SceneError(src, "time.transient", "must be shorter than time.duration")
+    modes = s.modes
+    if modes["clamp_radius"] >= sheet.r_edge / 2:
+        raise SceneError(src, "modes.clamp_radius", f"{modes['clamp_radius']:g} m: the clamp "
+                         f"must be smaller than half the plate, r_edge/2 = {sheet.r_edge / 2:g} m")
+    if modes["mesh"] * modes["clamp_radius"] < sheet.r_edge * (1 - 1e-9):
+        raise SceneError(src, "modes.mesh", f"{modes['mesh']} rings (spacing "
+                         f"{sheet.r_edge / modes['mesh']:g} m) do not resolve the clamp of "
+                         f"radius {modes['clamp_radius']:g} m: need mesh >= "
+                         f"{math.ceil(sheet.r_edge / modes['clamp_radius'] - 1e-9)}")
     if s.observables["orientation"] and s.observables["camera_height"] is None:
         raise SceneError(src, "observables.camera_height", "the orientation angle needs the "
                          "camera's height: seen orthographically the silhouette's second "

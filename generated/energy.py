@@ -2,7 +2,7 @@
 
 GENERATED FILE: DO NOT EDIT. Regenerate with `enneper-sym regenerate`.
 Derivation: derive/energy.py derive()
-Derivation source sha256: 2fd01bd3ea37023e
+Derivation source sha256: 428ff2820cefaf28
 SymPy 1.14.0, generator 2
 """
 
