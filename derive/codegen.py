@@ -50,6 +50,8 @@ def cancellation_free(expr):
 
     previous = None
     expr = sp.sympify(expr)
+    if not expr.has(sp.cos):
+        return expr
     while previous != expr:
         previous, expr = expr, expr.replace(lambda e: e.is_Add, rewrite)
     return expr
