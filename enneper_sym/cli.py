@@ -148,10 +148,13 @@ def modes(args) -> int:
               f"{result.statics.iterations} Newton steps (residual "
               f"{result.statics.residual:.2g} N)")
         print(f"reduced pendulum f0 = {sheet.natural_frequency:.4f} Hz")
-        print(f"{'mode':>4} {'f (Hz)':>10}  {'label':<24} {'m':>2} {'Bonnet overlap':>14}")
+        print(f"{'mode':>4} {'f (Hz)':>10}  {'label':<24} {'m':>2} {'Bonnet overlap':>14} "
+              f"{'axis turn':>9}")
         for row in result.table():
             print(f"{row['rank']:>4} {row['frequency_hz']:>10.4f}  {row['label']:<24} "
-                  f"{row['harmonic']:>2} {row['bonnet_overlap']:>14.4f}")
+                  f"{row['harmonic']:>2} {row['bonnet_overlap']:>14.4f} {row['axis_rate']:>+9.4f}")
+        print("axis turn: principal-direction rotation per unit mode scaled to |dX/dtheta| "
+              "(the Bonnet motion's is -1/(n+1))")
         print(f"wrote {', '.join(written)} to {out}")
     return 0
 

@@ -39,7 +39,8 @@ print(f"Newton: {spectrum.statics.iterations} steps, residual {spectrum.statics.
 print(f"reduced pendulum f0 = {sheet.natural_frequency:.4f} Hz")
 for row in spectrum.table():
     print(f"{row['rank']:>3} {row['frequency_hz']:9.4f} Hz  {row['label']:<24} "
-          f"m={row['harmonic']}  Bonnet overlap {row['bonnet_overlap']:.4f}")
+          f"m={row['harmonic']}  Bonnet overlap {row['bonnet_overlap']:.4f}  "
+          f"axis turn {row['axis_rate']:+.4f}")
 
 # %% [markdown]
 # ## The Bonnet mode and the flapping mode
@@ -48,7 +49,10 @@ for row in spectrum.table():
 # kernels (mass-weighted) to better than 0.99; its frequency is close to the reduced f0.
 # The flapping mode: the lobes' own harmonic (m = 2) in the normal displacement, in phase
 # with the lobes: the principal axes stay, the lobes grow and shrink (the Bonnet mode is the
-# same harmonic in quadrature: the lobes turn). The modes between them are the plate
+# same harmonic in quadrature: the lobes turn). "Axis turn" measures it directly: the
+# rotation of the discrete principal directions per unit of the mode scaled like dX/dtheta,
+# -1/2 for the Bonnet motion (a member is the reference disk turned by theta/2), about 0 for
+# flapping. The modes between them are the plate
 # wobbling on its mount (tilt and twist: stiffness from the clamp alone) and bending modes.
 
 # %%

@@ -10,7 +10,7 @@ import sys
 import numpy as np
 import pytest
 
-from enneper_sym import mesh, modes, shell
+from enneper_sym import geometry, mesh, modes, shell
 from enneper_sym.generated import shell as kernels
 from enneper_sym.sheet import Sheet
 
@@ -179,7 +179,7 @@ def test_bonnet_mode_of_the_plate_softens_with_the_clamp(plate_modes):
 
 @pytest.fixture(scope="module")
 def aged_modes():
-    return {rings: modes.of_sheet(SHEET, rings, 6) for rings in (20, 40)}
+    return {rings: modes.of_sheet(SHEET, rings, count) for rings, count in ((20, 12), (40, 6))}
 
 
 def test_bonnet_mode_of_the_aged_sheet_converges_to_the_reduced_pendulum(aged_modes):
@@ -192,6 +192,25 @@ def test_bonnet_mode_of_the_aged_sheet_converges_to_the_reduced_pendulum(aged_mo
     assert abs(f[40] - f[20]) < 0.005 * f[40]
     limit = modes.richardson(f[20], f[40], 2.0, 1.0)
     assert limit == pytest.approx(SHEET.natural_frequency, rel=0.02)
+
+
+def test_bonnet_mode_turns_the_principal_axes_and_flapping_does_not(aged_modes):
+    result = aged_modes[20]
+    s = result.shell.sheet
+    # dpsi/dtheta of the smooth family from the geometry kernel (-1/2 for n = 1: a member is
+    # the reference disk turned by theta/2), at points of the annulus the rate averages over.
+    r, phi = np.meshgrid(np.linspace(0.3, 0.7, 5) * s.r_edge, np.linspace(0, 2 * np.pi, 9))
+    step = 1e-5
+    turn = modes._turn(
+        geometry.principal_direction_angle(r, phi, s.preferred_angle - step, s.c, s.R),
+        geometry.principal_direction_angle(r, phi, s.preferred_angle + step, s.c, s.R))
+    expected = turn.mean() / (2 * step)
+    assert expected == pytest.approx(-0.5, rel=1e-6)
+    bonnet, flapping = result.find("Bonnet"), result.find("flapping")
+    assert bonnet.axis_rate == pytest.approx(expected, rel=0.01)  # measured -0.5013
+    assert abs(flapping.axis_rate) < 0.01 * abs(expected)  # measured 7e-4: axes fixed
+    assert flapping.lobe_phase > 0.99 and flapping.normal_fraction > 0.9
+    assert flapping.frequency > 5 * bonnet.frequency
 
 
 def test_cli_modes_prints_the_table_and_writes_pngs(tmp_path):
