@@ -112,10 +112,11 @@ def principal_angles(shell: Shell, x: np.ndarray):
     for kind in KINDS:
         stencil = shell.stencils[kind]
         forms = shell.forms(x, kind)
-        edges = np.linalg.inv(np.stack([uv[stencil[:, 1]] - uv[stencil[:, 0]],
-                                        uv[stencil[:, 2]] - uv[stencil[:, 0]]], -1))
-        to_uv = lambda m: np.swapaxes(edges, -1, -2) @ m @ edges  # noqa: E731
-        first, second = to_uv(_symmetric(forms[:, :3])), to_uv(_symmetric(forms[:, 3:]))
+        # Forms in the edge basis (e1, e2) -> reference (u, v): E^-T F E^-1.
+        inverse = np.linalg.inv(np.stack([uv[stencil[:, 1]] - uv[stencil[:, 0]],
+                                          uv[stencil[:, 2]] - uv[stencil[:, 0]]], -1))
+        first, second = (np.swapaxes(inverse, -1, -2) @ _symmetric(f) @ inverse
+                         for f in (forms[:, :3], forms[:, 3:]))
         lower = np.linalg.inv(np.linalg.cholesky(first))
         _, vectors = np.linalg.eigh(lower @ second @ np.swapaxes(lower, -1, -2))
         direction = np.einsum("nji,nj->ni", lower, vectors[:, :, 1])  # L^-T y
