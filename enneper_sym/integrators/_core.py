@@ -293,3 +293,43 @@ def all_finite(v):
         if not math.isfinite(v[i]):
             return False
     return True
+
+
+@numba.njit(cache=True, error_model="numpy")
+def outputs_init(t0, y0, t_eval, save_steps):
+    """Output arrays of a run: (ys at t_eval, next t_eval index, step times, step states)."""
+    ys = np.empty((t_eval.shape[0], 2))
+    i_eval = write_t0(t0, y0, t_eval, ys)
+    ts_steps = np.empty(0)
+    ys_steps = np.empty((0, 2))
+    if save_steps:
+        ts_steps, ys_steps = append_step(ts_steps, ys_steps, 0, t0, y0)
+    return ys, i_eval, ts_steps, ys_steps
+
+
+@numba.njit(cache=True, error_model="numpy")
+def event_buffers():
+    """Empty event records (times, states, kinds, directions) and their count."""
+    return (np.empty(8), np.empty((8, 2)), np.empty(8, dtype=np.int64),
+            np.empty(8, dtype=np.int64), 0)
+
+
+@numba.njit(cache=True, error_model="numpy")
+def dense_step(t, t_new, h, y, y_new, F, m, t_eval, i_eval, ys, ev_omega, ev_top,
+               ev_t, ev_y, ev_kind, ev_dir, n_ev):
+    """Dense output of one accepted step: the t_eval points it covers and its events."""
+    i_eval = write_t_eval(t, t_new, h, y, y_new, F, m, t_eval, i_eval, ys)
+    ev_t, ev_y, ev_kind, ev_dir, n_ev = locate_events(
+        t, h, y, y_new, F, m, ev_omega, ev_top, ev_t, ev_y, ev_kind, ev_dir, n_ev)
+    return i_eval, ev_t, ev_y, ev_kind, ev_dir, n_ev
+
+
+@numba.njit(cache=True, error_model="numpy")
+def accept(y, y_new, f, f_new, t_new, save_steps, ts_steps, ys_steps, n_out):
+    """Move to the accepted step's state (and slope); record it if steps are saved."""
+    y[0], y[1] = y_new[0], y_new[1]
+    f[0], f[1] = f_new[0], f_new[1]
+    if save_steps:
+        ts_steps, ys_steps = append_step(ts_steps, ys_steps, n_out, t_new, y)
+        n_out += 1
+    return ts_steps, ys_steps, n_out

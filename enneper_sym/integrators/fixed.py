@@ -37,17 +37,6 @@ YOSHIDA4 = (np.array([_W1, _W0, _W1]),
 
 
 @numba.njit(cache=True, error_model="numpy")
-def _outputs_init(t0, y0, t_eval, save_steps):
-    ys = np.empty((t_eval.shape[0], 2))
-    i_eval = _core.write_t0(t0, y0, t_eval, ys)
-    ts_steps = np.empty(0)
-    ys_steps = np.empty((0, 2))
-    if save_steps:
-        ts_steps, ys_steps = _core.append_step(ts_steps, ys_steps, 0, t0, y0)
-    return ys, i_eval, ts_steps, ys_steps
-
-
-@numba.njit(cache=True, error_model="numpy")
 def rk4(y0, t0, t1, n, t_eval, save_steps, effects, max_steps, ev_omega, ev_top):
     """Classical 4th-order Runge-Kutta with n equal steps."""
     h = (t1 - t0) / n
@@ -60,13 +49,9 @@ def rk4(y0, t0, t1, n, t_eval, save_steps, effects, max_steps, ev_omega, ev_top)
     k4 = np.empty(2)
     f_new = np.empty(2)
     F = np.zeros((3, 2))
-    ys, i_eval, ts_steps, ys_steps = _outputs_init(t0, y0, t_eval, save_steps)
+    ys, i_eval, ts_steps, ys_steps = _core.outputs_init(t0, y0, t_eval, save_steps)
     n_out = 1
-    ev_t = np.empty(8)
-    ev_y = np.empty((8, 2))
-    ev_kind = np.empty(8, dtype=np.int64)
-    ev_dir = np.empty(8, dtype=np.int64)
-    n_ev = 0
+    ev_t, ev_y, ev_kind, ev_dir, n_ev = _core.event_buffers()
     status = _core.STATUS_SUCCESS
     rhs(t0, y, effects, k1)
     nfev = 1
@@ -101,17 +86,12 @@ def rk4(y0, t0, t1, n, t_eval, save_steps, effects, max_steps, ev_omega, ev_top)
             break
         if _core.needs_dense(t_new, y, y_new, t_eval, i_eval, ev_omega, ev_top):
             _core.hermite_F(y, y_new, k1, f_new, hh, F)
-            i_eval = _core.write_t_eval(t, t_new, hh, y, y_new, F, 3, t_eval, i_eval, ys)
-            ev_t, ev_y, ev_kind, ev_dir, n_ev = _core.locate_events(
-                t, hh, y, y_new, F, 3, ev_omega, ev_top, ev_t, ev_y, ev_kind, ev_dir, n_ev)
-        y[0] = y_new[0]
-        y[1] = y_new[1]
-        k1[0] = f_new[0]
-        k1[1] = f_new[1]
+            i_eval, ev_t, ev_y, ev_kind, ev_dir, n_ev = _core.dense_step(
+                t, t_new, hh, y, y_new, F, 3, t_eval, i_eval, ys, ev_omega, ev_top,
+                ev_t, ev_y, ev_kind, ev_dir, n_ev)
+        ts_steps, ys_steps, n_out = _core.accept(y, y_new, k1, f_new, t_new, save_steps,
+                                                 ts_steps, ys_steps, n_out)
         t = t_new
-        if save_steps:
-            ts_steps, ys_steps = _core.append_step(ts_steps, ys_steps, n_out, t, y)
-            n_out += 1
     return _core.finish(save_steps, ts_steps, ys_steps, n_out, t_eval, i_eval, ys, status, nfev,
                         nsteps, 0, t, y, ev_t, ev_y, ev_kind, ev_dir, n_ev)
 
@@ -131,13 +111,9 @@ def splitting(y0, t0, t1, n, drift, kick, t_eval, save_steps, effects, max_steps
     f_old = np.empty(2)
     f_new = np.empty(2)
     F = np.zeros((3, 2))
-    ys, i_eval, ts_steps, ys_steps = _outputs_init(t0, y0, t_eval, save_steps)
+    ys, i_eval, ts_steps, ys_steps = _core.outputs_init(t0, y0, t_eval, save_steps)
     n_out = 1
-    ev_t = np.empty(8)
-    ev_y = np.empty((8, 2))
-    ev_kind = np.empty(8, dtype=np.int64)
-    ev_dir = np.empty(8, dtype=np.int64)
-    n_ev = 0
+    ev_t, ev_y, ev_kind, ev_dir, n_ev = _core.event_buffers()
     status = _core.STATUS_SUCCESS
     rhs(t0, y, effects, f_old)
     nfev = 1
@@ -176,16 +152,11 @@ def splitting(y0, t0, t1, n, drift, kick, t_eval, save_steps, effects, max_steps
             break
         if _core.needs_dense(t_new, y, y_new, t_eval, i_eval, ev_omega, ev_top):
             _core.hermite_F(y, y_new, f_old, f_new, hh, F)
-            i_eval = _core.write_t_eval(t, t_new, hh, y, y_new, F, 3, t_eval, i_eval, ys)
-            ev_t, ev_y, ev_kind, ev_dir, n_ev = _core.locate_events(
-                t, hh, y, y_new, F, 3, ev_omega, ev_top, ev_t, ev_y, ev_kind, ev_dir, n_ev)
-        y[0] = y_new[0]
-        y[1] = y_new[1]
-        f_old[0] = f_new[0]
-        f_old[1] = f_new[1]
+            i_eval, ev_t, ev_y, ev_kind, ev_dir, n_ev = _core.dense_step(
+                t, t_new, hh, y, y_new, F, 3, t_eval, i_eval, ys, ev_omega, ev_top,
+                ev_t, ev_y, ev_kind, ev_dir, n_ev)
+        ts_steps, ys_steps, n_out = _core.accept(y, y_new, f_old, f_new, t_new, save_steps,
+                                                 ts_steps, ys_steps, n_out)
         t = t_new
-        if save_steps:
-            ts_steps, ys_steps = _core.append_step(ts_steps, ys_steps, n_out, t, y)
-            n_out += 1
     return _core.finish(save_steps, ts_steps, ys_steps, n_out, t_eval, i_eval, ys, status, nfev,
                         nsteps, 0, t, y, ev_t, ev_y, ev_kind, ev_dir, n_ev)

@@ -101,25 +101,14 @@ def _integrate(method, y0, t0, t1, t_eval, save_steps, effects, rtol, atol, firs
     ys_stage = np.empty(2)
     t = t0
 
-    ys = np.empty((t_eval.shape[0], 2))
-    ts_steps = np.empty(0)
-    ys_steps = np.empty((0, 2))
-    n_steps_out = 0
-    ev_t = np.empty(8)
-    ev_y = np.empty((8, 2))
-    ev_kind = np.empty(8, dtype=np.int64)
-    ev_dir = np.empty(8, dtype=np.int64)
-    n_ev = 0
+    ys, i_eval, ts_steps, ys_steps = _core.outputs_init(t0, y0, t_eval, save_steps)
+    n_steps_out = 1 if save_steps else 0
+    ev_t, ev_y, ev_kind, ev_dir, n_ev = _core.event_buffers()
 
     status = _core.STATUS_SUCCESS
     nfev = 0
     nsteps = 0
     nrejected = 0
-
-    i_eval = _core.write_t0(t0, y0, t_eval, ys)
-    if save_steps:
-        ts_steps, ys_steps = _core.append_step(ts_steps, ys_steps, n_steps_out, t, y)
-        n_steps_out += 1
 
     f = np.empty(2)
     rhs(t, y, effects, f)
@@ -243,17 +232,12 @@ def _integrate(method, y0, t0, t1, t_eval, save_steps, effects, rtol, atol, firs
                         for j in range(16):
                             acc += DOP853_D[r, j] * K[j, c]
                         F[3 + r, c] = hh * acc
-            i_eval = _core.write_t_eval(t, t_new, hh, y, y_new, F, m_dense, t_eval, i_eval, ys)
-            ev_t, ev_y, ev_kind, ev_dir, n_ev = _core.locate_events(
-                t, hh, y, y_new, F, m_dense, ev_omega, ev_top, ev_t, ev_y, ev_kind, ev_dir, n_ev)
-        y[0] = y_new[0]
-        y[1] = y_new[1]
-        f[0] = f_new[0]
-        f[1] = f_new[1]
+            i_eval, ev_t, ev_y, ev_kind, ev_dir, n_ev = _core.dense_step(
+                t, t_new, hh, y, y_new, F, m_dense, t_eval, i_eval, ys, ev_omega, ev_top,
+                ev_t, ev_y, ev_kind, ev_dir, n_ev)
+        ts_steps, ys_steps, n_steps_out = _core.accept(y, y_new, f, f_new, t_new, save_steps,
+                                                       ts_steps, ys_steps, n_steps_out)
         t = t_new
-        if save_steps:
-            ts_steps, ys_steps = _core.append_step(ts_steps, ys_steps, n_steps_out, t, y)
-            n_steps_out += 1
 
     return _core.finish(save_steps, ts_steps, ys_steps, n_steps_out, t_eval, i_eval, ys,
                         status, nfev, nsteps, nrejected, t, y, ev_t, ev_y, ev_kind, ev_dir,
