@@ -9,60 +9,80 @@ import os
 import tempfile
 import time
 from concurrent.futures import ProcessPoolExecutor
+from functools import partial
 from pathlib import Path
 
-from . import codegen
+from . import codegen, integrators
 from .registry import DERIVATIONS, SCHEDULE
+from .sources import closure
 
 LEDGER = "CLAIMS.md"
+INTEGRATORS = "integrators"  # the emitted integrator modules (derive/integrators.py)
 PACKAGE_INIT = '"""Kernels and the claims ledger emitted by `enneper-sym regenerate`. Do not edit."""\n'
 
 
-def derivation_source(module_name: str) -> tuple[str, str]:
-    module = importlib.import_module(f"{__package__}.{module_name}")
-    path = Path(module.__file__)
-    return f"derive/{path.name}", path.read_text()
+ROOT = Path(__file__).resolve().parent.parent  # the repository, or the installed enneper_sym/
+GENERATOR = ("derive/codegen.py", "derive/record.py")
 
 
-def _run(name: str):
-    """One derivation: (its module text or None, its claims, seconds, kernel count)."""
+def derivation_sources(module_name: str) -> dict[str, str]:
+    """{path: text}: the derivation module, every derive/ module it imports (transitively),
+    and the generator: everything its emitted module depends on."""
+    here = Path(__file__).resolve().parent
+    text = (here / f"{module_name}.py").read_text()
+    sources = {f"derive/{module_name}.py": text,
+               **closure(text, ROOT, {}, f"enneper_sym.derive.{module_name}")}
+    sources.update({label: (here / Path(label).name).read_text() for label in GENERATOR})
+    return sources
+
+
+def _run(name: str, keep: bool = False):
+    """One derivation: (its module text or None, its claims, seconds, kernel count[, record])."""
     module_name, kwargs = DERIVATIONS[name]
     start = time.perf_counter()
-    origin, text = derivation_source(module_name)
     module = importlib.import_module(f"{__package__}.{module_name}")
     record = module.derive(**kwargs)
     args = ", ".join(f"{k}={v!r}" for k, v in sorted(kwargs.items()))
     source = None
     if record.kernels:  # a derivation of claims alone emits no module
-        source = codegen.module_source(record, f"{origin} derive({args})",
-                                       codegen.source_hash(text))
-    return source, record.claims, time.perf_counter() - start, len(record.kernels)
+        source = codegen.module_source(record, f"derive/{module_name}.py derive({args})",
+                                       derivation_sources(module_name))
+    out = (source, record.claims, time.perf_counter() - start, len(record.kernels))
+    return out + (record,) if keep else out
 
 
-def build(only: list[str] | None = None, report=print, workers: int | None = None) -> dict[str, str]:
+def run_all(names, workers=None, keep=False) -> dict:
+    """{name: _run(name, keep)} in parallel processes, heaviest first (SCHEDULE)."""
+    order = sorted(names, key=lambda n: SCHEDULE.index(n) if n in SCHEDULE else len(SCHEDULE))
+    workers = max(1, min(len(names), workers or os.cpu_count() or 1))
+    if workers == 1:
+        return {name: _run(name, keep) for name in names}
+    context = multiprocessing.get_context("spawn")
+    with ProcessPoolExecutor(workers, mp_context=context) as pool:
+        return dict(zip(order, pool.map(partial(_run, keep=keep), order)))
+
+
+def build(only: list[str] | None = None, report=print, workers: int | None = None,
+          results: dict | None = None) -> dict[str, str]:
     """Run the derivations (in parallel processes); return {file in generated/: content}.
+
+    ``results``: the derivations' outcomes if already run (:func:`run_all`).
 
     Results are assembled in registry order, so the output does not depend on which
     process finishes first. With ``only``, just those derivations' modules (the ledger
-    needs every derivation and is left out).
+    needs every derivation and is left out); the name ``integrators`` in ``only`` emits the
+    integrator modules (hashing the kernel modules as this run or the disk holds them).
     """
-    unknown = sorted(set(only or ()) - set(DERIVATIONS))
+    unknown = sorted(set(only or ()) - set(DERIVATIONS) - {INTEGRATORS})
     if unknown:
         raise KeyError(f"unknown derivation(s): {', '.join(unknown)}; "
-                       f"known: {', '.join(DERIVATIONS)}")
+                       f"known: {', '.join(DERIVATIONS)}, {INTEGRATORS}")
     names = [n for n in DERIVATIONS if not only or n in only]
-    order = sorted(names, key=lambda n: SCHEDULE.index(n) if n in SCHEDULE else len(SCHEDULE))
-    workers = min(len(names), workers or os.cpu_count() or 1)
-    if workers > 1:
-        context = multiprocessing.get_context("spawn")
-        with ProcessPoolExecutor(workers, mp_context=context) as pool:
-            results = dict(zip(order, pool.map(_run, order)))
-    else:
-        results = {name: _run(name) for name in names}
+    results = results or run_all(names, workers)
     files: dict[str, str] = {}
     claims = []
     for name in names:
-        source, record_claims, seconds, kernels = results[name]
+        source, record_claims, seconds, kernels = results[name][:4]
         if source is not None:
             files[f"{name}.py"] = source
         claims += record_claims
@@ -70,11 +90,19 @@ def build(only: list[str] | None = None, report=print, workers: int | None = Non
     if not only:
         files["__init__.py"] = PACKAGE_INIT
         files[LEDGER] = codegen.ledger_source(claims)
+    if not only or INTEGRATORS in only:
+        # the integrator modules hash the kernels they call: emitted after them
+        files.update(integrators.emit(ROOT, files))
     return files
 
 
-def _is_generated(path: Path) -> bool:
-    return path.suffix in (".py", ".md") and path.is_file()
+def _generated_files(directory: Path) -> list[Path]:
+    """The files regenerate owns: .py and .md in generated/ and its integrators/ folder."""
+    found = [p for p in sorted(directory.iterdir()) if p.suffix in (".py", ".md") and p.is_file()]
+    sub = directory / "integrators"
+    if sub.is_dir():
+        found += [p for p in sorted(sub.iterdir()) if p.suffix == ".py" and p.is_file()]
+    return found
 
 
 def check(directory: Path, files: dict[str, str], *, complete: bool) -> list[str]:
@@ -89,9 +117,10 @@ def check(directory: Path, files: dict[str, str], *, complete: bool) -> list[str
                 current.splitlines(True), content.splitlines(True),
                 f"{label}/{name}", f"derived/{name}")))
     if complete:
-        for path in sorted(directory.iterdir()):
-            if _is_generated(path) and path.name not in files:
-                problems.append(f"generated/{path.name}: not produced by any derivation\n")
+        for path in _generated_files(directory):
+            name = path.relative_to(directory).as_posix()
+            if name not in files:
+                problems.append(f"generated/{name}: not produced by any derivation\n")
     return problems
 
 
@@ -102,14 +131,16 @@ def write(directory: Path, files: dict[str, str], *, complete: bool) -> list[str
         target = directory / name
         if target.exists() and target.read_text() == content:
             continue
-        fd, tmp = tempfile.mkstemp(dir=directory, prefix=f".{name}.", suffix=".tmp")
+        target.parent.mkdir(exist_ok=True)
+        fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".tmp")
         with os.fdopen(fd, "w") as handle:
             handle.write(content)
         os.replace(tmp, target)
         changed.append(name)
     if complete:
-        for path in sorted(directory.iterdir()):
-            if _is_generated(path) and path.name not in files:
+        for path in _generated_files(directory):
+            name = path.relative_to(directory).as_posix()
+            if name not in files:
                 path.unlink()
-                changed.append(f"{path.name} (removed)")
+                changed.append(f"{name} (removed)")
     return changed

@@ -10,14 +10,14 @@ from __future__ import annotations
 
 import hashlib
 import re
+from dataclasses import dataclass
 
 import sympy as sp
 from sympy.printing.precedence import precedence
 from sympy.printing.pycode import PythonCodePrinter
 
-from .record import Claim, Derivation, Kernel
+from .record import Claim, Derivation, Kernel, Pack
 
-GENERATOR_VERSION = "2"
 _CSE_PREFIX = "t"
 
 
@@ -96,6 +96,24 @@ class NumbaPrinter(PythonCodePrinter):
         return f"{self.parenthesize(base, prec, strict=True)}**{self._print(sp.Float(exp))}"
 
 
+@dataclass(frozen=True)
+class CodegenConfig:
+    """Every emission option, in one frozen record printed into each generated header."""
+
+    cse: bool = True  # canonical common-subexpression elimination over all outputs
+    cancellation_free: bool = True  # a - a cos x -> 2 a sin(x/2)**2 (see cancellation_free)
+    fastmath: bool = False  # numba fastmath (reassociation: off, it breaks the forms above)
+    error_model: str = "numpy"  # division by zero gives inf/nan, never an exception
+
+    def decorator(self, inline: bool = False) -> str:
+        flags = f'cache=True, error_model="{self.error_model}"'
+        flags += ", fastmath=True" if self.fastmath else ""
+        return f"@numba.njit({flags}{', inline=' + repr('always') if inline else ''})"
+
+
+DEFAULT = CodegenConfig()
+
+
 def _identifier(symbol) -> str:
     name = str(symbol)
     if not name.isidentifier() or re.fullmatch(rf"{_CSE_PREFIX}\d+", name):
@@ -103,16 +121,28 @@ def _identifier(symbol) -> str:
     return name
 
 
-def kernel_source(kernel: Kernel, printer: NumbaPrinter, *, cse: bool = True,
-                  fastmath: bool = False) -> str:
-    """Source of the scalar kernel and its 1-D array loop."""
-    args = [_identifier(a) for a in kernel.args]
+def _signature(kernel: Kernel) -> list[str]:
+    names = [_identifier(a.name if isinstance(a, Pack) else a) for a in kernel.args]
+    return names + ([_identifier(kernel.into)] if kernel.into else [])
+
+
+def pack_constant(kernel: Kernel, pack: Pack) -> str:
+    """The module constant naming a pack's entries, e.g. DIPOLE_TORQUE_P."""
+    return f"{kernel.name}_{pack.name}".upper()
+
+
+def kernel_source(kernel: Kernel, printer: NumbaPrinter, config: CodegenConfig = DEFAULT) -> str:
+    """Source of the scalar kernel (and its 1-D array loop if ``kernel.array``)."""
+    for symbol in kernel.symbols:
+        _identifier(symbol)
+    args = _signature(kernel)
     temporaries = sp.numbered_symbols(_CSE_PREFIX)  # one numbering across stages and outputs
 
     def reduce(expressions):
-        expressions = [cancellation_free(e) for e in expressions]
-        if not cse:
-            return [], expressions
+        if config.cancellation_free:
+            expressions = [cancellation_free(e) for e in expressions]
+        if not config.cse:
+            return [], list(expressions)
         return sp.cse(expressions, symbols=temporaries, order="canonical")
 
     staged = []
@@ -122,29 +152,63 @@ def kernel_source(kernel: Kernel, printer: NumbaPrinter, *, cse: bool = True,
         staged += [(_identifier(symbol), value) for (symbol, _), value in zip(group, reduced)]
     replacements, reduced = reduce(kernel.outputs)
     replacements = staged + replacements
-    # error_model="numpy": a division by zero gives inf/nan, never an exception from compiled
-    # code (the integrators report non-finite states as a status).
-    flags = 'cache=True, error_model="numpy"' + (", fastmath=True" if fastmath else "")
-    decorator = f"@numba.njit({flags})"
+    ops = sum(sp.count_ops(value) for _, value in replacements) + sum(
+        sp.count_ops(e) for e in reduced)
+    decorator = config.decorator()
     names = ", ".join(kernel.output_names) if kernel.output_names else ""
-    returns = f"Returns ({names})." if len(kernel.outputs) > 1 and names else ""
-    lines = [decorator, f"def {kernel.name}({', '.join(args)}):",
-             f'    """{kernel.doc}{" " + returns if returns else ""}"""']
-    for sym, value in replacements:
-        lines.append(f"    {sym} = {printer.doprint(value)}")
+    if kernel.into:
+        returns = f"Writes ({names}) into {kernel.into}." if names else ""
+    else:
+        returns = f"Returns ({names})." if len(kernel.outputs) > 1 and names else ""
+    doc = " ".join(part for part in (kernel.doc, returns, f"{ops} operations.") if part)
     values = [printer.doprint(e) for e in reduced]
-    lines.append(f"    return ({', '.join(values)},)" if len(values) > 1 else f"    return {values[0]}")
-    lines += ["", "", decorator, f"def {kernel.name}_array({', '.join(args)}, out):"]
-    shape = f"(n, {len(values)})" if len(values) > 1 else "(n,)"
-    lines.append(f'    """{kernel.name} over 1-D arrays of equal length n; out has shape {shape}."""')
-    lines.append(f"    for i in range({args[0]}.shape[0]):")
-    call = f"{kernel.name}({', '.join(a + '[i]' for a in args)})"
-    if len(values) > 1:
+    result = f"({', '.join(values)},)" if len(values) > 1 else values[0]
+    scalars = [_identifier(s) for s in kernel.symbols]
+    if not (kernel.into or any(isinstance(a, Pack) for a in kernel.args)):
+        lines = [decorator, f"def {kernel.name}({', '.join(args)}):", f'    """{doc}"""']
+        lines += [f"    {sym} = {printer.doprint(value)}" for sym, value in replacements]
+        lines.append(f"    return {result}")
+    else:
+        # The body takes scalars; the packed/into entry point unpacks and is inlined at its
+        # call site (a call passing arrays costs reference counting on every evaluation).
+        body = f"_{kernel.name}_scalars"
+        lines = [decorator, f"def {body}({', '.join(scalars)}):",
+                 f'    """{kernel.name} on scalar arguments."""']
+        lines += [f"    {sym} = {printer.doprint(value)}" for sym, value in replacements]
+        lines += [f"    return {result}", "", "", config.decorator(inline=True),
+                  f"def {kernel.name}({', '.join(args)}):", f'    """{doc}"""']
+        for pack in (a for a in kernel.args if isinstance(a, Pack)):
+            lines += [f"    {_identifier(s)} = {pack.name}[{i}]"
+                      for i, s in enumerate(pack.symbols)]
+        call = f"{body}({', '.join(scalars)})"
+        if kernel.into and len(values) > 1:
+            outs = ", ".join(f"{kernel.into}[{k}]" for k in range(len(values)))
+            lines.append(f"    {outs} = {call}")
+        elif kernel.into:
+            lines.append(f"    {kernel.into}[0] = {call}")
+        else:
+            lines.append(f"    return {call}")
+    if kernel.array:
+        lines += ["", ""] + _array_loop(kernel, args, len(values), decorator)
+    return "\n".join(lines)
+
+
+def _array_loop(kernel: Kernel, args: list[str], width: int, decorator: str) -> list[str]:
+    """The kernel over 1-D arrays of its scalar arguments; packs are shared by all points."""
+    scalars = [name for a, name in zip(kernel.args, args) if not isinstance(a, Pack)]
+    shape = f"(n, {width})" if width > 1 else "(n,)"
+    lines = [decorator, f"def {kernel.name}_array({', '.join(args)}, out):",
+             f'    """{kernel.name} over 1-D arrays of equal length n; out has shape {shape}."""',
+             f"    for i in range({scalars[0]}.shape[0]):"]
+    call = ", ".join(name + "[i]" if not isinstance(a, Pack) else name
+                     for a, name in zip(kernel.args, args))
+    call = f"{kernel.name}({call})"
+    if width > 1:
         lines.append(f"        v = {call}")
-        lines += [f"        out[i, {k}] = v[{k}]" for k in range(len(values))]
+        lines += [f"        out[i, {k}] = v[{k}]" for k in range(width)]
     else:
         lines.append(f"        out[i] = {call}")
-    return "\n".join(lines)
+    return lines
 
 
 def source_hash(*texts: str) -> str:
@@ -154,24 +218,37 @@ def source_hash(*texts: str) -> str:
     return digest.hexdigest()[:16]
 
 
-def module_source(derivation: Derivation, origin: str, derivation_hash: str, **options) -> str:
-    """One generated module: header, imports, kernels in the record's order."""
+def module_source(derivation: Derivation, origin: str, sources: dict[str, str],
+                  config: CodegenConfig = DEFAULT) -> str:
+    """One generated module: header, imports, pack constants, kernels in the record's order.
+
+    ``sources``: {path: text} of everything the derivation's output depends on (its derive/
+    modules, transitively, and the generator); their hash goes into the header.
+    """
     printer = NumbaPrinter({"fully_qualified_modules": True, "standard": "python3"})
     header = [
         f'"""{derivation.title}.',
         "",
         "GENERATED FILE: DO NOT EDIT. Regenerate with `enneper-sym regenerate`.",
         f"Derivation: {origin}",
-        f"Derivation source sha256: {derivation_hash}",
-        f"SymPy {sp.__version__}, generator {GENERATOR_VERSION}",
+        f"Sources sha256: {source_hash(*(sources[k] for k in sorted(sources)))} "
+        f"({', '.join(sorted(sources))})",
+        f"SymPy {sp.__version__}; {config}",
         '"""',
         "",
         "import math",
         "",
         "import numba",
     ]
-    body = [kernel_source(k, printer, **options) for k in derivation.kernels]
-    return "\n".join(header) + "\n\n\n" + "\n\n\n".join(body) + "\n"
+    constants = [f"{pack_constant(k, a)} = {tuple(str(s) for s in a.symbols)!r}"
+                 for k in derivation.kernels for a in k.args if isinstance(a, Pack)]
+    constants += [f"{k.name.upper()}_SIZE = {len(k.outputs)}" for k in derivation.kernels
+                  if k.into]
+    body = [kernel_source(k, printer, config) for k in derivation.kernels]
+    head = "\n".join(header)
+    if constants:
+        head += "\n\n" + "\n".join(constants)
+    return head + "\n\n\n" + "\n\n\n".join(body) + "\n"
 
 
 def _cell(text: str) -> str:

@@ -207,21 +207,8 @@ def _couplings(order: int, claims: list, X, Xt, N, Nt):
     return P
 
 
-def derive() -> Derivation:
-    d = Derivation(name="dynamics",
-                   title="Kirchhoff–Love Kelvin–Voigt sheet reduced to the Bonnet pendulum")
-    claims = d.claims
-    _plane_stress(claims)
-    inertias, leadings = {}, {}
-    for order in ORDERS:
-        inertia, leading, X, Xt, N, Nt = _inertia(order, claims)
-        inertias[order], leadings[order] = inertia, leading
-        _damping(order, claims)
-        _couplings(order, claims, X, Xt, N, Nt)
-    beta = tau * h**3 / 6 * en.total_curvature_closed()
-    k = en.stiffness_closed()
-
-    # Euler–Lagrange with Rayleigh dissipation.
+def _equation_of_motion(claims):
+    """Eq. (3) from Euler–Lagrange with Rayleigh dissipation; the acceleration the kernels use."""
     th = sp.Function("theta")(t)
     thd = th.diff(t)
     I_total = I_s + I_delta * delta**2
@@ -235,7 +222,7 @@ def derive() -> Derivation:
         "d/dt dL/dtheta_dot - dL/dtheta + dD/dtheta_dot = 0 with L = I theta_dot^2/2 - "
         "k (1 - cos theta), D = beta theta_dot^2 gives I theta'' + 2 beta theta' + k sin theta",
         eom, I_total * th.diff(t, 2) + 2 * beta_s * thd + k_s * sp.sin(th)))
-    # The acceleration as the kernels use it: theta'' solved from the derived equation.
+    # The equation in the state (theta, omega) with theta'' = a, solved for a.
     a_sym = sp.Symbol("a")
     eom_state = (eom.subs(I_delta, 0).subs(th.diff(t, 2), a_sym).subs(thd, omega)
                  .subs(th, theta))
@@ -249,13 +236,15 @@ def derive() -> Derivation:
     claims.append(paper_claim(
         "dynamics.eom_form", SECTION,
         "form of Eq. (3): I theta'' + 2 beta theta' + k sin(theta) = 0",
-        sp.Symbol("I") * sp.Symbol("a") + 2 * beta_s * omega + k_s * sp.sin(theta),
-        (eom.subs(I_delta, 0).subs(th.diff(t, 2), sp.Symbol("a")).subs(thd, omega)
-         .subs(th, theta)).subs(I_s, sp.Symbol("I")),
+        sp.Symbol("I") * a_sym + 2 * beta_s * omega + k_s * sp.sin(theta),
+        eom_state.subs(I_s, sp.Symbol("I")),
         paper_text="I theta'' + 2 beta theta' + [h^3 kbar] sin(theta) = 0 (stiffness: see "
         "energy.eom_stiffness)"))
+    return accel
 
-    # Linear response.
+
+def _small_angle_motion(claims):
+    """Methods: the damped harmonic motion, its envelope and frequencies."""
     s_ = sp.Symbol("s")
     roots = sp.solve(I_s * s_**2 + 2 * beta_s * s_ + k_s, s_)
     t_relax = I_s / beta_s
@@ -270,8 +259,11 @@ def derive() -> Derivation:
     claims.append(identity(
         "dynamics.linear.omega_D", SECTION, "omega_D^2 = omega0^2 - 1/t_relax^2",
         omega_D**2, omega0**2 - 1 / t_relax**2))
+    return t_relax, omega0, omega_D
 
-    # delta_c: omega0 t_relax = 1 with k = delta k_1, I = I_0 (+ I_delta delta^2).
+
+def _aging_transition(claims):
+    """delta_c: omega0 t_relax = 1 with k = delta k_1, I = I_0 (+ I_delta delta^2)."""
     crit = sp.solve(sp.Eq(delta * k1_s * I_s / beta_s**2, 1), delta)[0]
     claims.append(identity(
         "dynamics.critical_aging", SECTION,
@@ -279,10 +271,12 @@ def derive() -> Derivation:
         "(I_delta = 0; k = delta k_1); with I_delta: k_1 delta (I + I_delta delta^2) = beta^2, "
         "a unique root (the left side increases in delta)",
         crit, beta_s**2 / (k1_s * I_s)))
+    return crit
 
-    # Paper claims, n = 1.
-    I1 = inertias[1]
-    lead1 = leadings[1]
+
+def _paper_claims(claims, inertia1, leading1, beta, k, t_relax, omega0, omega_D):
+    """The paper's printed forms of I, beta, t_relax, f0, aging and couplings (n = 1)."""
+    I1, lead1 = inertia1, leading1
     F = sp.factor(sp.cancel(lead1 / (rho * h * c**4 * R**4))).subs(rho_edge, x)
     F_half = float(F.subs(x, sp.Rational(1, 2)))
     claims.append(paper_claim(
@@ -357,7 +351,12 @@ def derive() -> Derivation:
         sp.zeros(2, 1), sp.zeros(2, 1),
         paper_text="the Bonnet isometry does not couple to translational modes"))
 
-    # Dimensions.
+    return beta1, k1
+
+
+def _dimensions(claims, inertia1, leading1, beta1, k1, t_relax, omega0, omega_D, crit):
+    """Every derived quantity's dimension, and the dimensions of the paper's forms."""
+    I1, lead1 = inertia1, leading1
     derived = {
         "inertia": (I1, dim.INERTIA), "inertia_leading": (lead1, dim.INERTIA),
         "damping": (beta1, dim.DAMPING), "stiffness": (k1, dim.ENERGY),
@@ -387,6 +386,27 @@ def derive() -> Derivation:
             f"dynamics.dimension.{key}", SECTION, f"dimension of the paper's {text}",
             quantity, expr, expect=expect, because=because, paper_text=text))
 
+
+
+def derive() -> Derivation:
+    d = Derivation(name="dynamics",
+                   title="Kirchhoff–Love Kelvin–Voigt sheet reduced to the Bonnet pendulum")
+    claims = d.claims
+    _plane_stress(claims)
+    inertias, leadings = {}, {}
+    for order in ORDERS:
+        inertia, leading, X, Xt, N, Nt = _inertia(order, claims)
+        inertias[order], leadings[order] = inertia, leading
+        _damping(order, claims)
+        _couplings(order, claims, X, Xt, N, Nt)
+    beta = tau * h**3 / 6 * en.total_curvature_closed()
+    k = en.stiffness_closed()
+    accel = _equation_of_motion(claims)
+    t_relax, omega0, omega_D = _small_angle_motion(claims)
+    crit = _aging_transition(claims)
+    beta1, k1 = _paper_claims(claims, inertias[1], leadings[1], beta, k, t_relax, omega0,
+                             omega_D)
+    _dimensions(claims, inertias[1], leadings[1], beta1, k1, t_relax, omega0, omega_D, crit)
     d.expressions.update(
         inertia_n1=inertias[1], inertia_n2=inertias[2],
         inertia_leading_n1=leadings[1], inertia_leading_n2=leadings[2],

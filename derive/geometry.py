@@ -98,18 +98,12 @@ def solve_rigid_rotation(radial_tangent_at_origin):
     return sp.dsolve(ode, alpha(theta), ics={alpha(0): 0}).rhs, rotated
 
 
-@cache  # other derivations build on it: derive once per process (records are read-only)
-def derive(order: int = 1) -> Derivation:
-    d = Derivation(
-        name=f"geometry_n{order}",
-        title=f"Enneper associate family of order n = {order} and its constrained motion",
-    )
-    claims = d.claims
-    integrand, primitive, g = weierstrass(order)
+def _bonnet_isometry(order, claims, integrand, primitive):
+    """Methods, "Bonnet isometry": the family X(theta) = cos X_0 + sin X_C, its tangents and
+    its metric (theta-independent: an isometry)."""
     on_disk = {w: r * p}
     dphi_r = p  # dw/dr
     dphi_phi = sp.I * r * p  # dw/dphi
-
     # The associate family and its defining decomposition.
     family = _vec_re(q * primitive.subs(on_disk))
     x0 = _vec_re(primitive.subs(on_disk))
@@ -167,6 +161,13 @@ def derive(order: int = 1) -> Derivation:
         )
     )
 
+    return dict(on_disk=on_disk, dphi_r=dphi_r, dphi_phi=dphi_phi, family=family, x0=x0,
+                xc=xc, x_r=x_r, x_phi=x_phi, metric=metric, conformal=conformal, areal=areal)
+
+
+def _unit_normal(order, claims, g, f):
+    """The unit normal: the inverse stereographic image of the Gauss map g."""
+    x_r, x_phi, on_disk = f["x_r"], f["x_phi"], f["on_disk"]
     # Unit normal and the Gauss map.
     normal, cross2 = _unit(x_r.cross(x_phi).applyfunc(sp.cancel))
     g_disk = g.subs(on_disk)
@@ -185,6 +186,13 @@ def derive(order: int = 1) -> Derivation:
         )
     )
 
+    return normal, g_disk
+
+
+def _rigid_motion(order, claims, f, normal):
+    """Methods, "Removing rigid-body motions": the rotation R_z(alpha) that keeps the radial
+    tangent at the mount fixed, alpha solved from that condition."""
+    x_r, family = f["x_r"], f["family"]
     # The constrained motion: alpha solved, not chosen.
     tangent0 = x_r.subs(r, 0).applyfunc(PHASES.to_trig)
     alpha, rotated_tangent = solve_rigid_rotation(tangent0)
@@ -211,6 +219,15 @@ def derive(order: int = 1) -> Derivation:
         )
     )
 
+    return dict(tangent0=tangent0, alpha=alpha, rotated_tangent=rotated_tangent, rot=rot,
+                rigid=rigid, rigid_normal=rigid_normal, rigid_x_r=rigid_x_r)
+
+
+def _curvatures(order, claims, integrand, f, normal, m):
+    """The second fundamental form and the curvatures: H = 0 (minimal), K < 0."""
+    on_disk, dphi_r, dphi_phi = f["on_disk"], f["dphi_r"], f["dphi_phi"]
+    family, metric, conformal = f["family"], f["metric"], f["conformal"]
+    rot, rigid_normal = m["rot"], m["rigid_normal"]
     # Second fundamental form: polar (the paper's coordinates) and reference-Cartesian.
     second = integrand.diff(w).subs(on_disk)
     x_rr = _vec_re(q * second * dphi_r**2)
@@ -281,11 +298,18 @@ def derive(order: int = 1) -> Derivation:
         )
     )
 
-    # Paper claims (the paper's plate is n = 1).
-    if order == 1:
-        _paper_claims_n1(claims, family, metric, normal, rigid_normal, tangent0, x0, xc,
-                         rotated_tangent, gauss, mean, areal)
+    return dict(b_polar=b_polar, b_uu=b_uu, b_uv=b_uv, b_vv=b_vv, mean=mean, gauss=gauss,
+                k_closed=k_closed, kappa_closed=kappa_closed)
 
+
+def _kernels(d, g_disk, f, normal, m, k):
+    """The expressions the runtime needs, as kernels over (r, phi, theta, c, R)."""
+    family, metric, conformal, x_phi = f["family"], f["metric"], f["conformal"], f["x_phi"]
+    rigid, rigid_normal, rigid_x_r, rot, alpha = (m[key] for key in (
+        "rigid", "rigid_normal", "rigid_x_r", "rot", "alpha"))
+    b_polar, b_uu, b_uv, b_vv, mean = (k[key] for key in ("b_polar", "b_uu", "b_uv", "b_vv",
+                                                          "mean"))
+    k_closed, kappa_closed = k["k_closed"], k["kappa_closed"]
     trig = PHASES.to_trig
     d.expressions.update(
         surface_bare=_trig(family),
@@ -309,7 +333,7 @@ def derive(order: int = 1) -> Derivation:
     e = d.expressions
 
     def kernel(name, outs, doc, names=()):
-        d.kernels.append(Kernel(name, ARGS, tuple(outs), doc, tuple(names)))
+        d.kernels.append(Kernel(name, ARGS, tuple(outs), doc, tuple(names), array=True))
 
     xyz = ("x", "y", "z")
     kernel("surface_bare", e["surface_bare"], "X(theta) of the bare associate family.", xyz)
@@ -339,6 +363,25 @@ def derive(order: int = 1) -> Derivation:
     kernel("principal_direction_angle", [sp.atan2(ref[0, 1], ref[0, 0]) / 2],
            "Angle of the maximum principal direction from the reference phi = 0 axis.",
            ("psi",))
+
+
+@cache  # other derivations build on it: derive once per process (records are read-only)
+def derive(order: int = 1) -> Derivation:
+    d = Derivation(
+        name=f"geometry_n{order}",
+        title=f"Enneper associate family of order n = {order} and its constrained motion",
+    )
+    claims = d.claims
+    integrand, primitive, g = weierstrass(order)
+    f = _bonnet_isometry(order, claims, integrand, primitive)
+    normal, g_disk = _unit_normal(order, claims, g, f)
+    m = _rigid_motion(order, claims, f, normal)
+    k = _curvatures(order, claims, integrand, f, normal, m)
+    if order == 1:  # the paper's plate
+        _paper_claims_n1(claims, f["family"], f["metric"], normal, m["rigid_normal"],
+                         m["tangent0"], f["x0"], f["xc"], m["rotated_tangent"], k["gauss"],
+                         k["mean"], f["areal"])
+    _kernels(d, g_disk, f, normal, m, k)
     return d
 
 

@@ -40,7 +40,7 @@ import mpmath
 import sympy as sp
 
 from . import geometry
-from .record import Claim, Derivation, IdentityFailed, Kernel, identity, is_zero
+from .record import Claim, Derivation, IdentityFailed, Kernel, Pack, identity, is_zero
 
 SECTION = "magnet"
 
@@ -224,12 +224,14 @@ def derive(moment: str = "normal") -> Derivation:
         magnet_position=m["P"], moment_direction=m["n"], rotor_centre=m["S"],
         energy=m["U"], energy_cos=m["A"], energy_sin=m["B"], torque=torque,
     )
-    args = (theta, t, f) + PLACEMENT + (m1, m2, mu0) + PLANE
+    # The drive's parameters as one vector p (its layout: the module constant DIPOLE_*_P).
+    args = (theta, t, Pack("p", (f,) + PLACEMENT + (m1, m2, mu0) + PLANE))
     rec.kernels += [
         Kernel("dipole_energy", args, (m["U"],),
                "Point-dipole energy U(theta, t) (J) of the sheet and rotor magnets.", ("U",)),
         Kernel("dipole_torque", args, (torque,),
-               "Generalized torque Q = -dU/dtheta (N m) on the Bonnet angle.", ("Q",)),
+               "Generalized torque Q = -dU/dtheta (N m) on the Bonnet angle.", ("Q",),
+               array=True),
         Kernel("magnet_pose", (theta,) + PLACEMENT,
                tuple(m["P"]) + tuple(m["n"]) + tuple(m["S"]) + tuple(frame[0]),
                "Sheet magnet position and moment direction, rotor centre and e_h (lab frame).",

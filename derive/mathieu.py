@@ -30,7 +30,7 @@ import sympy as sp
 from . import magnet
 from .magnet import DIMENSIONS as _MAGNET_DIMENSIONS
 from .magnet import check_dimensions
-from .record import Derivation, Kernel, identity, paper_claim
+from .record import Derivation, Kernel, Pack, identity, paper_claim
 
 SECTION = "mathieu"
 
@@ -150,12 +150,8 @@ def multiple_scales():
                 edges=edges, threshold=threshold, E=E, T1=T1, a=a_fn, abar=ab_fn, x1=x1)
 
 
-def derive() -> Derivation:
-    rec = Derivation(name="mathieu",
-                     title="Small-angle forced Mathieu equation of the driven Bonnet pendulum "
-                     "and its 2:1 tongue")
-    claims = rec.claims
-
+def _small_angle_equation(claims):
+    """SI Sec. 4.3: the linearized driven pendulum as a forced Mathieu equation."""
     # 1. Linearization and dimensionless time, for generic A(theta), B(theta).
     linear, x = linearize()
     cf = closed_forms()
@@ -175,6 +171,11 @@ def derive() -> Derivation:
         "(A1 = A'(0), A2 = A''(0), likewise B)",
         sp.expand(sp.expand_trig(linear)), template))
 
+    return linear, cf
+
+
+def _phases(claims):
+    """The parametric and the direct drive's phases, and the dipole drive's A', B', A'', B''."""
     # 2. The phases: one removable by a time shift, the other not in general.
     shift = sp.expand_trig(sp.cos(w * (tbar - phase_g / w) + phase_g) - sp.cos(w * tbar))
     claims.append(identity(
@@ -211,6 +212,11 @@ def derive() -> Derivation:
         "not matter for the tongue (homogeneous equation), only for the forced response",
         paper_text="no phases (relative phase 0)"))
 
+    return derivs
+
+
+def _eps(claims, cf):
+    """The small parameter eps: its definition and the paper's value."""
     # 3. eps: definition and the paper's value.
     claims.append(paper_claim(
         "mathieu.eps.value", SECTION,
@@ -237,6 +243,10 @@ def derive() -> Derivation:
         "eps mu = beta / sqrt(k I) = 1 / (omega0 t_relax) with t_relax = I / beta",
         cf["eps_mu"] - 1 / (sp.sqrt(k / I) * (I / beta)), 0))
 
+
+
+def _dimensions(claims, cf, derivs):
+    """The coefficients in physical parameters, and that they are dimensionless."""
     # 4. Dimensions of the coefficients, in physical parameters.
     physical = {name: expr.subs(derivs) for name, expr in cf.items()}
     for name in ("eps_mu", "eps_gamma", "eps_F"):
@@ -244,6 +254,11 @@ def derive() -> Derivation:
             f"mathieu.{name}.dimensions", f"{name} is dimensionless", physical[name],
             DIMENSIONS, DIMENSIONLESS))
 
+    return physical
+
+
+def _tongue(claims):
+    """The 2:1 tongue by multiple scales, and the paper's printed edges."""
     # 5. The tongue by multiple scales.
     ms = multiple_scales()
     claims.append(identity(
@@ -316,6 +331,11 @@ def derive() -> Derivation:
         "printed one",
         paper_text="f = 2 f0 + eps sigma_pm/(2 pi)"))
 
+    return ms, lam_plus, derived_edges
+
+
+def _kernels(rec, claims, linear, cf, derivs, physical, ms, lam_plus, derived_edges):
+    """The system, its variational system, the coefficients and the tongue as kernels."""
     rec.expressions.update(
         linear_equation=linear, magnetic_derivatives=derivs, closed_forms=cf,
         coefficients_physical=physical, secular=ms["secular"], slow_flow=ms["matrix"],
@@ -323,14 +343,30 @@ def derive() -> Derivation:
         threshold=4 * mu,
     )
 
-    # Kernels.
+    # Kernels: the system and its variational system, in the integrators' rhs(t, y, p, out) form.
     drive = (w * tbar)
     rhs = (v_, -2 * eps_mu * v_ - (1 + eps_gamma * sp.cos(drive + phase_g)) * x_
            + eps_F * sp.cos(drive + phase_F))
     rec.kernels.append(Kernel(
-        "mathieu_rhs", (tbar, x_, v_, eps_mu, eps_gamma, w, phase_g, eps_F, phase_F), rhs,
-        "Right-hand side (x', v') of the forced Mathieu equation in tbar = omega0 t.",
-        ("dx", "dv")))
+        "mathieu_system",
+        (tbar, Pack("y", (x_, v_)), Pack("p", (eps_mu, eps_gamma, w, phase_g, eps_F, phase_F))),
+        rhs, "Right-hand side (x', v') of the forced Mathieu equation in tbar = omega0 t.",
+        ("dx", "dv"), into="out"))
+    jac = sp.Matrix(rhs).jacobian([x_, v_])
+    claims.append(identity(
+        "mathieu.variational.linear", SECTION,
+        "the Mathieu equation is linear: its Jacobian does not depend on the state nor on the "
+        "forcing, so one fundamental matrix serves every trajectory (Floquet theory)",
+        sp.Matrix([jac.diff(x_), jac.diff(v_), jac.diff(eps_F)]), sp.zeros(6, 2)))
+    phi = sp.Matrix(2, 2, sp.symbols("phi_11 phi_21 phi_12 phi_22", real=True)).T
+    variation = jac * phi
+    rec.kernels.append(Kernel(
+        "mathieu_variational",
+        (tbar, Pack("y", tuple(phi.T)), Pack("p", (eps_mu, eps_gamma, w, phase_g))),
+        tuple(variation.T),
+        "Variational system Phi' = J(tbar) Phi of the Mathieu equation, Phi stored by columns "
+        "(each column a solution (x, v)).",
+        ("dphi_11", "dphi_21", "dphi_12", "dphi_22"), into="out"))
     placement = (magnet.r_m, magnet.phi_m, magnet.theta_bar, magnet.c, magnet.R, magnet.d,
                  magnet.m1, magnet.m2, magnet.mu0) + magnet.PLANE
     rec.kernels.append(Kernel(
@@ -359,4 +395,17 @@ def derive() -> Derivation:
         "growth_rate_multiple_scales", (eps, mu, gamma, sigma), (eps * lam_plus,),
         "Growth rate per unit tbar, eps (-mu + sqrt(gamma^2/16 - sigma^2/4)), w = 2 + eps sigma "
         "(NaN where the square root is imaginary).", ("rate",)))
+
+
+def derive() -> Derivation:
+    rec = Derivation(name="mathieu",
+                     title="Small-angle forced Mathieu equation of the driven Bonnet pendulum "
+                     "and its 2:1 tongue")
+    claims = rec.claims
+    linear, cf = _small_angle_equation(claims)
+    derivs = _phases(claims)
+    _eps(claims, cf)
+    physical = _dimensions(claims, cf, derivs)
+    ms, lam_plus, derived_edges = _tongue(claims)
+    _kernels(rec, claims, linear, cf, derivs, physical, ms, lam_plus, derived_edges)
     return rec

@@ -27,23 +27,57 @@ class VerdictChanged(AssertionError):
 
 
 @dataclass(frozen=True)
-class Kernel:
-    """A function to emit: explicit argument order, one scalar expression per output.
+class Pack:
+    """Kernel arguments passed as one float64 array: ``name[i]`` is ``symbols[i]``.
 
-    ``stages`` are named intermediates, groups of ``(symbol, expression)`` emitted in order
-    before the outputs (each group CSE'd on its own): a chain rule written as a sequence of
-    small steps, so that derivatives of a composite never have to be expanded.
+    For a parameter vector (e.g. the drive's frequency and placement): the kernel unpacks it
+    once, so its callers pass one array instead of a long argument list.
     """
 
     name: str
-    args: tuple[sp.Symbol, ...]
+    symbols: tuple[sp.Symbol, ...]
+
+
+@dataclass(frozen=True)
+class Kernel:
+    """A function to emit: explicit argument order, one scalar expression per output.
+
+    ``args`` are symbols or :class:`Pack` s, in the emitted order. ``stages`` are named
+    intermediates, groups of ``(symbol, expression)`` emitted in order before the outputs
+    (each group CSE'd on its own): a chain rule written as a sequence of small steps, so
+    that derivatives of a composite never have to be expanded. ``into`` names an output
+    array argument the kernel fills instead of returning a tuple (a system's right-hand
+    side). ``array``: also emit ``<name>_array``, the kernel over 1-D arrays of its scalar
+    arguments (only where something uses it).
+    """
+
+    name: str
+    args: tuple
     outputs: tuple[sp.Expr, ...]
     doc: str
     output_names: tuple[str, ...] = ()
     stages: tuple[tuple[tuple[sp.Symbol, sp.Expr], ...], ...] = ()
+    into: str = ""
+    array: bool = False
+
+    @property
+    def symbols(self) -> tuple[sp.Symbol, ...]:
+        """Every scalar argument, packed ones included, in order."""
+        out = []
+        for a in self.args:
+            out += list(a.symbols) if isinstance(a, Pack) else [a]
+        return tuple(out)
 
     def __post_init__(self):
-        known = set(self.args)
+        names = [a.name if isinstance(a, Pack) else str(a) for a in self.args]
+        names += [str(s) for a in self.args if isinstance(a, Pack) for s in a.symbols]
+        names += [self.into] if self.into else []
+        repeated = sorted({n for n in names if names.count(n) > 1})
+        if repeated:
+            raise ValueError(f"kernel {self.name}: duplicate arguments: {', '.join(repeated)}")
+        if self.into and self.array:
+            raise ValueError(f"kernel {self.name}: an `into` kernel has no array loop")
+        known = set(self.symbols)
         for group in self.stages:
             for symbol, value in group:
                 missing = sp.sympify(value).free_symbols - known

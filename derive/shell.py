@@ -232,14 +232,14 @@ def _element_kernels(kind):
             "a face whose edge 0 (v1 v2) is on the plate's edge (five vertices: no v3)")
     return [
         Kernel(f"energy_{kind}", args, (energy,),
-               f"Elastic energy (J) of {what}.", ("energy",)),
+               f"Elastic energy (J) of {what}.", ("energy",), array=True),
         Kernel(f"element_{kind}", args, tuple(outputs),
                f"Energy (J), gradient ({n}) and row-major upper-triangle Hessian "
                f"({len(pairs)}) of {what}; dofs are the vertices' (x, y, z) in slot order.",
-               names, tuple(chain.groups)),
+               names, tuple(chain.groups), array=True),
         Kernel(f"forms_{kind}", coords, forms,
                f"Discrete first and second fundamental forms (11, 12, 22) of {what}.",
-               ("a11", "a12", "a22", "II11", "II12", "II22")),
+               ("a11", "a12", "a22", "II11", "II12", "II22"), array=True),
     ]
 
 
@@ -315,7 +315,7 @@ def derive() -> Derivation:
         "reference_face", (L0, L1, L2), abar_from_lengths + (area.subs(dict(zip(
             ABAR, abar_from_lengths))),),
         "Reference first form (11, 12, 22) and area of a face from its edge lengths "
-        "(l_i opposite vertex i).", ("abar_11", "abar_12", "abar_22", "area")))
+        "(l_i opposite vertex i).", ("abar_11", "abar_12", "abar_22", "area"), array=True))
     for kind in KINDS:
         d.kernels += _element_kernels(kind)
     d.expressions.update(element_energy=energy_of_forms(), fundamental_forms=sp.Matrix(forms))

@@ -28,8 +28,15 @@ def _digest(sources) -> str:
     return h.hexdigest()
 
 
+#: module name -> the source files its guard watches (read by tests/test_layers.py).
+GUARDED: dict[str, set[Path]] = {}
+
+
 def guard(name: str, dispatchers, sources) -> None:
     """Drop the cache files of the modules of ``dispatchers`` if ``sources`` changed."""
+    for disp in dispatchers:
+        GUARDED.setdefault(disp.py_func.__module__, set()).update(
+            Path(p).resolve() for p in sources)
     digest = _digest(sources)
     by_dir: dict[Path, set[str]] = {}
     for disp in dispatchers:
@@ -67,3 +74,11 @@ def dispatchers_of(*modules):
             if isinstance(value, CPUDispatcher) and value.py_func.__module__ == mod.__name__:
                 out.append(value)
     return out
+
+
+def generated_sources():
+    """Every generated module (kernels and integrators): what a guarded caller may reach."""
+    import enneper_sym.generated as generated
+
+    here = Path(generated.__file__).parent
+    return [*sorted(here.glob("*.py")), *sorted((here / "integrators").glob("*.py"))]

@@ -54,7 +54,7 @@ def run(args) -> int:
         sc = scene.load(args.scene, args.set)
     except scene.SceneError as err:
         return _refused(err)
-    result = engine.simulate(sc)
+    result = engine.simulate(sc, progress=True)
     out = Path(args.out or f"out/{sc.name}")
     written = output.write_run(result, out)
     summary = result.summary()

@@ -106,31 +106,27 @@ class Placement:
                 float(self.mu0)) + rotor_plane(self.plane)
 
 
-def _geometry_args(p: Placement):
-    a = p.args()
-    return a[:6], a[6:9], a[9:]
+def drive_vector(f, placement: Placement) -> np.ndarray:
+    """The generated torque's parameter vector p (layout DIPOLE_TORQUE_P): (f, placement)."""
+    return np.array((float(f),) + placement.args())
 
 
 def energy(theta, t, f, placement: Placement):
     """Dipole energy U(theta, t) (J); theta (rad) away from theta_bar, t (s), f (Hz)."""
-    geo, mom, plane = _geometry_args(placement)
-    return _magnet.dipole_energy(float(theta), float(t), float(f), *geo, *mom, *plane)
+    return _magnet.dipole_energy(float(theta), float(t), drive_vector(f, placement))
 
 
 def torque(theta, t, f, placement: Placement):
     """Generalized torque Q = -dU/dtheta (N m)."""
-    geo, mom, plane = _geometry_args(placement)
-    return _magnet.dipole_torque(float(theta), float(t), float(f), *geo, *mom, *plane)
+    return _magnet.dipole_torque(float(theta), float(t), drive_vector(f, placement))
 
 
 def torque_array(theta, t, f, placement: Placement) -> np.ndarray:
     """Q over arrays of theta and t (broadcast together), f scalar."""
     th, tt = np.broadcast_arrays(np.asarray(theta, float), np.asarray(t, float))
-    n = th.size
-    cols = [th.ravel().copy(), tt.ravel().copy(), np.full(n, float(f))]
-    cols += [np.full(n, v) for v in placement.args()]
-    out = np.empty(n)
-    _magnet.dipole_torque_array(*cols, out)
+    out = np.empty(th.size)
+    _magnet.dipole_torque_array(np.ascontiguousarray(th.ravel()),
+                                np.ascontiguousarray(tt.ravel()), drive_vector(f, placement), out)
     return out.reshape(th.shape)
 
 

@@ -15,7 +15,6 @@ from .scene import Scene
 # (except a stiff one, see STIFF_METHOD below); the symplectic integrator is chosen
 # explicitly (it cannot take damping or a drive).
 AUTO_METHOD = "dop853"
-SCENE_METHODS = {"symplectic": "yoshida4"}
 
 # When "auto" switches to an implicit method instead. Overdamped, the fast mode decays at
 # about 2/t_relax (t_relax = I/beta) while the motion the scene is about creeps at
@@ -27,7 +26,7 @@ SCENE_METHODS = {"symplectic": "yoshida4"}
 # is harmless (a fresh plate, delta -> 0 at finite t_relax, is stiff in the ratio but its
 # fast mode is gone in a few steps; many relaxation times of an underdamped sheet are
 # oscillations an explicit method must resolve anyway). No shipped scene meets it.
-STIFF_METHOD = "radau"
+STIFF_METHOD = "sdirk4"
 STIFF_RATIO = 400.0
 STIFF_RELAXATIONS = 1e4
 
@@ -83,15 +82,8 @@ def effects_of(scene: Scene):
     drive = None
     if "magnet" in called:
         drive = equation.drive_parameters(called["magnet"]["moment"], **drive_parameters(scene))
-    shaking = gravity = None
-    if "shaking" in called:
-        sh = called["shaking"]
-        direction = (0.0, 0.0, 1.0) if sh["direction"] == "vertical" else (1.0, 0.0, 0.0)
-        shaking = (sh["amplitude"], sh["f"], *direction)
-    if "gravity" in called:
-        gravity = (0.0, 0.0, -called["gravity"]["g"])
-    return equation.make_effects((sheet.inertia, sheet.stiffness), damping, drive, shaking,
-                                 gravity)
+    # shaking, gravity: derived not to act on theta (equation.DERIVED_ZERO); nothing to pass
+    return equation.make_effects((sheet.inertia, sheet.stiffness), damping, drive)
 
 
 def placement(scene: Scene):
@@ -136,7 +128,8 @@ def is_stiff(scene: Scene) -> bool:
     return stiffness_ratio(scene) > STIFF_RATIO and relaxations > STIFF_RELAXATIONS
 
 
-def simulate(scene: Scene) -> Run:
+def simulate(scene: Scene, progress: bool = False) -> Run:
+    """Integrate the scene's equation of motion (a progress bar on the terminal if asked)."""
     notes = []
     method = scene.solver["method"]
     if method == "auto":
@@ -144,57 +137,30 @@ def simulate(scene: Scene) -> Run:
             method = STIFF_METHOD
             relaxations = scene.time["duration"] / scene.sheet.relaxation_time
             notes.append(
-                f"solver: auto switched to {STIFF_METHOD} (implicit, scipy solve_ivp Radau IIA "
-                f"order 5): stiff, (2 beta)^2/(k I) = {stiffness_ratio(scene):.3g} > "
+                f"solver: auto switched to {STIFF_METHOD} (implicit, L-stable SDIRK 4(3), "
+                f"compiled): stiff, (2 beta)^2/(k I) = {stiffness_ratio(scene):.3g} > "
                 f"{STIFF_RATIO:g} over {relaxations:.3g} relaxation times I/beta "
                 f"(> {STIFF_RELAXATIONS:g}); {AUTO_METHOD} would be held to steps of "
                 f"~t_relax by stability")
         else:
             method = AUTO_METHOD
             notes.append(f"solver: auto chose {AUTO_METHOD} (adaptive, error-controlled)")
-    method = SCENE_METHODS.get(method, method)
+    method = integrators.canonical(method)
     for name, claim in equation.DERIVED_ZERO.items():
         if name in scene.effects:
             notes.append(f"{name}: its generalized force on theta is derived to vanish "
                          f"(ledger {claim}); it changes nothing")
-    t_eval = output_times(scene)
-    if method == STIFF_METHOD:
-        solution = _solve_implicit(scene, t_eval)
-    else:
-        solution = integrators.solve(
-            method, (scene.state["theta"], scene.state["omega"]),
-            (0.0, scene.time["duration"]), t_eval=t_eval, effects=effects_of(scene),
-            rtol=scene.solver["rtol"], atol=scene.solver["atol"], dt=scene.solver["dt"],
-            max_steps=scene.solver["max_steps"])
+    solver = scene.solver
+    control = None
+    if method in integrators.ADAPTIVE:
+        control = integrators.StepControl(rtol=solver["rtol"], atol=solver["atol"])
+    solution = integrators.solve(
+        method, (scene.state["theta"], scene.state["omega"]), (0.0, scene.time["duration"]),
+        effects_of(scene), save=integrators.SaveAt(output_times(scene)), control=control,
+        dt=solver["dt"], max_steps=solver["max_steps"], progress=progress)
     run = Run(scene, solution, method, notes)
     run.observables = observables(run)
     return run
-
-
-def _solve_implicit(scene: Scene, t_eval) -> integrators.Solution:
-    """scipy's Radau IIA on the compiled right-hand side of the scene's effects.
-
-    The Jacobian is scipy's finite-difference one (no formula re-typed here). scipy reports
-    no step counts: ``nsteps`` and ``nrejected`` are -1; ``max_steps`` does not apply.
-    """
-    from scipy.integrate import solve_ivp
-
-    effects = effects_of(scene)
-    y0 = np.array([scene.state["theta"], scene.state["omega"]], dtype=np.float64)
-    t1 = scene.time["duration"]
-    rtol = max(scene.solver["rtol"], 100 * np.finfo(float).eps)  # scipy's floor
-    sol = solve_ivp(lambda t, y: equation.evaluate(t, y, effects), (0.0, t1), y0,
-                    method="Radau", t_eval=t_eval, rtol=rtol, atol=scene.solver["atol"])
-    status = (integrators._core.STATUS_SUCCESS if sol.status == 0
-              else integrators._core.STATUS_STEP_UNDERFLOW)
-    y = np.ascontiguousarray(sol.y)
-    return integrators.Solution(
-        t=sol.t, y=y, status=status,
-        message=sol.message if sol.status != 0 else integrators.MESSAGES[status],
-        nfev=int(sol.nfev), nsteps=-1, nrejected=-1, method=STIFF_METHOD,
-        t_final=float(sol.t[-1]) if sol.t.size else math.nan,
-        y_final=y[:, -1].copy() if sol.t.size else None, njev=int(sol.njev),
-        nlu=int(sol.nlu))
 
 
 def observables(run: Run) -> dict:

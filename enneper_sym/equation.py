@@ -8,114 +8,87 @@ a generalized force on the right:
 Every formula is a generated kernel (``enneper_sym.generated``); this module only chooses
 which ones run. The effects are passed as one tuple
 
-    effects = (elastic, damping, drive, shaking, gravity)
+    effects = (elastic, damping, drive)
 
 whose entries are C-contiguous float64 arrays (the effect's parameters, layouts below) or
 ``None`` (the effect is not requested). :func:`rhs` branches ``if damping is not None`` on
 its arguments; Numba prunes the dead branch at compile time, so an effect left out is not
 compiled in. Each combination of present/absent effects compiles once and is cached on disk
-(Numba caches specializations on ``None``, not on function-typed arguments).
+(Numba caches specializations on ``None``, not on function-typed arguments). :func:`rhs` is
+the system the integrators are emitted for (``generated/integrators/pendulum.py``).
 
 Layouts (SI):
 
 * ``elastic`` (always present; elastic restoring with aging): ``ELASTIC_PARAMETERS``
   = ``(I, k)``, inertia [kg m^2] and stiffness [J] (``k`` already contains the aging).
 * ``damping``: ``DAMPING_PARAMETERS`` = ``(beta,)`` [J s].
-* ``drive``: ``DRIVE_PARAMETERS`` = ``("moment",)`` followed by the arguments of the
-  generated ``dipole_torque`` after ``(theta, t)``, in their order (rotor frequency,
-  placement, moments, mu0, rotor plane). ``moment`` selects the sheet magnet's moment
-  direction, i.e. which generated kernel runs: 0 along the local normal
-  (``generated/magnet.py``), 1 along the radial material tangent
-  (``generated/magnet_radial.py``); see :data:`MOMENTS`.
-* ``shaking``: ``SHAKING_PARAMETERS`` = ``(amplitude, frequency, e_x, e_y, e_z)``.
-* ``gravity``: ``GRAVITY_PARAMETERS`` = ``(g_x, g_y, g_z)``.
+* ``drive``: ``DRIVE_PARAMETERS`` = the generated torque's parameter vector
+  ``DIPOLE_TORQUE_P`` (rotor frequency, placement, moments, mu0, rotor plane) followed by
+  ``"moment"``, which selects the sheet magnet's moment direction, i.e. which generated
+  kernel runs: 0 along the local normal (``generated/magnet.py``), 1 along the radial
+  material tangent (``generated/magnet_radial.py``); see :data:`MOMENTS`. The kernels read
+  their vector's entries from the start, so the whole array is passed (no slice: a slice
+  costs reference counting on every evaluation).
 
-Shaking and gravity are accepted and never read: the derivation shows that their generalized
-force on the Bonnet angle vanishes identically (ledger claim
-``dynamics.coupling.translations``, verdict *matches*: the mode does not couple to
-translations of the mount, and the centre of mass does not depend on theta). Their slots
-exist so that a scene can call for them and the engine can say so.
+Shaking and gravity have no slot: the derivation shows that their generalized force on the
+Bonnet angle vanishes identically (ledger claim ``dynamics.coupling.translations``, verdict
+*matches*: the mode does not couple to translations of the mount, and the centre of mass
+does not depend on theta). A scene may call for them; the engine says so and compiles
+nothing for them (:data:`DERIVED_ZERO`).
 """
 
 from __future__ import annotations
-
-import inspect
 
 import numba
 import numpy as np
 
 from enneper_sym.generated.dynamics import kinetic_energy, pendulum_rhs
 from enneper_sym.generated.energy import elastic_energy
+from enneper_sym.generated.magnet import DIPOLE_TORQUE_P, dipole_torque
+from enneper_sym.generated.magnet_radial import DIPOLE_TORQUE_P as _RADIAL_P
+from enneper_sym.generated.magnet_radial import dipole_torque as dipole_torque_radial
 
-try:  # the drive derivation (derive/magnet.py) emits these modules
-    from enneper_sym.generated.magnet import dipole_torque
-    from enneper_sym.generated.magnet_radial import dipole_torque as dipole_torque_radial
-except ImportError:  # pragma: no cover - depends on the state of generated/
-    dipole_torque = dipole_torque_radial = None
-
-HAVE_DRIVE = dipole_torque is not None
-
-EFFECTS = ("elastic", "damping", "drive", "shaking", "gravity")
+#: The state: the Bonnet angle away from the preferred one and its rate.
+STATE = ("theta", "omega")
+N_STATE = len(STATE)
+EFFECTS = ("elastic", "damping", "drive")
 ELASTIC_PARAMETERS = ("I", "k")
 DAMPING_PARAMETERS = ("beta",)
-SHAKING_PARAMETERS = ("amplitude", "frequency", "e_x", "e_y", "e_z")
-GRAVITY_PARAMETERS = ("g_x", "g_y", "g_z")
-#: Effects whose generalized force on theta is derived to be zero, with the ledger claim.
+#: Effects a scene may call for whose generalized force on theta is derived to be zero.
 DERIVED_ZERO = {"shaking": "dynamics.coupling.translations",
                 "gravity": "dynamics.coupling.translations"}
 
 #: Values of the drive's ``moment`` entry.
 MOMENTS = {"normal": 0.0, "radial": 1.0, "tangent": 1.0}  # tangent: the scene's word for radial
-if HAVE_DRIVE:
-    TORQUE_PARAMETERS = tuple(inspect.signature(dipole_torque.py_func).parameters)[2:]
-    if tuple(inspect.signature(dipole_torque_radial.py_func).parameters)[2:] != \
-            TORQUE_PARAMETERS:  # pragma: no cover
-        raise ImportError("generated magnet and magnet_radial torques differ in arguments")
-    DRIVE_PARAMETERS = ("moment",) + TORQUE_PARAMETERS
-else:  # pragma: no cover
-    TORQUE_PARAMETERS = DRIVE_PARAMETERS = ()
+if _RADIAL_P != DIPOLE_TORQUE_P:  # both are emitted by derive/magnet.py
+    raise ImportError("generated magnet and magnet_radial torques differ in parameters")
+TORQUE_PARAMETERS = DIPOLE_TORQUE_P
+DRIVE_PARAMETERS = TORQUE_PARAMETERS + ("moment",)
+_MOMENT = len(TORQUE_PARAMETERS)  # index of the moment entry
 
 PARAMETERS = {"elastic": ELASTIC_PARAMETERS, "damping": DAMPING_PARAMETERS,
-              "drive": DRIVE_PARAMETERS, "shaking": SHAKING_PARAMETERS,
-              "gravity": GRAVITY_PARAMETERS}
-
-
-if HAVE_DRIVE:
-    _N_TORQUE = len(TORQUE_PARAMETERS)
-    if _N_TORQUE != 16:  # pragma: no cover - the call below spells out 16 arguments
-        raise ImportError(
-            f"generated dipole_torque takes {_N_TORQUE} parameters after (theta, t), "
-            f"equation.py passes 16: update _drive_torque to {TORQUE_PARAMETERS}")
-
-    @numba.njit(cache=True, error_model="numpy")
-    def _drive_torque(theta, t, p):
-        """Q_drive from the generated kernel, p laid out as DRIVE_PARAMETERS."""
-        if p[0] == 0.0:
-            return dipole_torque(theta, t, p[1], p[2], p[3], p[4], p[5], p[6], p[7], p[8],
-                                 p[9], p[10], p[11], p[12], p[13], p[14], p[15], p[16])
-        return dipole_torque_radial(theta, t, p[1], p[2], p[3], p[4], p[5], p[6], p[7], p[8],
-                                    p[9], p[10], p[11], p[12], p[13], p[14], p[15], p[16])
-else:  # pragma: no cover
-    @numba.njit(cache=True, error_model="numpy")
-    def _drive_torque(theta, t, p):
-        """GAP: generated/magnet.py absent; solve() refuses a drive, so this never runs."""
-        return np.nan
+              "drive": DRIVE_PARAMETERS}
 
 
 @numba.njit(cache=True, error_model="numpy")
-def _compose(t, theta, omega, elastic, damping, drive, shaking, gravity, out):
-    inertia = elastic[0]
-    stiffness = elastic[1]
+def drive_torque(theta, t, drive):
+    """Q_drive from the generated kernel, ``drive`` laid out as DRIVE_PARAMETERS."""
+    if drive[_MOMENT] == 0.0:
+        return dipole_torque(theta, t, drive)
+    return dipole_torque_radial(theta, t, drive)
+
+
+@numba.njit(cache=True, error_model="numpy")
+def _compose(t, theta, omega, elastic, damping, drive, out):
+    # Numba prunes `is not None` branches on arguments only: the effects arrive as such.
     beta = 0.0
     if damping is not None:
         beta = damping[0]
     # Elastic restoring (+ damping): I theta'' = -k sin(theta) - 2 beta theta'.
-    dtheta, domega = pendulum_rhs(theta, omega, inertia, beta, stiffness)
+    dtheta, domega = pendulum_rhs(theta, omega, elastic[0], beta, elastic[1])
     if drive is not None:
         # The drive is a generalized force on theta: it adds Q / I to theta''.
-        domega += _drive_torque(theta, t, drive) / inertia
-    # shaking, gravity: generalized force derived zero (dynamics.coupling.translations);
-    # nothing is compiled in for them.
+        domega += drive_torque(theta, t, drive) / elastic[0]
     out[0] = dtheta
     out[1] = domega
 
@@ -123,7 +96,7 @@ def _compose(t, theta, omega, elastic, damping, drive, shaking, gravity, out):
 @numba.njit(cache=True, error_model="numpy")
 def rhs(t, y, effects, out):
     """dy/dt at (t, y) into ``out`` (shape (2,)), for ``effects`` as in the module doc."""
-    _compose(t, y[0], y[1], effects[0], effects[1], effects[2], effects[3], effects[4], out)
+    _compose(t, y[0], y[1], effects[0], effects[1], effects[2], out)
 
 
 @numba.njit(cache=True, error_model="numpy")
@@ -146,21 +119,21 @@ def _as_params(name, value):
     if arr.ndim != 1:
         raise ValueError(f"effect {name!r}: parameters must be a 1-D array, got shape {arr.shape}")
     expected = len(PARAMETERS[name])
-    if name not in DERIVED_ZERO and arr.shape[0] != expected:
+    if arr.shape[0] != expected:
         raise ValueError(f"effect {name!r}: expected {expected} parameters "
                          f"{PARAMETERS[name]}, got {arr.shape[0]}")
     if not np.all(np.isfinite(arr)):
         raise ValueError(f"effect {name!r}: parameters must be finite")
-    if name == "drive" and arr[0] not in (0.0, 1.0):
-        raise ValueError(f"effect 'drive': moment (entry 0) must be 0 (normal) or 1 (radial), "
-                         f"got {arr[0]}")
+    if name == "drive" and arr[_MOMENT] not in (0.0, 1.0):
+        raise ValueError(f"effect 'drive': moment (entry {_MOMENT}) must be 0 (normal) or 1 "
+                         f"(radial), got {arr[_MOMENT]}")
     return arr
 
 
-def make_effects(elastic, damping=None, drive=None, shaking=None, gravity=None):
+def make_effects(elastic, damping=None, drive=None):
     """The ``effects`` tuple: each entry a C-contiguous float64 array or None.
 
-    ``elastic`` = (I, k) is required. ``drive`` needs generated/magnet.py.
+    ``elastic`` = (I, k) is required.
     """
     if elastic is None:
         raise ValueError("effect 'elastic' is always on: give (I, k)")
@@ -172,11 +145,27 @@ def make_effects(elastic, damping=None, drive=None, shaking=None, gravity=None):
         damping = _as_params("damping", damping)
         if not damping[0] >= 0:
             raise ValueError(f"effect 'damping': need beta >= 0, got {damping[0]}")
-    if drive is not None and not HAVE_DRIVE:  # pragma: no cover
-        raise NotImplementedError("the magnetic drive kernel (generated/magnet.py) has not been "
-                                  "generated: register derive/magnet.py and regenerate")
-    return tuple(_as_params(n, v) for n, v in zip(EFFECTS, (elastic, damping, drive, shaking,
-                                                            gravity)))
+    return (elastic, damping, _as_params("drive", drive))
+
+
+def check_effects(effects):
+    """``effects`` as :func:`make_effects` builds them, or ValueError (for the integrators)."""
+    effects = tuple(effects)
+    if len(effects) != len(EFFECTS):
+        raise ValueError(f"effects must have {len(EFFECTS)} entries {EFFECTS}")
+    for name, e in zip(EFFECTS, effects):
+        if e is not None and not (isinstance(e, np.ndarray) and e.dtype == np.float64
+                                  and e.ndim == 1 and e.flags.c_contiguous):
+            raise ValueError(f"effect {name!r} must be None or a C-contiguous 1-D float64 "
+                             f"array (use equation.make_effects)")
+    if effects[0] is None:
+        raise ValueError("effect 'elastic' is always on")
+    return effects
+
+
+def is_conservative(effects) -> bool:
+    """No damping and no drive: theta'' depends on theta alone (symplectic methods apply)."""
+    return effects[1] is None and effects[2] is None
 
 
 def drive_parameters(moment="normal", **values):
@@ -187,12 +176,12 @@ def drive_parameters(moment="normal", **values):
     extra = [n for n in values if n not in TORQUE_PARAMETERS]
     if missing or extra:
         raise ValueError(f"drive parameters: missing {missing}, unknown {extra}")
-    return np.array([MOMENTS[moment]] + [float(values[n]) for n in TORQUE_PARAMETERS])
+    return np.array([float(values[n]) for n in TORQUE_PARAMETERS] + [MOMENTS[moment]])
 
 
 def evaluate(t, y, effects):
     """dy/dt at one point (Python convenience, compiled underneath)."""
-    out = np.empty(2)
+    out = np.empty(N_STATE)
     rhs(float(t), np.ascontiguousarray(y, dtype=np.float64), effects, out)
     return out
 
@@ -205,21 +194,13 @@ def energy(y, elastic):
     return out
 
 
-def _sources():
-    """The source files the compiled functions here depend on (for the cache guard)."""
-    from pathlib import Path
-
-    import enneper_sym.generated as generated
-
-    return [Path(__file__), *sorted(Path(generated.__file__).parent.glob("*.py"))]
-
-
 def _guard_cache():
     import sys
 
     from enneper_sym import _cache_guard
 
-    _cache_guard.guard("equation", _cache_guard.dispatchers_of(sys.modules[__name__]), _sources())
+    _cache_guard.guard("equation", _cache_guard.dispatchers_of(sys.modules[__name__]),
+                       [__file__, *_cache_guard.generated_sources()])
 
 
 _guard_cache()

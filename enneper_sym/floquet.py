@@ -1,11 +1,12 @@
 """Floquet analysis of the damped Mathieu equation from the generated linear kernel.
 
 ``x'' + 2 eps_mu x' + (1 + eps_gamma cos(w tbar + phase_g)) x = 0`` (dimensionless time
-``tbar = omega0 t``). The right-hand side is the generated ``mathieu_rhs`` of
-``derive/mathieu.py`` (with the forcing off); the monodromy matrix over one drive period
-``T = 2 pi / w`` is integrated by the classical fourth-order Runge–Kutta method with a fixed
-number of steps (``steps`` per period for ``w >= 2``, proportionally more below, so that
-the step stays below ``pi / steps`` of the natural period).
+``tbar = omega0 t``). The monodromy matrix over one drive period ``T = 2 pi / w`` is the
+fundamental matrix of the generated variational system ``mathieu_variational`` of
+``derive/mathieu.py`` at T, integrated by the package's classical fourth-order Runge–Kutta
+loop (``generated/integrators/mathieu_variational.py``) with a fixed number of steps
+(``steps`` per period for ``w >= 2``, proportionally more below, so that the step stays
+below ``pi / steps`` of the natural period).
 
 Stability: for the real 2x2 monodromy ``M`` with ``det M = exp(-2 eps_mu T) <= 1`` the
 multipliers leave the unit disk exactly when ``|tr M| > 1 + det M``; the indicator
@@ -20,7 +21,11 @@ import numba
 import numpy as np
 from scipy.optimize import brentq
 
-from enneper_sym.generated.mathieu import mathieu_rhs
+from enneper_sym import integrators
+
+_variational = integrators.module_of("mathieu_variational")
+RK4 = integrators.TABLEAUS["rk4"]
+IDENTITY = np.array([1.0, 0.0, 0.0, 1.0])  # Phi(0), stored by columns
 
 DEFAULT_STEPS = 2048
 
@@ -31,30 +36,17 @@ def _n_steps(w, steps):
 
 
 @numba.njit(cache=True)
-def _propagate(x, v, eps_mu, eps_gamma, w, phase_g, steps):
-    """RK4 over one period 2 pi / w from (x, v) at tbar = 0."""
-    n = _n_steps(w, steps)
-    h = 2.0 * math.pi / w / n
-    for i in range(n):
-        t = i * h
-        k1x, k1v = mathieu_rhs(t, x, v, eps_mu, eps_gamma, w, phase_g, 0.0, 0.0)
-        k2x, k2v = mathieu_rhs(t + 0.5 * h, x + 0.5 * h * k1x, v + 0.5 * h * k1v,
-                               eps_mu, eps_gamma, w, phase_g, 0.0, 0.0)
-        k3x, k3v = mathieu_rhs(t + 0.5 * h, x + 0.5 * h * k2x, v + 0.5 * h * k2v,
-                               eps_mu, eps_gamma, w, phase_g, 0.0, 0.0)
-        k4x, k4v = mathieu_rhs(t + h, x + h * k3x, v + h * k3v,
-                               eps_mu, eps_gamma, w, phase_g, 0.0, 0.0)
-        x += h / 6.0 * (k1x + 2.0 * k2x + 2.0 * k3x + k4x)
-        v += h / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v)
-    return x, v
-
-
-@numba.njit(cache=True)
 def _monodromy(eps_mu, eps_gamma, w, phase_g, steps):
-    m = np.empty((2, 2))
-    m[0, 0], m[1, 0] = _propagate(1.0, 0.0, eps_mu, eps_gamma, w, phase_g, steps)
-    m[0, 1], m[1, 1] = _propagate(0.0, 1.0, eps_mu, eps_gamma, w, phase_g, steps)
-    return m
+    """Phi(2 pi / w) (rows (x, x'), a column per solution) by the emitted RK4 loop, called
+    from compiled code so that a grid of them runs in one parallel loop (`solve` runs the
+    same loop from Python: :func:`monodromy`)."""
+    n = _n_steps(w, steps)
+    save = _variational.Save(np.empty(0), False, False)
+    events = _variational.Events(np.empty(0, dtype=np.int64), np.empty(0), np.empty(0))
+    p = np.array([eps_mu, eps_gamma, w, phase_g])
+    res = _variational.fixed_erk(RK4, IDENTITY, 0.0, 2.0 * math.pi / w, n, 0, n, n, save,
+                                 events, p)
+    return res.y_final.reshape(2, 2).T.copy()
 
 
 @numba.njit(cache=True)
@@ -89,7 +81,12 @@ def monodromy(eps_mu: float, eps_gamma: float, w: float, phase_g: float = 0.0,
               steps: int = DEFAULT_STEPS) -> np.ndarray:
     """The 2x2 monodromy matrix of (x, x') over one drive period 2 pi / w."""
     _check(eps_mu, eps_gamma, w, steps)
-    return _monodromy(float(eps_mu), float(eps_gamma), float(w), float(phase_g), int(steps))
+    period = 2.0 * math.pi / float(w)
+    n = int(_n_steps(float(w), int(steps)))
+    sol = integrators.solve("rk4", IDENTITY, (0.0, period),
+                            (eps_mu, eps_gamma, w, phase_g), system="mathieu_variational",
+                            dt=period / n, t_eval=[period])
+    return sol.y[:, -1].reshape(2, 2).T.copy()
 
 
 def multipliers(eps_mu, eps_gamma, w, phase_g=0.0, steps=DEFAULT_STEPS) -> np.ndarray:
@@ -170,11 +167,10 @@ def tongue_edges(eps_mu: float, eps_gamma: float, *, center: float = 2.0,
 def _guard():
     import sys
 
-    import enneper_sym.generated.mathieu as gen
     from enneper_sym import _cache_guard
 
     _cache_guard.guard("floquet", _cache_guard.dispatchers_of(sys.modules[__name__]),
-                       [__file__, gen.__file__])
+                       [__file__, _variational.__file__, *_cache_guard.generated_sources()])
 
 
 _guard()

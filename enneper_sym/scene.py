@@ -15,6 +15,7 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
+from . import integrators
 from .sheet import ParameterError, Sheet
 
 
@@ -42,8 +43,8 @@ class Field:
 
 
 Q = Field
-METHODS = ("auto", "dopri5", "dop853", "rk4", "verlet", "yoshida4", "symplectic")
-SYMPLECTIC = ("verlet", "yoshida4", "symplectic")  # "symplectic" means yoshida4
+# The integrators' methods and aliases ("symplectic" is yoshida4), and "auto" (see engine).
+METHODS = ("auto", *integrators.METHODS, *integrators.ALIASES)
 
 # The whole schema. Sections marked optional are effects: present means "called for".
 SCHEMA: dict[str, dict[str, Field]] = {
@@ -351,12 +352,13 @@ def _consistency(s: Scene):
             raise SceneError(src, "effects.magnet.r_m", f"{magnet['r_m']:g} m lies beyond the "
                              f"plate's edge r_edge = {sheet.r_edge:g} m")
     method = s.solver["method"]
-    if method in SYMPLECTIC:
-        driven = [e for e in ("damping", "magnet", "shaking") if e in s.effects]
+    name = method if method == "auto" else integrators.canonical(method)
+    if name in integrators.SYMPLECTIC:
+        driven = [e for e in ("damping", "magnet") if e in s.effects]
         if driven:
             raise SceneError(src, "solver.method", "the symplectic integrator needs a "
                              f"conservative scene, but it calls for {', '.join(driven)}")
-    if (method == "rk4" or method in SYMPLECTIC) and s.solver["dt"] is None:
+    if name in integrators.FIXED and s.solver["dt"] is None:
         raise SceneError(src, "solver.dt", f"{method} is fixed-step: give a step dt")
     if s.time["output_step"] > s.time["duration"]:
         raise SceneError(src, "time.output_step", "longer than time.duration")

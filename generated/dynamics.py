@@ -2,8 +2,8 @@
 
 GENERATED FILE: DO NOT EDIT. Regenerate with `enneper-sym regenerate`.
 Derivation: derive/dynamics.py derive()
-Derivation source sha256: 4150dbf1fc69a6c7
-SymPy 1.14.0, generator 2
+Sources sha256: 8bafe6f3a7d8e9ca (derive/__init__.py, derive/codegen.py, derive/dimensions.py, derive/dynamics.py, derive/energy.py, derive/geometry.py, derive/phases.py, derive/record.py)
+SymPy 1.14.0; CodegenConfig(cse=True, cancellation_free=True, fastmath=False, error_model='numpy')
 """
 
 import math
@@ -13,62 +13,32 @@ import numba
 
 @numba.njit(cache=True, error_model="numpy")
 def pendulum_rhs(theta, omega, I, beta, k):
-    """Right-hand side of I theta'' + 2 beta theta' + k sin(theta) = 0 as a first-order system in (theta, omega). Returns (dtheta, domega)."""
+    """Right-hand side of I theta'' + 2 beta theta' + k sin(theta) = 0 as a first-order system in (theta, omega). Returns (dtheta, domega). 7 operations."""
     return (omega, -(2.0*beta*omega + k*math.sin(theta))/I,)
 
 
 @numba.njit(cache=True, error_model="numpy")
-def pendulum_rhs_array(theta, omega, I, beta, k, out):
-    """pendulum_rhs over 1-D arrays of equal length n; out has shape (n, 2)."""
-    for i in range(theta.shape[0]):
-        v = pendulum_rhs(theta[i], omega[i], I[i], beta[i], k[i])
-        out[i, 0] = v[0]
-        out[i, 1] = v[1]
-
-
-@numba.njit(cache=True, error_model="numpy")
 def kinetic_energy(omega, I):
-    """T = I omega^2 / 2 [J]."""
+    """T = I omega^2 / 2 [J]. 3 operations."""
     return (0.5)*I*(omega*omega)
 
 
 @numba.njit(cache=True, error_model="numpy")
-def kinetic_energy_array(omega, I, out):
-    """kinetic_energy over 1-D arrays of equal length n; out has shape (n,)."""
-    for i in range(omega.shape[0]):
-        out[i] = kinetic_energy(omega[i], I[i])
-
-
-@numba.njit(cache=True, error_model="numpy")
 def dissipation_rate(omega, beta):
-    """Rate of energy loss 2 D = 2 beta omega^2 [W]."""
+    """Rate of energy loss 2 D = 2 beta omega^2 [W]. 3 operations."""
     return 2.0*beta*(omega*omega)
 
 
 @numba.njit(cache=True, error_model="numpy")
-def dissipation_rate_array(omega, beta, out):
-    """dissipation_rate over 1-D arrays of equal length n; out has shape (n,)."""
-    for i in range(omega.shape[0]):
-        out[i] = dissipation_rate(omega[i], beta[i])
-
-
-@numba.njit(cache=True, error_model="numpy")
 def damping(r_edge, R, h, tau, n):
-    """beta = (tau h^3/6) int(-K) dA [J s] (order n)."""
+    """beta = (tau h^3/6) int(-K) dA [J s] (order n). 12 operations."""
     t0 = (r_edge/R)**(2.0*n)
     return (0.6666666666666666)*math.pi*(h*h*h)*n*t0*tau/(t0 + 1.0)
 
 
 @numba.njit(cache=True, error_model="numpy")
-def damping_array(r_edge, R, h, tau, n, out):
-    """damping over 1-D arrays of equal length n; out has shape (n,)."""
-    for i in range(r_edge.shape[0]):
-        out[i] = damping(r_edge[i], R[i], h[i], tau[i], n[i])
-
-
-@numba.njit(cache=True, error_model="numpy")
 def inertia_n1(c, R, r_edge, h, rho, delta, I_delta):
-    """Moment of inertia of the Bonnet mode, order n = 1, exact in h/R within KL kinematics, plus the aging term I_delta delta^2 [kg m^2]; and its leading (membrane, O(h)) part. Returns (I, I_leading)."""
+    """Moment of inertia of the Bonnet mode, order n = 1, exact in h/R within KL kinematics, plus the aging term I_delta delta^2 [kg m^2]; and its leading (membrane, O(h)) part. Returns (I, I_leading). 68 operations."""
     t0 = (r_edge*r_edge*r_edge*r_edge)
     t1 = (R*R)
     t2 = (1.0/t1)
@@ -86,17 +56,8 @@ def inertia_n1(c, R, r_edge, h, rho, delta, I_delta):
 
 
 @numba.njit(cache=True, error_model="numpy")
-def inertia_n1_array(c, R, r_edge, h, rho, delta, I_delta, out):
-    """inertia_n1 over 1-D arrays of equal length n; out has shape (n, 2)."""
-    for i in range(c.shape[0]):
-        v = inertia_n1(c[i], R[i], r_edge[i], h[i], rho[i], delta[i], I_delta[i])
-        out[i, 0] = v[0]
-        out[i, 1] = v[1]
-
-
-@numba.njit(cache=True, error_model="numpy")
 def inertia_n2(c, R, r_edge, h, rho, delta, I_delta):
-    """Moment of inertia of the Bonnet mode, order n = 2, exact in h/R within KL kinematics, plus the aging term I_delta delta^2 [kg m^2]; and its leading (membrane, O(h)) part. Returns (I, I_leading)."""
+    """Moment of inertia of the Bonnet mode, order n = 2, exact in h/R within KL kinematics, plus the aging term I_delta delta^2 [kg m^2]; and its leading (membrane, O(h)) part. Returns (I, I_leading). 70 operations."""
     t0 = r_edge**6
     t1 = (1.0/(R*R*R*R))
     t2 = math.pi*rho
@@ -114,17 +75,8 @@ def inertia_n2(c, R, r_edge, h, rho, delta, I_delta):
 
 
 @numba.njit(cache=True, error_model="numpy")
-def inertia_n2_array(c, R, r_edge, h, rho, delta, I_delta, out):
-    """inertia_n2 over 1-D arrays of equal length n; out has shape (n, 2)."""
-    for i in range(c.shape[0]):
-        v = inertia_n2(c[i], R[i], r_edge[i], h[i], rho[i], delta[i], I_delta[i])
-        out[i, 0] = v[0]
-        out[i, 1] = v[1]
-
-
-@numba.njit(cache=True, error_model="numpy")
 def pendulum_constants(I, beta, k):
-    """f0 [Hz], t_relax = I/beta [s], f_D [Hz] (NaN when overdamped, k I < beta^2), and omega0 t_relax (> 1: underdamped). Returns (f0, t_relax, f_D, omega0_t_relax)."""
+    """f0 [Hz], t_relax = I/beta [s], f_D [Hz] (NaN when overdamped, k I < beta^2), and omega0 t_relax (> 1: underdamped). Returns (f0, t_relax, f_D, omega0_t_relax). 19 operations."""
     t0 = math.sqrt(k)
     t1 = math.sqrt(I)
     t2 = (0.5)/math.pi
@@ -133,24 +85,6 @@ def pendulum_constants(I, beta, k):
 
 
 @numba.njit(cache=True, error_model="numpy")
-def pendulum_constants_array(I, beta, k, out):
-    """pendulum_constants over 1-D arrays of equal length n; out has shape (n, 4)."""
-    for i in range(I.shape[0]):
-        v = pendulum_constants(I[i], beta[i], k[i])
-        out[i, 0] = v[0]
-        out[i, 1] = v[1]
-        out[i, 2] = v[2]
-        out[i, 3] = v[3]
-
-
-@numba.njit(cache=True, error_model="numpy")
 def critical_aging(I, beta, k_1):
-    """delta_c = beta^2/(k_1 I) at omega0 t_relax = 1 for I_delta = 0 (k = delta k_1)."""
+    """delta_c = beta^2/(k_1 I) at omega0 t_relax = 1 for I_delta = 0 (k = delta k_1). 3 operations."""
     return (beta*beta)/(I*k_1)
-
-
-@numba.njit(cache=True, error_model="numpy")
-def critical_aging_array(I, beta, k_1, out):
-    """critical_aging over 1-D arrays of equal length n; out has shape (n,)."""
-    for i in range(I.shape[0]):
-        out[i] = critical_aging(I[i], beta[i], k_1[i])

@@ -2,8 +2,8 @@
 
 GENERATED FILE: DO NOT EDIT. Regenerate with `enneper-sym regenerate`.
 Derivation: derive/geometry.py derive(order=1)
-Derivation source sha256: d9d230cb987b5e66
-SymPy 1.14.0, generator 2
+Sources sha256: cd810957314c2025 (derive/codegen.py, derive/geometry.py, derive/phases.py, derive/record.py)
+SymPy 1.14.0; CodegenConfig(cse=True, cancellation_free=True, fastmath=False, error_model='numpy')
 """
 
 import math
@@ -13,7 +13,7 @@ import numba
 
 @numba.njit(cache=True, error_model="numpy")
 def surface_bare(r, phi, theta, c, R):
-    """X(theta) of the bare associate family. Returns (x, y, z)."""
+    """X(theta) of the bare associate family. Returns (x, y, z). 27 operations."""
     t0 = phi + theta
     t1 = c*r
     t2 = 3.0*phi + theta
@@ -33,7 +33,7 @@ def surface_bare_array(r, phi, theta, c, R, out):
 
 @numba.njit(cache=True, error_model="numpy")
 def surface_rigid(r, phi, theta, c, R):
-    """R_z(theta) X(theta): the constrained motion (radial tangent at the origin fixed). Returns (x, y, z)."""
+    """R_z(theta) X(theta): the constrained motion (radial tangent at the origin fixed). Returns (x, y, z). 27 operations."""
     t0 = c*r
     t1 = 3.0*phi + 2.0*theta
     t2 = (0.3333333333333333)*c*(r*r*r)/(R*R)
@@ -52,7 +52,7 @@ def surface_rigid_array(r, phi, theta, c, R, out):
 
 @numba.njit(cache=True, error_model="numpy")
 def unit_normal_bare(r, phi, theta, c, R):
-    """Unit normal of the bare family. Returns (x, y, z)."""
+    """Unit normal of the bare family. Returns (x, y, z). 15 operations."""
     t0 = (1.0/((R*R) + (r*r)))
     t1 = 2.0*R*r*t0
     return (t1*math.cos(phi), t1*math.sin(phi), t0*(-R + r)*(R + r),)
@@ -70,7 +70,7 @@ def unit_normal_bare_array(r, phi, theta, c, R, out):
 
 @numba.njit(cache=True, error_model="numpy")
 def unit_normal_rigid(r, phi, theta, c, R):
-    """Unit normal of the constrained motion. Returns (x, y, z)."""
+    """Unit normal of the constrained motion. Returns (x, y, z). 16 operations."""
     t0 = phi + theta
     t1 = (1.0/((R*R) + (r*r)))
     t2 = 2.0*R*r*t1
@@ -89,7 +89,7 @@ def unit_normal_rigid_array(r, phi, theta, c, R, out):
 
 @numba.njit(cache=True, error_model="numpy")
 def bonnet_velocity_rigid(r, phi, theta, c, R):
-    """dX/dtheta of the constrained motion (the Bonnet tangent field). Returns (x, y, z)."""
+    """dX/dtheta of the constrained motion (the Bonnet tangent field). Returns (x, y, z). 22 operations."""
     t0 = 3.0*phi + 2.0*theta
     t1 = (0.6666666666666666)*c*(r*r*r)/(R*R)
     return (t1*math.sin(t0), -t1*math.cos(t0), -c*(r*r)*math.sin(2.0*phi + theta)/R,)
@@ -107,7 +107,7 @@ def bonnet_velocity_rigid_array(r, phi, theta, c, R, out):
 
 @numba.njit(cache=True, error_model="numpy")
 def tangents_rigid(r, phi, theta, c, R):
-    """X_r and X_phi of the constrained motion. Returns (x_r, y_r, z_r, x_phi, y_phi, z_phi)."""
+    """X_r and X_phi of the constrained motion. Returns (x_r, y_r, z_r, x_phi, y_phi, z_phi). 41 operations."""
     t0 = c*math.cos(phi)
     t1 = 3.0*phi + 2.0*theta
     t2 = math.cos(t1)
@@ -138,7 +138,7 @@ def tangents_rigid_array(r, phi, theta, c, R, out):
 
 @numba.njit(cache=True, error_model="numpy")
 def metric(r, phi, theta, c, R):
-    """g_rr, g_rphi, g_phiphi (independent of theta). Returns (g_rr, g_rphi, g_phiphi)."""
+    """g_rr, g_rphi, g_phiphi (independent of theta). Returns (g_rr, g_rphi, g_phiphi). 8 operations."""
     t0 = (r*r)
     t1 = (c*c)*((1.0 + t0/(R*R))*(1.0 + t0/(R*R)))
     return (t1, 0.0, t0*t1,)
@@ -156,7 +156,7 @@ def metric_array(r, phi, theta, c, R, out):
 
 @numba.njit(cache=True, error_model="numpy")
 def second_fundamental_form(r, phi, theta, c, R):
-    """b_rr, b_rphi, b_phiphi in the paper's polar coordinates. Returns (b_rr, b_rphi, b_phiphi)."""
+    """b_rr, b_rphi, b_phiphi in the paper's polar coordinates. Returns (b_rr, b_rphi, b_phiphi). 12 operations."""
     t0 = 2.0*phi + theta
     t1 = 2.0*c/R
     t2 = t1*math.cos(t0)
@@ -175,7 +175,7 @@ def second_fundamental_form_array(r, phi, theta, c, R, out):
 
 @numba.njit(cache=True, error_model="numpy")
 def curvatures(r, phi, theta, c, R):
-    """H, K and the principal curvatures c_+ >= c_-. Returns (H, K, c_plus, c_minus)."""
+    """H, K and the principal curvatures c_+ >= c_-. Returns (H, K, c_plus, c_minus). 11 operations."""
     t0 = 2.0/(R*c*((1.0 + (r*r)/(R*R))*(1.0 + (r*r)/(R*R))))
     return (0.0, -(t0*t0), t0, -t0,)
 
@@ -193,7 +193,7 @@ def curvatures_array(r, phi, theta, c, R, out):
 
 @numba.njit(cache=True, error_model="numpy")
 def principal_direction_angle(r, phi, theta, c, R):
-    """Angle of the maximum principal direction from the reference phi = 0 axis."""
+    """Angle of the maximum principal direction from the reference phi = 0 axis. 9 operations."""
     t0 = 2.0*c/R
     return (0.5)*math.atan2(t0*math.sin(theta), -t0*math.cos(theta))
 

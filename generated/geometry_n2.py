@@ -2,8 +2,8 @@
 
 GENERATED FILE: DO NOT EDIT. Regenerate with `enneper-sym regenerate`.
 Derivation: derive/geometry.py derive(order=2)
-Derivation source sha256: d9d230cb987b5e66
-SymPy 1.14.0, generator 2
+Sources sha256: cd810957314c2025 (derive/codegen.py, derive/geometry.py, derive/phases.py, derive/record.py)
+SymPy 1.14.0; CodegenConfig(cse=True, cancellation_free=True, fastmath=False, error_model='numpy')
 """
 
 import math
@@ -13,7 +13,7 @@ import numba
 
 @numba.njit(cache=True, error_model="numpy")
 def surface_bare(r, phi, theta, c, R):
-    """X(theta) of the bare associate family. Returns (x, y, z)."""
+    """X(theta) of the bare associate family. Returns (x, y, z). 30 operations."""
     t0 = phi + theta
     t1 = c*r
     t2 = 5.0*phi + theta
@@ -33,7 +33,7 @@ def surface_bare_array(r, phi, theta, c, R, out):
 
 @numba.njit(cache=True, error_model="numpy")
 def surface_rigid(r, phi, theta, c, R):
-    """R_z(theta) X(theta): the constrained motion (radial tangent at the origin fixed). Returns (x, y, z)."""
+    """R_z(theta) X(theta): the constrained motion (radial tangent at the origin fixed). Returns (x, y, z). 30 operations."""
     t0 = c*r
     t1 = 5.0*phi + 2.0*theta
     t2 = (0.2)*c*r**5/(R*R*R*R)
@@ -52,7 +52,7 @@ def surface_rigid_array(r, phi, theta, c, R, out):
 
 @numba.njit(cache=True, error_model="numpy")
 def unit_normal_bare(r, phi, theta, c, R):
-    """Unit normal of the bare family. Returns (x, y, z)."""
+    """Unit normal of the bare family. Returns (x, y, z). 20 operations."""
     t0 = 2.0*phi
     t1 = (1.0/((R*R*R*R) + (r*r*r*r)))
     t2 = (R*R)
@@ -73,7 +73,7 @@ def unit_normal_bare_array(r, phi, theta, c, R, out):
 
 @numba.njit(cache=True, error_model="numpy")
 def unit_normal_rigid(r, phi, theta, c, R):
-    """Unit normal of the constrained motion. Returns (x, y, z)."""
+    """Unit normal of the constrained motion. Returns (x, y, z). 21 operations."""
     t0 = 2.0*phi + theta
     t1 = (1.0/((R*R*R*R) + (r*r*r*r)))
     t2 = (R*R)
@@ -94,7 +94,7 @@ def unit_normal_rigid_array(r, phi, theta, c, R, out):
 
 @numba.njit(cache=True, error_model="numpy")
 def bonnet_velocity_rigid(r, phi, theta, c, R):
-    """dX/dtheta of the constrained motion (the Bonnet tangent field). Returns (x, y, z)."""
+    """dX/dtheta of the constrained motion (the Bonnet tangent field). Returns (x, y, z). 25 operations."""
     t0 = 5.0*phi + 2.0*theta
     t1 = (0.4)*c*r**5/(R*R*R*R)
     return (t1*math.sin(t0), -t1*math.cos(t0), -0.6666666666666666*c*(r*r*r)*math.sin(3.0*phi + theta)/(R*R),)
@@ -112,7 +112,7 @@ def bonnet_velocity_rigid_array(r, phi, theta, c, R, out):
 
 @numba.njit(cache=True, error_model="numpy")
 def tangents_rigid(r, phi, theta, c, R):
-    """X_r and X_phi of the constrained motion. Returns (x_r, y_r, z_r, x_phi, y_phi, z_phi)."""
+    """X_r and X_phi of the constrained motion. Returns (x_r, y_r, z_r, x_phi, y_phi, z_phi). 44 operations."""
     t0 = c*math.cos(phi)
     t1 = 5.0*phi + 2.0*theta
     t2 = math.cos(t1)
@@ -142,7 +142,7 @@ def tangents_rigid_array(r, phi, theta, c, R, out):
 
 @numba.njit(cache=True, error_model="numpy")
 def metric(r, phi, theta, c, R):
-    """g_rr, g_rphi, g_phiphi (independent of theta). Returns (g_rr, g_rphi, g_phiphi)."""
+    """g_rr, g_rphi, g_phiphi (independent of theta). Returns (g_rr, g_rphi, g_phiphi). 9 operations."""
     t0 = (c*c)*((1.0 + (r*r*r*r)/(R*R*R*R))*(1.0 + (r*r*r*r)/(R*R*R*R)))
     return (t0, 0.0, (r*r)*t0,)
 
@@ -159,7 +159,7 @@ def metric_array(r, phi, theta, c, R, out):
 
 @numba.njit(cache=True, error_model="numpy")
 def second_fundamental_form(r, phi, theta, c, R):
-    """b_rr, b_rphi, b_phiphi in the paper's polar coordinates. Returns (b_rr, b_rphi, b_phiphi)."""
+    """b_rr, b_rphi, b_phiphi in the paper's polar coordinates. Returns (b_rr, b_rphi, b_phiphi). 15 operations."""
     t0 = 3.0*phi + theta
     t1 = 4.0*c/(R*R)
     t2 = t1*math.cos(t0)
@@ -178,7 +178,7 @@ def second_fundamental_form_array(r, phi, theta, c, R, out):
 
 @numba.njit(cache=True, error_model="numpy")
 def curvatures(r, phi, theta, c, R):
-    """H, K and the principal curvatures c_+ >= c_-. Returns (H, K, c_plus, c_minus)."""
+    """H, K and the principal curvatures c_+ >= c_-. Returns (H, K, c_plus, c_minus). 13 operations."""
     t0 = 4.0*r/((R*R)*c*((1.0 + (r*r*r*r)/(R*R*R*R))*(1.0 + (r*r*r*r)/(R*R*R*R))))
     return (0.0, -(t0*t0), t0, -t0,)
 
@@ -196,7 +196,7 @@ def curvatures_array(r, phi, theta, c, R, out):
 
 @numba.njit(cache=True, error_model="numpy")
 def principal_direction_angle(r, phi, theta, c, R):
-    """Angle of the maximum principal direction from the reference phi = 0 axis."""
+    """Angle of the maximum principal direction from the reference phi = 0 axis. 12 operations."""
     t0 = phi + theta
     t1 = 4.0*c*r/(R*R)
     return (0.5)*math.atan2(t1*math.sin(t0), -t1*math.cos(t0))

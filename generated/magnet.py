@@ -2,18 +2,21 @@
 
 GENERATED FILE: DO NOT EDIT. Regenerate with `enneper-sym regenerate`.
 Derivation: derive/magnet.py derive()
-Derivation source sha256: 0cb04c7a6e96f6d2
-SymPy 1.14.0, generator 2
+Sources sha256: 20752001c561c69b (derive/__init__.py, derive/codegen.py, derive/geometry.py, derive/magnet.py, derive/phases.py, derive/record.py)
+SymPy 1.14.0; CodegenConfig(cse=True, cancellation_free=True, fastmath=False, error_model='numpy')
 """
 
 import math
 
 import numba
 
+DIPOLE_ENERGY_P = ('f', 'r_m', 'phi_m', 'theta_bar', 'c', 'R', 'd', 'm1', 'm2', 'mu0', 'a_h', 'a_t', 'a_z', 'b_h', 'b_t', 'b_z')
+DIPOLE_TORQUE_P = ('f', 'r_m', 'phi_m', 'theta_bar', 'c', 'R', 'd', 'm1', 'm2', 'mu0', 'a_h', 'a_t', 'a_z', 'b_h', 'b_t', 'b_z')
+
 
 @numba.njit(cache=True, error_model="numpy")
-def dipole_energy(theta, t, f, r_m, phi_m, theta_bar, c, R, d, m1, m2, mu0, a_h, a_t, a_z, b_h, b_t, b_z):
-    """Point-dipole energy U(theta, t) (J) of the sheet and rotor magnets."""
+def _dipole_energy_scalars(theta, t, f, r_m, phi_m, theta_bar, c, R, d, m1, m2, mu0, a_h, a_t, a_z, b_h, b_t, b_z):
+    """dipole_energy on scalar arguments."""
     t0 = (R*R)
     t1 = (1.0/t0)
     t2 = (r_m*r_m*r_m*r_m)
@@ -64,16 +67,31 @@ def dipole_energy(theta, t, f, r_m, phi_m, theta_bar, c, R, d, m1, m2, mu0, a_h,
     return t43*(t22*(t23*t25 + t28*t33 + t34*t36) - t41*(-t23*t37 + t28*t38 + t34*t39))*math.cos(t42) + t43*(t22*(t25*t44 + t33*t45 + t36*t46) - t41*(-t37*t44 + t38*t45 + t39*t46))*math.sin(t42)
 
 
-@numba.njit(cache=True, error_model="numpy")
-def dipole_energy_array(theta, t, f, r_m, phi_m, theta_bar, c, R, d, m1, m2, mu0, a_h, a_t, a_z, b_h, b_t, b_z, out):
-    """dipole_energy over 1-D arrays of equal length n; out has shape (n,)."""
-    for i in range(theta.shape[0]):
-        out[i] = dipole_energy(theta[i], t[i], f[i], r_m[i], phi_m[i], theta_bar[i], c[i], R[i], d[i], m1[i], m2[i], mu0[i], a_h[i], a_t[i], a_z[i], b_h[i], b_t[i], b_z[i])
+@numba.njit(cache=True, error_model="numpy", inline='always')
+def dipole_energy(theta, t, p):
+    """Point-dipole energy U(theta, t) (J) of the sheet and rotor magnets. 157 operations."""
+    f = p[0]
+    r_m = p[1]
+    phi_m = p[2]
+    theta_bar = p[3]
+    c = p[4]
+    R = p[5]
+    d = p[6]
+    m1 = p[7]
+    m2 = p[8]
+    mu0 = p[9]
+    a_h = p[10]
+    a_t = p[11]
+    a_z = p[12]
+    b_h = p[13]
+    b_t = p[14]
+    b_z = p[15]
+    return _dipole_energy_scalars(theta, t, f, r_m, phi_m, theta_bar, c, R, d, m1, m2, mu0, a_h, a_t, a_z, b_h, b_t, b_z)
 
 
 @numba.njit(cache=True, error_model="numpy")
-def dipole_torque(theta, t, f, r_m, phi_m, theta_bar, c, R, d, m1, m2, mu0, a_h, a_t, a_z, b_h, b_t, b_z):
-    """Generalized torque Q = -dU/dtheta (N m) on the Bonnet angle."""
+def _dipole_torque_scalars(theta, t, f, r_m, phi_m, theta_bar, c, R, d, m1, m2, mu0, a_h, a_t, a_z, b_h, b_t, b_z):
+    """dipole_torque on scalar arguments."""
     t0 = theta + theta_bar
     t1 = 2.0*phi_m + t0
     t2 = math.cos(t1)
@@ -162,16 +180,38 @@ def dipole_torque(theta, t, f, r_m, phi_m, theta_bar, c, R, d, m1, m2, mu0, a_h,
     return -t75*(t28*(t31*t38 - t39*t42) + t43*t52*(t31*t42 + t38*t39 + t53*t54) - t66*(t35*t59 - t41*t60 + t44*t57) - t69*t71 - t69*t73)*math.cos(t74) - t75*(t28*(t31*t78 - t39*t81) + t43*t52*(t31*t81 + t39*t78 + t54*t82) - t66*(t44*t83 + t59*t77 - t60*t80) - t71*t84 - t73*t84)*math.sin(t74)
 
 
+@numba.njit(cache=True, error_model="numpy", inline='always')
+def dipole_torque(theta, t, p):
+    """Generalized torque Q = -dU/dtheta (N m) on the Bonnet angle. 242 operations."""
+    f = p[0]
+    r_m = p[1]
+    phi_m = p[2]
+    theta_bar = p[3]
+    c = p[4]
+    R = p[5]
+    d = p[6]
+    m1 = p[7]
+    m2 = p[8]
+    mu0 = p[9]
+    a_h = p[10]
+    a_t = p[11]
+    a_z = p[12]
+    b_h = p[13]
+    b_t = p[14]
+    b_z = p[15]
+    return _dipole_torque_scalars(theta, t, f, r_m, phi_m, theta_bar, c, R, d, m1, m2, mu0, a_h, a_t, a_z, b_h, b_t, b_z)
+
+
 @numba.njit(cache=True, error_model="numpy")
-def dipole_torque_array(theta, t, f, r_m, phi_m, theta_bar, c, R, d, m1, m2, mu0, a_h, a_t, a_z, b_h, b_t, b_z, out):
+def dipole_torque_array(theta, t, p, out):
     """dipole_torque over 1-D arrays of equal length n; out has shape (n,)."""
     for i in range(theta.shape[0]):
-        out[i] = dipole_torque(theta[i], t[i], f[i], r_m[i], phi_m[i], theta_bar[i], c[i], R[i], d[i], m1[i], m2[i], mu0[i], a_h[i], a_t[i], a_z[i], b_h[i], b_t[i], b_z[i])
+        out[i] = dipole_torque(theta[i], t[i], p)
 
 
 @numba.njit(cache=True, error_model="numpy")
 def magnet_pose(theta, r_m, phi_m, theta_bar, c, R, d):
-    """Sheet magnet position and moment direction, rotor centre and e_h (lab frame). Returns (Px, Py, Pz, nx, ny, nz, Sx, Sy, Sz, ehx, ehy, ehz)."""
+    """Sheet magnet position and moment direction, rotor centre and e_h (lab frame). Returns (Px, Py, Pz, nx, ny, nz, Sx, Sy, Sz, ehx, ehy, ehz). 76 operations."""
     t0 = c*r_m
     t1 = t0*math.cos(phi_m)
     t2 = 2.0*theta_bar
@@ -192,22 +232,3 @@ def magnet_pose(theta, r_m, phi_m, theta_bar, c, R, d):
     t17 = t16*(t1 - t7*math.cos(t3))
     t18 = t16*(-t7*math.sin(t3) - t8)
     return (t1 - t7*math.cos(t4), -t7*math.sin(t4) - t8, c*t9*math.cos(2.0*phi_m + t10)/R, t13*math.cos(t11), t13*math.sin(t11), t12*(-R + r_m)*(R + r_m), t15*t17, t15*t18, 0.0, t17, t18, 0.0,)
-
-
-@numba.njit(cache=True, error_model="numpy")
-def magnet_pose_array(theta, r_m, phi_m, theta_bar, c, R, d, out):
-    """magnet_pose over 1-D arrays of equal length n; out has shape (n, 12)."""
-    for i in range(theta.shape[0]):
-        v = magnet_pose(theta[i], r_m[i], phi_m[i], theta_bar[i], c[i], R[i], d[i])
-        out[i, 0] = v[0]
-        out[i, 1] = v[1]
-        out[i, 2] = v[2]
-        out[i, 3] = v[3]
-        out[i, 4] = v[4]
-        out[i, 5] = v[5]
-        out[i, 6] = v[6]
-        out[i, 7] = v[7]
-        out[i, 8] = v[8]
-        out[i, 9] = v[9]
-        out[i, 10] = v[10]
-        out[i, 11] = v[11]

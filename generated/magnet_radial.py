@@ -2,18 +2,21 @@
 
 GENERATED FILE: DO NOT EDIT. Regenerate with `enneper-sym regenerate`.
 Derivation: derive/magnet.py derive(moment='radial')
-Derivation source sha256: 0cb04c7a6e96f6d2
-SymPy 1.14.0, generator 2
+Sources sha256: 20752001c561c69b (derive/__init__.py, derive/codegen.py, derive/geometry.py, derive/magnet.py, derive/phases.py, derive/record.py)
+SymPy 1.14.0; CodegenConfig(cse=True, cancellation_free=True, fastmath=False, error_model='numpy')
 """
 
 import math
 
 import numba
 
+DIPOLE_ENERGY_P = ('f', 'r_m', 'phi_m', 'theta_bar', 'c', 'R', 'd', 'm1', 'm2', 'mu0', 'a_h', 'a_t', 'a_z', 'b_h', 'b_t', 'b_z')
+DIPOLE_TORQUE_P = ('f', 'r_m', 'phi_m', 'theta_bar', 'c', 'R', 'd', 'm1', 'm2', 'mu0', 'a_h', 'a_t', 'a_z', 'b_h', 'b_t', 'b_z')
+
 
 @numba.njit(cache=True, error_model="numpy")
-def dipole_energy(theta, t, f, r_m, phi_m, theta_bar, c, R, d, m1, m2, mu0, a_h, a_t, a_z, b_h, b_t, b_z):
-    """Point-dipole energy U(theta, t) (J) of the sheet and rotor magnets."""
+def _dipole_energy_scalars(theta, t, f, r_m, phi_m, theta_bar, c, R, d, m1, m2, mu0, a_h, a_t, a_z, b_h, b_t, b_z):
+    """dipole_energy on scalar arguments."""
     t0 = (r_m*r_m*r_m*r_m)
     t1 = (R*R)
     t2 = (1.0/t1)
@@ -71,16 +74,31 @@ def dipole_energy(theta, t, f, r_m, phi_m, theta_bar, c, R, d, m1, m2, mu0, a_h,
     return t50*(t27*(t29*t32 + t35*t40 + t41*t43) - t48*(-t29*t44 + t35*t46 + t41*t45))*math.cos(t49) + t50*(t27*(t32*t51 + t40*t52 + t43*t53) - t48*(-t44*t51 + t45*t53 + t46*t52))*math.sin(t49)
 
 
-@numba.njit(cache=True, error_model="numpy")
-def dipole_energy_array(theta, t, f, r_m, phi_m, theta_bar, c, R, d, m1, m2, mu0, a_h, a_t, a_z, b_h, b_t, b_z, out):
-    """dipole_energy over 1-D arrays of equal length n; out has shape (n,)."""
-    for i in range(theta.shape[0]):
-        out[i] = dipole_energy(theta[i], t[i], f[i], r_m[i], phi_m[i], theta_bar[i], c[i], R[i], d[i], m1[i], m2[i], mu0[i], a_h[i], a_t[i], a_z[i], b_h[i], b_t[i], b_z[i])
+@numba.njit(cache=True, error_model="numpy", inline='always')
+def dipole_energy(theta, t, p):
+    """Point-dipole energy U(theta, t) (J) of the sheet and rotor magnets. 161 operations."""
+    f = p[0]
+    r_m = p[1]
+    phi_m = p[2]
+    theta_bar = p[3]
+    c = p[4]
+    R = p[5]
+    d = p[6]
+    m1 = p[7]
+    m2 = p[8]
+    mu0 = p[9]
+    a_h = p[10]
+    a_t = p[11]
+    a_z = p[12]
+    b_h = p[13]
+    b_t = p[14]
+    b_z = p[15]
+    return _dipole_energy_scalars(theta, t, f, r_m, phi_m, theta_bar, c, R, d, m1, m2, mu0, a_h, a_t, a_z, b_h, b_t, b_z)
 
 
 @numba.njit(cache=True, error_model="numpy")
-def dipole_torque(theta, t, f, r_m, phi_m, theta_bar, c, R, d, m1, m2, mu0, a_h, a_t, a_z, b_h, b_t, b_z):
-    """Generalized torque Q = -dU/dtheta (N m) on the Bonnet angle."""
+def _dipole_torque_scalars(theta, t, f, r_m, phi_m, theta_bar, c, R, d, m1, m2, mu0, a_h, a_t, a_z, b_h, b_t, b_z):
+    """dipole_torque on scalar arguments."""
     t0 = (R*R)
     t1 = (1.0/t0)
     t2 = 2.0*phi_m + theta + theta_bar
@@ -171,16 +189,38 @@ def dipole_torque(theta, t, f, r_m, phi_m, theta_bar, c, R, d, m1, m2, mu0, a_h,
     return -t79*(t31*(2.0*m1*m2*t1*t13*t19*t36*t46 - t33*t40 - t44*t45) + t53*t69*(t39*t70 + t44*t60 + t52*t58) - t62*(-t16*t51*t52 + t33*t49 + t44*t50*t51) - t73*t75 - t73*t77)*math.cos(t78) - t79*(t31*(2.0*m1*m2*t1*t13*t19*t36*t83 - t40*t80 - t45*t82) + t53*t69*(m2*t58*t83 + t39*t85 + t60*t82) - t62*(-t16*t83*t84 + t49*t80 + t50*t81*t84) - t75*t86 - t77*t86)*math.sin(t78)
 
 
+@numba.njit(cache=True, error_model="numpy", inline='always')
+def dipole_torque(theta, t, p):
+    """Generalized torque Q = -dU/dtheta (N m) on the Bonnet angle. 271 operations."""
+    f = p[0]
+    r_m = p[1]
+    phi_m = p[2]
+    theta_bar = p[3]
+    c = p[4]
+    R = p[5]
+    d = p[6]
+    m1 = p[7]
+    m2 = p[8]
+    mu0 = p[9]
+    a_h = p[10]
+    a_t = p[11]
+    a_z = p[12]
+    b_h = p[13]
+    b_t = p[14]
+    b_z = p[15]
+    return _dipole_torque_scalars(theta, t, f, r_m, phi_m, theta_bar, c, R, d, m1, m2, mu0, a_h, a_t, a_z, b_h, b_t, b_z)
+
+
 @numba.njit(cache=True, error_model="numpy")
-def dipole_torque_array(theta, t, f, r_m, phi_m, theta_bar, c, R, d, m1, m2, mu0, a_h, a_t, a_z, b_h, b_t, b_z, out):
+def dipole_torque_array(theta, t, p, out):
     """dipole_torque over 1-D arrays of equal length n; out has shape (n,)."""
     for i in range(theta.shape[0]):
-        out[i] = dipole_torque(theta[i], t[i], f[i], r_m[i], phi_m[i], theta_bar[i], c[i], R[i], d[i], m1[i], m2[i], mu0[i], a_h[i], a_t[i], a_z[i], b_h[i], b_t[i], b_z[i])
+        out[i] = dipole_torque(theta[i], t[i], p)
 
 
 @numba.njit(cache=True, error_model="numpy")
 def magnet_pose(theta, r_m, phi_m, theta_bar, c, R, d):
-    """Sheet magnet position and moment direction, rotor centre and e_h (lab frame). Returns (Px, Py, Pz, nx, ny, nz, Sx, Sy, Sz, ehx, ehy, ehz)."""
+    """Sheet magnet position and moment direction, rotor centre and e_h (lab frame). Returns (Px, Py, Pz, nx, ny, nz, Sx, Sy, Sz, ehx, ehy, ehz). 79 operations."""
     t0 = c*math.cos(phi_m)
     t1 = r_m*t0
     t2 = 2.0*theta_bar
@@ -207,22 +247,3 @@ def magnet_pose(theta, r_m, phi_m, theta_bar, c, R, d):
     t23 = t22*(t1 - t9*math.cos(t3))
     t24 = t22*(-t11 - t9*math.sin(t3))
     return (t1 - t5*t9, -t11 - t12*t9, c*t13*t14, t19*(t0 - t16*t5), t19*(-t10 - t12*t16), 2.0*r_m*t14*t18, t21*t23, t21*t24, 0.0, t23, t24, 0.0,)
-
-
-@numba.njit(cache=True, error_model="numpy")
-def magnet_pose_array(theta, r_m, phi_m, theta_bar, c, R, d, out):
-    """magnet_pose over 1-D arrays of equal length n; out has shape (n, 12)."""
-    for i in range(theta.shape[0]):
-        v = magnet_pose(theta[i], r_m[i], phi_m[i], theta_bar[i], c[i], R[i], d[i])
-        out[i, 0] = v[0]
-        out[i, 1] = v[1]
-        out[i, 2] = v[2]
-        out[i, 3] = v[3]
-        out[i, 4] = v[4]
-        out[i, 5] = v[5]
-        out[i, 6] = v[6]
-        out[i, 7] = v[7]
-        out[i, 8] = v[8]
-        out[i, 9] = v[9]
-        out[i, 10] = v[10]
-        out[i, 11] = v[11]

@@ -2,34 +2,68 @@
 
 GENERATED FILE: DO NOT EDIT. Regenerate with `enneper-sym regenerate`.
 Derivation: derive/mathieu.py derive()
-Derivation source sha256: 9ad0b7b9c0398894
-SymPy 1.14.0, generator 2
+Sources sha256: c7d1d503ff660dd7 (derive/__init__.py, derive/codegen.py, derive/geometry.py, derive/magnet.py, derive/mathieu.py, derive/phases.py, derive/record.py)
+SymPy 1.14.0; CodegenConfig(cse=True, cancellation_free=True, fastmath=False, error_model='numpy')
 """
 
 import math
 
 import numba
 
+MATHIEU_SYSTEM_Y = ('x', 'v')
+MATHIEU_SYSTEM_P = ('eps_mu', 'eps_gamma', 'w', 'phase_g', 'eps_F', 'phase_F')
+MATHIEU_VARIATIONAL_Y = ('phi_11', 'phi_21', 'phi_12', 'phi_22')
+MATHIEU_VARIATIONAL_P = ('eps_mu', 'eps_gamma', 'w', 'phase_g')
+MATHIEU_SYSTEM_SIZE = 2
+MATHIEU_VARIATIONAL_SIZE = 4
+
 
 @numba.njit(cache=True, error_model="numpy")
-def mathieu_rhs(tbar, x, v, eps_mu, eps_gamma, w, phase_g, eps_F, phase_F):
-    """Right-hand side (x', v') of the forced Mathieu equation in tbar = omega0 t. Returns (dx, dv)."""
+def _mathieu_system_scalars(tbar, x, v, eps_mu, eps_gamma, w, phase_g, eps_F, phase_F):
+    """mathieu_system on scalar arguments."""
     t0 = tbar*w
     return (v, eps_F*math.cos(phase_F + t0) - 2.0*eps_mu*v - x*(eps_gamma*math.cos(phase_g + t0) + 1.0),)
 
 
+@numba.njit(cache=True, error_model="numpy", inline='always')
+def mathieu_system(tbar, y, p, out):
+    """Right-hand side (x', v') of the forced Mathieu equation in tbar = omega0 t. Writes (dx, dv) into out. 13 operations."""
+    x = y[0]
+    v = y[1]
+    eps_mu = p[0]
+    eps_gamma = p[1]
+    w = p[2]
+    phase_g = p[3]
+    eps_F = p[4]
+    phase_F = p[5]
+    out[0], out[1] = _mathieu_system_scalars(tbar, x, v, eps_mu, eps_gamma, w, phase_g, eps_F, phase_F)
+
+
 @numba.njit(cache=True, error_model="numpy")
-def mathieu_rhs_array(tbar, x, v, eps_mu, eps_gamma, w, phase_g, eps_F, phase_F, out):
-    """mathieu_rhs over 1-D arrays of equal length n; out has shape (n, 2)."""
-    for i in range(tbar.shape[0]):
-        v = mathieu_rhs(tbar[i], x[i], v[i], eps_mu[i], eps_gamma[i], w[i], phase_g[i], eps_F[i], phase_F[i])
-        out[i, 0] = v[0]
-        out[i, 1] = v[1]
+def _mathieu_variational_scalars(tbar, phi_11, phi_21, phi_12, phi_22, eps_mu, eps_gamma, w, phase_g):
+    """mathieu_variational on scalar arguments."""
+    t0 = 2.0*eps_mu
+    t1 = -eps_gamma*math.cos(phase_g + tbar*w) - 1.0
+    return (phi_21, phi_11*t1 - phi_21*t0, phi_22, phi_12*t1 - phi_22*t0,)
+
+
+@numba.njit(cache=True, error_model="numpy", inline='always')
+def mathieu_variational(tbar, y, p, out):
+    """Variational system Phi' = J(tbar) Phi of the Mathieu equation, Phi stored by columns (each column a solution (x, v)). Writes (dphi_11, dphi_21, dphi_12, dphi_22) into out. 13 operations."""
+    phi_11 = y[0]
+    phi_21 = y[1]
+    phi_12 = y[2]
+    phi_22 = y[3]
+    eps_mu = p[0]
+    eps_gamma = p[1]
+    w = p[2]
+    phase_g = p[3]
+    out[0], out[1], out[2], out[3] = _mathieu_variational_scalars(tbar, phi_11, phi_21, phi_12, phi_22, eps_mu, eps_gamma, w, phase_g)
 
 
 @numba.njit(cache=True, error_model="numpy")
 def magnetic_derivatives(r_m, phi_m, theta_bar, c, R, d, m1, m2, mu0, a_h, a_t, a_z, b_h, b_t, b_z):
-    """A'(0), B'(0), A''(0), B''(0) (J) of U = A(theta) cos(omega t) + B(theta) sin(omega t). Returns (A1, B1, A2, B2)."""
+    """A'(0), B'(0), A''(0), B''(0) (J) of U = A(theta) cos(omega t) + B(theta) sin(omega t). Returns (A1, B1, A2, B2). 469 operations."""
     t0 = 2.0*phi_m + theta_bar
     t1 = math.cos(t0)
     t2 = (t1*t1)
@@ -207,19 +241,8 @@ def magnetic_derivatives(r_m, phi_m, theta_bar, c, R, d, m1, m2, mu0, a_h, a_t, 
 
 
 @numba.njit(cache=True, error_model="numpy")
-def magnetic_derivatives_array(r_m, phi_m, theta_bar, c, R, d, m1, m2, mu0, a_h, a_t, a_z, b_h, b_t, b_z, out):
-    """magnetic_derivatives over 1-D arrays of equal length n; out has shape (n, 4)."""
-    for i in range(r_m.shape[0]):
-        v = magnetic_derivatives(r_m[i], phi_m[i], theta_bar[i], c[i], R[i], d[i], m1[i], m2[i], mu0[i], a_h[i], a_t[i], a_z[i], b_h[i], b_t[i], b_z[i])
-        out[i, 0] = v[0]
-        out[i, 1] = v[1]
-        out[i, 2] = v[2]
-        out[i, 3] = v[3]
-
-
-@numba.njit(cache=True, error_model="numpy")
 def mathieu_coefficients(f, r_m, phi_m, theta_bar, c, R, d, m1, m2, mu0, a_h, a_t, a_z, b_h, b_t, b_z, I, beta, k):
-    """Forced-Mathieu coefficients of the dipole-driven pendulum (eps = r_m / R). Returns (eps, mu, gamma, F, phase_g, phase_F, w, omega0, eps_mu, eps_gamma, eps_F)."""
+    """Forced-Mathieu coefficients of the dipole-driven pendulum (eps = r_m / R). Returns (eps, mu, gamma, F, phase_g, phase_F, w, omega0, eps_mu, eps_gamma, eps_F). 521 operations."""
     t0 = (1.0/R)
     t1 = r_m*t0
     t2 = math.sqrt(I)
@@ -414,51 +437,14 @@ def mathieu_coefficients(f, r_m, phi_m, theta_bar, c, R, d, m1, m2, mu0, a_h, a_
 
 
 @numba.njit(cache=True, error_model="numpy")
-def mathieu_coefficients_array(f, r_m, phi_m, theta_bar, c, R, d, m1, m2, mu0, a_h, a_t, a_z, b_h, b_t, b_z, I, beta, k, out):
-    """mathieu_coefficients over 1-D arrays of equal length n; out has shape (n, 11)."""
-    for i in range(f.shape[0]):
-        v = mathieu_coefficients(f[i], r_m[i], phi_m[i], theta_bar[i], c[i], R[i], d[i], m1[i], m2[i], mu0[i], a_h[i], a_t[i], a_z[i], b_h[i], b_t[i], b_z[i], I[i], beta[i], k[i])
-        out[i, 0] = v[0]
-        out[i, 1] = v[1]
-        out[i, 2] = v[2]
-        out[i, 3] = v[3]
-        out[i, 4] = v[4]
-        out[i, 5] = v[5]
-        out[i, 6] = v[6]
-        out[i, 7] = v[7]
-        out[i, 8] = v[8]
-        out[i, 9] = v[9]
-        out[i, 10] = v[10]
-
-
-@numba.njit(cache=True, error_model="numpy")
 def tongue_multiple_scales(epsilon, mu, gamma):
-    """2:1 tongue by multiple scales: sigma_minus, sigma_plus, w_minus, w_plus, gamma_c (NaN edges below threshold). Returns (sigma_minus, sigma_plus, w_minus, w_plus, gamma_c)."""
+    """2:1 tongue by multiple scales: sigma_minus, sigma_plus, w_minus, w_plus, gamma_c (NaN edges below threshold). Returns (sigma_minus, sigma_plus, w_minus, w_plus, gamma_c). 12 operations."""
     t0 = (0.5)*math.sqrt((gamma*gamma) - 16.0*(mu*mu))
     t1 = epsilon*t0
     return (-t0, t0, 2.0 - t1, t1 + 2.0, 4.0*mu,)
 
 
 @numba.njit(cache=True, error_model="numpy")
-def tongue_multiple_scales_array(epsilon, mu, gamma, out):
-    """tongue_multiple_scales over 1-D arrays of equal length n; out has shape (n, 5)."""
-    for i in range(epsilon.shape[0]):
-        v = tongue_multiple_scales(epsilon[i], mu[i], gamma[i])
-        out[i, 0] = v[0]
-        out[i, 1] = v[1]
-        out[i, 2] = v[2]
-        out[i, 3] = v[3]
-        out[i, 4] = v[4]
-
-
-@numba.njit(cache=True, error_model="numpy")
 def growth_rate_multiple_scales(epsilon, mu, gamma, sigma):
-    """Growth rate per unit tbar, eps (-mu + sqrt(gamma^2/16 - sigma^2/4)), w = 2 + eps sigma (NaN where the square root is imaginary)."""
+    """Growth rate per unit tbar, eps (-mu + sqrt(gamma^2/16 - sigma^2/4)), w = 2 + eps sigma (NaN where the square root is imaginary). 9 operations."""
     return epsilon*(-mu + math.sqrt((0.0625)*(gamma*gamma) - 0.25*(sigma*sigma)))
-
-
-@numba.njit(cache=True, error_model="numpy")
-def growth_rate_multiple_scales_array(epsilon, mu, gamma, sigma, out):
-    """growth_rate_multiple_scales over 1-D arrays of equal length n; out has shape (n,)."""
-    for i in range(epsilon.shape[0]):
-        out[i] = growth_rate_multiple_scales(epsilon[i], mu[i], gamma[i], sigma[i])

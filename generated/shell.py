@@ -2,8 +2,8 @@
 
 GENERATED FILE: DO NOT EDIT. Regenerate with `enneper-sym regenerate`.
 Derivation: derive/shell.py derive()
-Derivation source sha256: b5cbff8f5338aee6
-SymPy 1.14.0, generator 2
+Sources sha256: 3c929977425ab9d7 (derive/__init__.py, derive/codegen.py, derive/dimensions.py, derive/energy.py, derive/geometry.py, derive/phases.py, derive/record.py, derive/shell.py)
+SymPy 1.14.0; CodegenConfig(cse=True, cancellation_free=True, fastmath=False, error_model='numpy')
 """
 
 import math
@@ -13,7 +13,7 @@ import numba
 
 @numba.njit(cache=True, error_model="numpy")
 def reference_face(l0, l1, l2):
-    """Reference first form (11, 12, 22) and area of a face from its edge lengths (l_i opposite vertex i). Returns (abar_11, abar_12, abar_22, area)."""
+    """Reference first form (11, 12, 22) and area of a face from its edge lengths (l_i opposite vertex i). Returns (abar_11, abar_12, abar_22, area). 14 operations."""
     t0 = (l2*l2)
     t1 = (l1*l1)
     t2 = -0.5*(l0*l0) + (0.5)*t0 + (0.5)*t1
@@ -33,7 +33,7 @@ def reference_face_array(l0, l1, l2, out):
 
 @numba.njit(cache=True, error_model="numpy")
 def energy_interior(x0, y0, z0, x1, y1, z1, x2, y2, z2, x3, y3, z3, x4, y4, z4, x5, y5, z5, abar_11, abar_12, abar_22, bbar_11, bbar_12, bbar_22, h, Y, nu):
-    """Elastic energy (J) of an interior face (six vertices: the face, then the three across its edges)."""
+    """Elastic energy (J) of an interior face (six vertices: the face, then the three across its edges). 305 operations."""
     t0 = abar_11*abar_22 - (abar_12*abar_12)
     t1 = -x2
     t2 = -t1 - x0
@@ -135,7 +135,7 @@ def energy_interior_array(x0, y0, z0, x1, y1, z1, x2, y2, z2, x3, y3, z3, x4, y4
 
 @numba.njit(cache=True, error_model="numpy")
 def element_interior(x0, y0, z0, x1, y1, z1, x2, y2, z2, x3, y3, z3, x4, y4, z4, x5, y5, z5, abar_11, abar_12, abar_22, bbar_11, bbar_12, bbar_22, h, Y, nu):
-    """Energy (J), gradient (18) and row-major upper-triangle Hessian (171) of an interior face (six vertices: the face, then the three across its edges); dofs are the vertices' (x, y, z) in slot order. Returns (energy, g0, g1, g2, g3, g4, g5, g6, g7, g8, g9, g10, g11, g12, g13, g14, g15, g16, g17, H0_0, H0_1, H0_2, H0_3, H0_4, H0_5, H0_6, H0_7, H0_8, H0_9, H0_10, H0_11, H0_12, H0_13, H0_14, H0_15, H0_16, H0_17, H1_1, H1_2, H1_3, H1_4, H1_5, H1_6, H1_7, H1_8, H1_9, H1_10, H1_11, H1_12, H1_13, H1_14, H1_15, H1_16, H1_17, H2_2, H2_3, H2_4, H2_5, H2_6, H2_7, H2_8, H2_9, H2_10, H2_11, H2_12, H2_13, H2_14, H2_15, H2_16, H2_17, H3_3, H3_4, H3_5, H3_6, H3_7, H3_8, H3_9, H3_10, H3_11, H3_12, H3_13, H3_14, H3_15, H3_16, H3_17, H4_4, H4_5, H4_6, H4_7, H4_8, H4_9, H4_10, H4_11, H4_12, H4_13, H4_14, H4_15, H4_16, H4_17, H5_5, H5_6, H5_7, H5_8, H5_9, H5_10, H5_11, H5_12, H5_13, H5_14, H5_15, H5_16, H5_17, H6_6, H6_7, H6_8, H6_9, H6_10, H6_11, H6_12, H6_13, H6_14, H6_15, H6_16, H6_17, H7_7, H7_8, H7_9, H7_10, H7_11, H7_12, H7_13, H7_14, H7_15, H7_16, H7_17, H8_8, H8_9, H8_10, H8_11, H8_12, H8_13, H8_14, H8_15, H8_16, H8_17, H9_9, H9_10, H9_11, H9_12, H9_13, H9_14, H9_15, H9_16, H9_17, H10_10, H10_11, H10_12, H10_13, H10_14, H10_15, H10_16, H10_17, H11_11, H11_12, H11_13, H11_14, H11_15, H11_16, H11_17, H12_12, H12_13, H12_14, H12_15, H12_16, H12_17, H13_13, H13_14, H13_15, H13_16, H13_17, H14_14, H14_15, H14_16, H14_17, H15_15, H15_16, H15_17, H16_16, H16_17, H17_17)."""
+    """Energy (J), gradient (18) and row-major upper-triangle Hessian (171) of an interior face (six vertices: the face, then the three across its edges); dofs are the vertices' (x, y, z) in slot order. Returns (energy, g0, g1, g2, g3, g4, g5, g6, g7, g8, g9, g10, g11, g12, g13, g14, g15, g16, g17, H0_0, H0_1, H0_2, H0_3, H0_4, H0_5, H0_6, H0_7, H0_8, H0_9, H0_10, H0_11, H0_12, H0_13, H0_14, H0_15, H0_16, H0_17, H1_1, H1_2, H1_3, H1_4, H1_5, H1_6, H1_7, H1_8, H1_9, H1_10, H1_11, H1_12, H1_13, H1_14, H1_15, H1_16, H1_17, H2_2, H2_3, H2_4, H2_5, H2_6, H2_7, H2_8, H2_9, H2_10, H2_11, H2_12, H2_13, H2_14, H2_15, H2_16, H2_17, H3_3, H3_4, H3_5, H3_6, H3_7, H3_8, H3_9, H3_10, H3_11, H3_12, H3_13, H3_14, H3_15, H3_16, H3_17, H4_4, H4_5, H4_6, H4_7, H4_8, H4_9, H4_10, H4_11, H4_12, H4_13, H4_14, H4_15, H4_16, H4_17, H5_5, H5_6, H5_7, H5_8, H5_9, H5_10, H5_11, H5_12, H5_13, H5_14, H5_15, H5_16, H5_17, H6_6, H6_7, H6_8, H6_9, H6_10, H6_11, H6_12, H6_13, H6_14, H6_15, H6_16, H6_17, H7_7, H7_8, H7_9, H7_10, H7_11, H7_12, H7_13, H7_14, H7_15, H7_16, H7_17, H8_8, H8_9, H8_10, H8_11, H8_12, H8_13, H8_14, H8_15, H8_16, H8_17, H9_9, H9_10, H9_11, H9_12, H9_13, H9_14, H9_15, H9_16, H9_17, H10_10, H10_11, H10_12, H10_13, H10_14, H10_15, H10_16, H10_17, H11_11, H11_12, H11_13, H11_14, H11_15, H11_16, H11_17, H12_12, H12_13, H12_14, H12_15, H12_16, H12_17, H13_13, H13_14, H13_15, H13_16, H13_17, H14_14, H14_15, H14_16, H14_17, H15_15, H15_16, H15_17, H16_16, H16_17, H17_17). 19965 operations."""
     t0 = -y0 + y1
     t1 = -z0 + z2
     t2 = -y0 + y2
@@ -4625,7 +4625,7 @@ def element_interior_array(x0, y0, z0, x1, y1, z1, x2, y2, z2, x3, y3, z3, x4, y
 
 @numba.njit(cache=True, error_model="numpy")
 def forms_interior(x0, y0, z0, x1, y1, z1, x2, y2, z2, x3, y3, z3, x4, y4, z4, x5, y5, z5):
-    """Discrete first and second fundamental forms (11, 12, 22) of an interior face (six vertices: the face, then the three across its edges). Returns (a11, a12, a22, II11, II12, II22)."""
+    """Discrete first and second fundamental forms (11, 12, 22) of an interior face (six vertices: the face, then the three across its edges). Returns (a11, a12, a22, II11, II12, II22). 197 operations."""
     t0 = x0 - x1
     t1 = -t0
     t2 = y0 - y1
@@ -4705,7 +4705,7 @@ def forms_interior_array(x0, y0, z0, x1, y1, z1, x2, y2, z2, x3, y3, z3, x4, y4,
 
 @numba.njit(cache=True, error_model="numpy")
 def energy_boundary(x0, y0, z0, x1, y1, z1, x2, y2, z2, x4, y4, z4, x5, y5, z5, abar_11, abar_12, abar_22, bbar_11, bbar_12, bbar_22, h, Y, nu):
-    """Elastic energy (J) of a face whose edge 0 (v1 v2) is on the plate's edge (five vertices: no v3)."""
+    """Elastic energy (J) of a face whose edge 0 (v1 v2) is on the plate's edge (five vertices: no v3). 256 operations."""
     t0 = abar_11*abar_22 - (abar_12*abar_12)
     t1 = -x0 + x2
     t2 = -y0 + y2
@@ -4787,7 +4787,7 @@ def energy_boundary_array(x0, y0, z0, x1, y1, z1, x2, y2, z2, x4, y4, z4, x5, y5
 
 @numba.njit(cache=True, error_model="numpy")
 def element_boundary(x0, y0, z0, x1, y1, z1, x2, y2, z2, x4, y4, z4, x5, y5, z5, abar_11, abar_12, abar_22, bbar_11, bbar_12, bbar_22, h, Y, nu):
-    """Energy (J), gradient (15) and row-major upper-triangle Hessian (120) of a face whose edge 0 (v1 v2) is on the plate's edge (five vertices: no v3); dofs are the vertices' (x, y, z) in slot order. Returns (energy, g0, g1, g2, g3, g4, g5, g6, g7, g8, g9, g10, g11, g12, g13, g14, H0_0, H0_1, H0_2, H0_3, H0_4, H0_5, H0_6, H0_7, H0_8, H0_9, H0_10, H0_11, H0_12, H0_13, H0_14, H1_1, H1_2, H1_3, H1_4, H1_5, H1_6, H1_7, H1_8, H1_9, H1_10, H1_11, H1_12, H1_13, H1_14, H2_2, H2_3, H2_4, H2_5, H2_6, H2_7, H2_8, H2_9, H2_10, H2_11, H2_12, H2_13, H2_14, H3_3, H3_4, H3_5, H3_6, H3_7, H3_8, H3_9, H3_10, H3_11, H3_12, H3_13, H3_14, H4_4, H4_5, H4_6, H4_7, H4_8, H4_9, H4_10, H4_11, H4_12, H4_13, H4_14, H5_5, H5_6, H5_7, H5_8, H5_9, H5_10, H5_11, H5_12, H5_13, H5_14, H6_6, H6_7, H6_8, H6_9, H6_10, H6_11, H6_12, H6_13, H6_14, H7_7, H7_8, H7_9, H7_10, H7_11, H7_12, H7_13, H7_14, H8_8, H8_9, H8_10, H8_11, H8_12, H8_13, H8_14, H9_9, H9_10, H9_11, H9_12, H9_13, H9_14, H10_10, H10_11, H10_12, H10_13, H10_14, H11_11, H11_12, H11_13, H11_14, H12_12, H12_13, H12_14, H13_13, H13_14, H14_14)."""
+    """Energy (J), gradient (15) and row-major upper-triangle Hessian (120) of a face whose edge 0 (v1 v2) is on the plate's edge (five vertices: no v3); dofs are the vertices' (x, y, z) in slot order. Returns (energy, g0, g1, g2, g3, g4, g5, g6, g7, g8, g9, g10, g11, g12, g13, g14, H0_0, H0_1, H0_2, H0_3, H0_4, H0_5, H0_6, H0_7, H0_8, H0_9, H0_10, H0_11, H0_12, H0_13, H0_14, H1_1, H1_2, H1_3, H1_4, H1_5, H1_6, H1_7, H1_8, H1_9, H1_10, H1_11, H1_12, H1_13, H1_14, H2_2, H2_3, H2_4, H2_5, H2_6, H2_7, H2_8, H2_9, H2_10, H2_11, H2_12, H2_13, H2_14, H3_3, H3_4, H3_5, H3_6, H3_7, H3_8, H3_9, H3_10, H3_11, H3_12, H3_13, H3_14, H4_4, H4_5, H4_6, H4_7, H4_8, H4_9, H4_10, H4_11, H4_12, H4_13, H4_14, H5_5, H5_6, H5_7, H5_8, H5_9, H5_10, H5_11, H5_12, H5_13, H5_14, H6_6, H6_7, H6_8, H6_9, H6_10, H6_11, H6_12, H6_13, H6_14, H7_7, H7_8, H7_9, H7_10, H7_11, H7_12, H7_13, H7_14, H8_8, H8_9, H8_10, H8_11, H8_12, H8_13, H8_14, H9_9, H9_10, H9_11, H9_12, H9_13, H9_14, H10_10, H10_11, H10_12, H10_13, H10_14, H11_11, H11_12, H11_13, H11_14, H12_12, H12_13, H12_14, H13_13, H13_14, H14_14). 14586 operations."""
     t0 = -y0 + y1
     t1 = -z0 + z2
     t2 = -y0 + y2
@@ -8094,7 +8094,7 @@ def element_boundary_array(x0, y0, z0, x1, y1, z1, x2, y2, z2, x4, y4, z4, x5, y
 
 @numba.njit(cache=True, error_model="numpy")
 def forms_boundary(x0, y0, z0, x1, y1, z1, x2, y2, z2, x4, y4, z4, x5, y5, z5):
-    """Discrete first and second fundamental forms (11, 12, 22) of a face whose edge 0 (v1 v2) is on the plate's edge (five vertices: no v3). Returns (a11, a12, a22, II11, II12, II22)."""
+    """Discrete first and second fundamental forms (11, 12, 22) of a face whose edge 0 (v1 v2) is on the plate's edge (five vertices: no v3). Returns (a11, a12, a22, II11, II12, II22). 148 operations."""
     t0 = x0 - x1
     t1 = -t0
     t2 = y0 - y1

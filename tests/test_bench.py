@@ -69,3 +69,43 @@ def test_alternatives_and_markdown(tiny, tmp_path):
                                 alt=alt, alt_ours=rows, trajectory_ratio=tr))
     assert "## Work-precision sets" in text and "nproc" in text
     assert report.plot_workprecision(rows, tmp_path)
+
+
+def test_hierarchy_mathieu_unchanged_by_the_integrator_library():
+    """bench/hierarchy's Mathieu trajectory, now `solve(system="mathieu")`, equals the RK4 +
+    cubic Hermite it used to hand-write (re-typed here in plain Python) to 1e-12."""
+    from enneper_sym import drive
+    from enneper_sym.bench import hierarchy
+
+    coef = drive.dimensionless(0.16, 1.0, 3.0, 0.5, phase_g=0.4, phase_F=-0.3, w=2.05)
+    a = (coef.eps_mu, coef.eps_gamma, coef.w, coef.phase_g, coef.eps_F, coef.phase_F)
+    tbar = np.linspace(0.0, 40.0, 333)
+    n = 4000
+    got = hierarchy.mathieu_trajectory(0.05, 0.0, tbar, n, coef)
+
+    def f(t, x, v):
+        return v, (-2 * a[0] * v - (1 + a[1] * math.cos(a[2] * t + a[3])) * x
+                   + a[4] * math.cos(a[2] * t + a[5]))
+
+    h = tbar[-1] / n
+    x, v, tb, out, j = 0.05, 0.0, 0.0, np.full(tbar.size, np.nan), 0
+    d0 = f(tb, x, v)
+    while j < tbar.size and tbar[j] <= 0.0:
+        out[j] = x
+        j += 1
+    for i in range(n):
+        k1 = d0
+        k2 = f(tb + h / 2, x + h / 2 * k1[0], v + h / 2 * k1[1])
+        k3 = f(tb + h / 2, x + h / 2 * k2[0], v + h / 2 * k2[1])
+        k4 = f(tb + h, x + h * k3[0], v + h * k3[1])
+        x1 = x + h / 6 * (k1[0] + 2 * k2[0] + 2 * k3[0] + k4[0])
+        v1 = v + h / 6 * (k1[1] + 2 * k2[1] + 2 * k3[1] + k4[1])
+        t1 = tbar[-1] if i == n - 1 else (i + 1) * h
+        d1 = f(t1, x1, v1)
+        while j < tbar.size and tbar[j] <= t1 + 1e-12 * h:
+            s = (tbar[j] - tb) / h
+            out[j] = ((1 + 2 * s) * (1 - s) ** 2 * x + s * (1 - s) ** 2 * h * d0[0]
+                      + s * s * (3 - 2 * s) * x1 + s * s * (s - 1) * h * d1[0])
+            j += 1
+        x, v, tb, d0 = x1, v1, t1, d1
+    assert np.max(np.abs(got - out)) <= 1e-12 * np.max(np.abs(out))

@@ -45,15 +45,6 @@ def test_shaking_and_gravity_are_derived_zero_in_the_ledger():
     assert set(E.DERIVED_ZERO.values()) == {"dynamics.coupling.translations"}
 
 
-def test_shaking_and_gravity_do_not_change_the_force():
-    base = E.make_effects([I, K], damping=[1e-7])
-    both = E.make_effects([I, K], damping=[1e-7], shaking=[1e-3, 5.0, 0, 0, 1],
-                          gravity=[0, 0, -9.81])
-    for theta, omega in STATES:
-        assert np.array_equal(E.evaluate(0.3, [theta, omega], base),
-                              E.evaluate(0.3, [theta, omega], both))
-
-
 def test_energies_are_the_generated_kernels():
     y = np.array([[0.2, -2.0, 3.1], [1.0, 0.0, -5.0]])
     out = E.energy(y, [I, K])
@@ -69,7 +60,7 @@ def test_absent_effects_are_not_compiled_in():
     E.evaluate(0.0, [0.1, 0.2], E.make_effects([I, K]))
     E.evaluate(0.0, [0.1, 0.2], E.make_effects([I, K], damping=[1e-7]))
     sigs = [str(s[2]) for s in E.rhs.signatures]
-    assert any("none, none, none, none" in s for s in sigs)
+    assert any("none, none" in s for s in sigs)
 
 
 @pytest.mark.parametrize("bad, message", [
@@ -87,16 +78,14 @@ def test_make_effects_refuses(bad, message):
         E.make_effects(**bad)
 
 
-@pytest.mark.skipif(not E.HAVE_DRIVE, reason="generated/magnet.py not generated yet")
 def test_drive_parameters_follow_the_generated_kernel():
     from enneper_sym.generated import magnet
 
     names = tuple(inspect.signature(magnet.dipole_torque.py_func).parameters)
-    assert names[:2] == ("theta", "t")
-    assert E.DRIVE_PARAMETERS == ("moment",) + names[2:]
+    assert names == ("theta", "t", "p")
+    assert E.DRIVE_PARAMETERS == magnet.DIPOLE_TORQUE_P + ("moment",)
 
 
-@pytest.mark.skipif(not E.HAVE_DRIVE, reason="generated/magnet.py not generated yet")
 @pytest.mark.parametrize("moment", ["normal", "radial"])
 def test_drive_adds_the_generated_torque(moment):
     import importlib
@@ -109,7 +98,7 @@ def test_drive_adds_the_generated_torque(moment):
     undriven = E.make_effects([I, K], damping=[1e-7])
     driven = E.make_effects([I, K], damping=[1e-7], drive=drive)
     for theta, omega in STATES:
-        q = module.dipole_torque(theta, 0.13, *values.values())
+        q = module.dipole_torque(theta, 0.13, drive[:-1])
         a = E.evaluate(0.13, [theta, omega], undriven)
         b = E.evaluate(0.13, [theta, omega], driven)
         assert b[0] == a[0] and b[1] == a[1] + q / I

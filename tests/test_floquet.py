@@ -119,3 +119,37 @@ def test_floquet_refuses_bad_input():
     with pytest.raises(ValueError, match="steps"):
         floquet.monodromy(0.1, 0.1, 2.0, steps=3)
     assert math.isnan(floquet.tongue_edges(0.1, 0.1)[0])  # below threshold
+
+
+def _plain_rk4_monodromy(eps_mu, eps_gamma, w, steps=floquet.DEFAULT_STEPS):
+    """The monodromy as floquet computed it before the integrator library (its own RK4 on
+    the scalar Mathieu right-hand side, two solutions), in plain Python: the reference for
+    'unchanged by the move to the emitted variational system'."""
+    n = int(math.ceil(steps * max(1.0, 2.0 / w)))
+    h = 2.0 * math.pi / w / n
+
+    def f(t, x, v):
+        return v, -2.0 * eps_mu * v - (1.0 + eps_gamma * math.cos(w * t)) * x
+
+    m = np.empty((2, 2))
+    for col, (x, v) in enumerate(((1.0, 0.0), (0.0, 1.0))):
+        for i in range(n):
+            t = i * h
+            k1 = f(t, x, v)
+            k2 = f(t + 0.5 * h, x + 0.5 * h * k1[0], v + 0.5 * h * k1[1])
+            k3 = f(t + 0.5 * h, x + 0.5 * h * k2[0], v + 0.5 * h * k2[1])
+            k4 = f(t + h, x + h * k3[0], v + h * k3[1])
+            x += h / 6.0 * (k1[0] + 2.0 * k2[0] + 2.0 * k3[0] + k4[0])
+            v += h / 6.0 * (k1[1] + 2.0 * k2[1] + 2.0 * k3[1] + k4[1])
+        m[:, col] = x, v
+    return m
+
+
+@pytest.mark.parametrize("eps_mu, eps_gamma, w", [(0.0, 0.3, 2.0), (0.05, 0.5, 1.7),
+                                                  (0.02, 1.2, 0.9)])
+def test_monodromy_unchanged_by_the_integrator_library(eps_mu, eps_gamma, w):
+    ref = _plain_rk4_monodromy(eps_mu, eps_gamma, w)
+    scale = np.max(np.abs(ref))
+    for got in (floquet.monodromy(eps_mu, eps_gamma, w),
+                floquet._monodromy(eps_mu, eps_gamma, w, 0.0, floquet.DEFAULT_STEPS)):
+        assert np.max(np.abs(got - ref)) <= 1e-12 * scale

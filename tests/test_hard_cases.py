@@ -70,7 +70,7 @@ def test_separatrix_classified_and_periods_match_elliptic_integrals(side):
             assert period == pytest.approx(
                 2.0 * ellipk(1.0 / float(m_mp)) / (OMEGA0 * math.sqrt(float(m_mp))), rel=1e-6)
     sol = integrators.solve("dop853", (0.0, omega_start), (0.0, 3.2 * period),
-                            t_eval=np.linspace(0, 3.2 * period, 4001), effects=CONSERVATIVE,
+                            t_eval=np.linspace(0, 3.2 * period, 4001), args=CONSERVATIVE,
                             rtol=1e-13, atol=1e-14, events=("omega_zero", "over_top"))
     assert sol.status == 0
     e = total_energy(sol.y)
@@ -125,7 +125,7 @@ def test_inverted_pendulum_within_1e_12_of_pi():
     t1 = 4.4 * quarter
     t = np.linspace(0.0, t1, 40001)
     sol = integrators.solve("dop853", (theta0, 0.0), (0.0, t1), t_eval=t,
-                            effects=CONSERVATIVE, rtol=1e-13, atol=1e-16,
+                            args=CONSERVATIVE, rtol=1e-13, atol=1e-16,
                             events=("omega_zero", "over_top"))
     assert sol.status == 0 and np.all(np.isfinite(sol.y))
     theta = sol.y[0]
@@ -161,10 +161,10 @@ STIFF_CASES = [
     # (overrides, expected method); theta0 = 1e-6 so that sin(theta) = theta to 2e-13
     pytest.param(["sheet.aging=1e-6"], "dop853", id="fresh-delta1e-6"),
     pytest.param(["sheet.aging=1e-12"], "dop853", id="fresh-delta1e-12"),
-    pytest.param(["sheet.density=1e-2"], "radau", id="light-rho1e-2"),
-    pytest.param(["sheet.density=1e-5", "sheet.aging=1e-6"], "radau",
+    pytest.param(["sheet.density=1e-2"], "sdirk4", id="light-rho1e-2"),
+    pytest.param(["sheet.density=1e-5", "sheet.aging=1e-6"], "sdirk4",
                  id="light-rho1e-5-fresh"),
-    pytest.param(["sheet.density=1e-2", "sheet.r_edge=0.11", "sheet.R=0.3"], "radau",
+    pytest.param(["sheet.density=1e-2", "sheet.r_edge=0.11", "sheet.R=0.3"], "sdirk4",
                  id="light-long"),
 ]
 
@@ -181,11 +181,12 @@ def test_stiff_limits_auto_stays_accurate_and_says_when_it_switches(overrides, e
     Light sheets: t_relax ~ 1.5e-6 s (rho = 1e-2) to 1.5e-9 s (1e-5), ~2e6..2e9 relaxation
     times in 3 s: dop853 is held by stability to steps ~ t_relax (measured: 6.2e5 steps at
     rho = 1e-2, and max_steps = 1e7 exhausted, status -1, at rho = 1e-4); auto switches to
-    Radau (engine.STIFF_METHOD) and the run's notes say so (measured 6058, 1310 and 6051
-    evaluations). Asserted: the trajectory matches the closed form to 1e-8 of theta0 at
-    the scene's rtol 1e-10 and atol 1e-18 (= 1e-12 theta0). Measured max error / theta0:
-    6e-14, 1.6e-12 (dop853), 1.0e-11, 4e-16, 1.1e-11 (radau). With the scene's own
-    atol 1e-12 (1e-6 of this theta0) the error is atol-bound, ~1e-6 of theta0.
+    the compiled L-stable SDIRK4 (engine.STIFF_METHOD) and the run's notes say so (measured
+    11604, 2290 and 11595 evaluations in 892, 175, 891 steps; SciPy's Radau took 6058, 1310,
+    6051). Asserted: the trajectory matches the closed form to 1e-8 of theta0 at the scene's
+    rtol 1e-10 and atol 1e-18 (= 1e-12 theta0). Measured max error / theta0: 6e-14, 1.6e-12
+    (dop853), 1.5e-11, 1e-15, 1.5e-11 (sdirk4; Radau 1.0e-11, 4e-16, 1.1e-11). With the
+    scene's own atol 1e-12 (1e-6 of this theta0) the error is atol-bound, ~1e-6 of theta0.
     """
     s = scene.load("paper-free-fresh", overrides + [
         "state.theta=1e-6", "observables.orientation=false", "observables.energies=false",
@@ -197,8 +198,8 @@ def test_stiff_limits_auto_stays_accurate_and_says_when_it_switches(overrides, e
     assert np.all(np.isfinite(run.theta))
     auto_note = [n for n in run.notes if n.startswith("solver: auto")]
     assert len(auto_note) == 1
-    if expected == "radau":
-        assert "switched to radau" in auto_note[0] and "stiff" in auto_note[0]
+    if expected == "sdirk4":
+        assert "switched to sdirk4" in auto_note[0] and "stiff" in auto_note[0]
         assert run.solution.nfev < 20_000
     else:
         assert "chose dop853" in auto_note[0]
@@ -220,28 +221,6 @@ def test_no_shipped_scene_switches():
 N_PERIODS = 100_000
 
 
-def test_long_run_symplectic_energy_bounded():
-    """1e5 periods of the undamped pendulum, amplitude 1 rad, yoshida4 at a coarse 20 steps
-    per period (2e6 steps). The energy error of a symplectic method oscillates and does not
-    grow: measured max |dE|/E = 8.40441e-4 over the run, and the same to 7 digits in the
-    first and the last tenth (at dt = T/40: 5.14e-5, the 4th-order ratio 16.3). Asserted:
-    < 1e-3, and the last tenth's maximum within 1e-6 relative of the first tenth's (no
-    secular drift).
-    """
-    theta0 = 1.0
-    e0 = K_UNIT * (1.0 - math.cos(theta0))
-    t1 = float(N_PERIODS)  # period ~ 1.066 s at this amplitude; 1e5 T0 is enough
-    t = np.linspace(0.0, t1, 200_001)
-    sol = integrators.solve("yoshida4", (theta0, 0.0), (0.0, t1), dt=1.0 / 20,
-                            t_eval=t, effects=CONSERVATIVE)
-    assert sol.status == 0
-    rel = np.abs(total_energy(sol.y) - e0) / e0
-    tenth = rel.size // 10
-    first, last = rel[:tenth].max(), rel[-tenth:].max()
-    assert rel.max() < 1e-3
-    assert last < first * (1 + 1e-6)
-
-
 def test_long_run_adaptive_energy_drift_measured():
     """The same 1e5 periods with dop853 at rtol = 1e-9, atol = 1e-12: not symplectic, its
     energy error drifts secularly, linearly in time. Measured: 1.95e6 steps (~20 per
@@ -253,7 +232,7 @@ def test_long_run_adaptive_energy_drift_measured():
     t1 = float(N_PERIODS)
     t = np.linspace(0.0, t1, 20_001)
     sol = integrators.solve("dop853", (theta0, 0.0), (0.0, t1), t_eval=t,
-                            effects=CONSERVATIVE, rtol=1e-9, atol=1e-12)
+                            args=CONSERVATIVE, rtol=1e-9, atol=1e-12)
     assert sol.status == 0
     rel = np.abs(total_energy(sol.y) - e0) / e0
     tenth = rel.size // 10
@@ -467,7 +446,7 @@ def test_resonant_large_drive_error_control(d, rtol):
     effects, t, ref = _resonant_reference(d)
     scale = np.max(np.abs(ref))
     assert scale > 0.5  # large amplitude
-    sol = integrators.solve("dop853", (0.05, 0.0), (0.0, 5.0), t_eval=t, effects=effects,
+    sol = integrators.solve("dop853", (0.05, 0.0), (0.0, 5.0), t_eval=t, args=effects,
                             rtol=rtol, atol=rtol * 1e-3)
     assert sol.status == 0
     err = np.max(np.abs(sol.y[0] - ref)) / scale

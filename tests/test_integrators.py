@@ -14,7 +14,7 @@ from scipy.integrate._ivp.rk import RK45
 from scipy.special import ellipj, ellipk
 
 from enneper_sym import equation as E
-from enneper_sym.integrators import METHODS, solve
+from enneper_sym.integrators import METHODS, SaveAt, StepControl, solve
 from enneper_sym.integrators import _tableaus as T
 
 FREE = E.make_effects([1.0, 1.0])  # I = k = 1: omega0 = 1
@@ -92,7 +92,7 @@ def test_large_amplitude_pendulum_exact(method, opts, tol):
     # theta0 = 2.8 rad, near the separatrix: five periods amplify the local error ~1e3 times
     exact, period = pendulum_exact(2.8)
     t_eval = np.linspace(0, 5 * period, 257)
-    sol = solve(method, [2.8, 0.0], (0, 5 * period), t_eval=t_eval, effects=FREE, **opts)
+    sol = solve(method, [2.8, 0.0], (0, 5 * period), t_eval=t_eval, args=FREE, **opts)
     assert sol.status == 0 and sol.success and sol.njev == 0
     assert np.array_equal(sol.t, t_eval) and sol.y.shape == (2, 257)
     err = np.max(np.abs(sol.y - exact(t_eval)))
@@ -108,7 +108,7 @@ def test_large_amplitude_pendulum_exact(method, opts, tol):
 def test_turning_points_at_the_exact_half_periods():
     theta0 = 2.0
     exact, period = pendulum_exact(theta0)
-    sol = solve("dop853", [theta0, 0.0], (0, 10.2 * period), effects=FREE, rtol=1e-13,
+    sol = solve("dop853", [theta0, 0.0], (0, 10.2 * period), args=FREE, rtol=1e-13,
                 atol=1e-15, events=("omega_zero",))
     (t_ev,), (y_ev,), (d_ev,) = sol.t_events, sol.y_events, sol.direction_events
     n = np.arange(1, 21)
@@ -128,7 +128,7 @@ def test_over_the_top_crossings_of_the_spinning_pendulum(method):
     m = 4 / w**2
     t_j = (2 * np.arange(8) + 1) * 2 * ellipk(m) / w
     opts = dict(dt=2e-3) if method == "rk4" else dict(rtol=1e-12, atol=1e-14)
-    sol = solve(method, [0.0, w], (0, t_j[-1] + 0.5), effects=FREE,
+    sol = solve(method, [0.0, w], (0, t_j[-1] + 0.5), args=FREE,
                 events=("over_top", "omega_zero"), **opts)
     t_top, t_peak = sol.t_events
     assert t_peak.size == 0
@@ -138,7 +138,7 @@ def test_over_the_top_crossings_of_the_spinning_pendulum(method):
 
 
 def test_over_the_top_backwards():
-    sol = solve("dop853", [0.0, -3.0], (0, 10.0), effects=FREE, events=("over_top",),
+    sol = solve("dop853", [0.0, -3.0], (0, 10.0), args=FREE, events=("over_top",),
                 rtol=1e-10, atol=1e-12)
     levels = sol.y_events[0][:, 0]
     assert levels.size >= 3 and np.all(sol.direction_events[0] == -1)
@@ -156,7 +156,7 @@ def test_damped_linear_oscillator_small_amplitude():
     eff = E.make_effects([inertia, k], damping=[beta])
     for method, opts in [("dopri5", dict(rtol=1e-11, atol=1e-17)),
                          ("dop853", dict(rtol=1e-12, atol=1e-18))]:
-        sol = solve(method, [a0, v0], (0, 30), t_eval=t, effects=eff, **opts)
+        sol = solve(method, [a0, v0], (0, 30), t_eval=t, args=eff, **opts)
         # sin(theta) = theta (1 - theta^2/6): the model is linear to ~2e-11 relative
         assert np.max(np.abs(sol.y[0] - theta)) < 2e-15, method
 
@@ -180,8 +180,8 @@ def test_observed_order_and_dense_output(method, order, steps):
         h = t1 / n
         nodes = np.arange(1, n + 1) * h
         mids = (np.arange(n) + 0.5) * h
-        a = solve(method, [1.0, 0.0], (0, t1), t_eval=nodes, effects=FREE, **fixed_step(method, h))
-        b = solve(method, [1.0, 0.0], (0, t1), t_eval=mids, effects=FREE, **fixed_step(method, h))
+        a = solve(method, [1.0, 0.0], (0, t1), t_eval=nodes, args=FREE, **fixed_step(method, h))
+        b = solve(method, [1.0, 0.0], (0, t1), t_eval=mids, args=FREE, **fixed_step(method, h))
         # adaptive with control disabled: t accumulates h, a last sliver step may remain
         assert n <= a.nsteps <= n + 1 and n <= b.nsteps <= n + 1
         node_err.append(np.max(np.abs(a.y - exact(nodes))))
@@ -203,7 +203,7 @@ def test_work_precision_tolerance_slopes():
     for method in ("dopri5", "dop853"):
         errs, work = [], []
         for rtol in (1e-6, 1e-8, 1e-10):
-            sol = solve(method, [2.5, 0.0], (0, 3 * period), t_eval=t_eval, effects=FREE,
+            sol = solve(method, [2.5, 0.0], (0, 3 * period), t_eval=t_eval, args=FREE,
                         rtol=rtol, atol=rtol * 1e-2)
             errs.append(np.max(np.abs(sol.y - exact(t_eval))))
             work.append(sol.nfev)
@@ -226,7 +226,7 @@ def test_symplectic_energy_bounded_over_1e5_periods(method, bound):
     t1 = n * h
     stride = 997  # sample at step points (no interpolation), spread over all phases
     t_eval = np.arange(0, n + 1, stride) * h
-    sol = solve(method, [theta0, 0.0], (0, t1), t_eval=t_eval, effects=FREE, dt=h)
+    sol = solve(method, [theta0, 0.0], (0, t1), t_eval=t_eval, args=FREE, dt=h)
     assert sol.status == 0 and sol.nsteps == n
     e0 = 1 - np.cos(theta0)
     energy = E.energy(sol.y, FREE[0]).sum(axis=0)
@@ -238,7 +238,7 @@ def test_symplectic_energy_bounded_over_1e5_periods(method, bound):
     # a non-symplectic method of higher order drifts: RK4, same step, over 1e3 periods
     if method == "verlet":
         short = np.arange(0, 20_000 + 1, 97) * h
-        rk = solve("rk4", [theta0, 0.0], (0, short[-1]), t_eval=short, effects=FREE, dt=h)
+        rk = solve("rk4", [theta0, 0.0], (0, short[-1]), t_eval=short, args=FREE, dt=h)
         drift = (E.energy(rk.y, FREE[0]).sum(axis=0) - e0) / e0
         assert drift[-1] < 0 and abs(drift[-1]) > 5 * abs(drift[len(drift) // 10])
 
@@ -246,7 +246,7 @@ def test_symplectic_energy_bounded_over_1e5_periods(method, bound):
 def test_symplectic_refuses_damping():
     eff = E.make_effects([1.0, 1.0], damping=[0.1])
     with pytest.raises(ValueError, match="symplectic"):
-        solve("verlet", [1.0, 0.0], (0, 1), effects=eff, dt=0.1)
+        solve("verlet", [1.0, 0.0], (0, 1), args=eff, dt=0.1)
 
 
 # ---------------------------------------------------------------- effects in or out
@@ -255,8 +255,8 @@ def test_symplectic_refuses_damping():
 def test_damping_left_out_equals_zero_damping(method):
     t_eval = np.linspace(0, 50, 101)
     kw = dict(t_eval=t_eval, rtol=1e-9, atol=1e-12, events=("omega_zero",))
-    absent = solve(method, [2.0, 0.3], (0, 50), effects=FREE, **kw)
-    zero = solve(method, [2.0, 0.3], (0, 50), effects=E.make_effects([1.0, 1.0], damping=[0.0]),
+    absent = solve(method, [2.0, 0.3], (0, 50), args=FREE, **kw)
+    zero = solve(method, [2.0, 0.3], (0, 50), args=E.make_effects([1.0, 1.0], damping=[0.0]),
                  **kw)
     assert np.array_equal(absent.y, zero.y)
     assert np.array_equal(absent.t_events[0], zero.t_events[0])
@@ -273,16 +273,14 @@ def _drive(m1=1.0):
     if m1 == 0.0:
         base["m2"] = _drive.m2
         return E.drive_parameters(**base)
-    q = max(abs(E._drive_torque(th, t, E.drive_parameters(**base)))
+    q = max(abs(E.drive_torque(th, t, E.drive_parameters(**base)))
             for th in np.linspace(-1, 1, 9) for t in np.linspace(0, 5, 11))
     base["m2"] = _drive.m2 = 0.3 / q
     return E.drive_parameters(**base)
 
 
-needs_drive = pytest.mark.skipif(not E.HAVE_DRIVE, reason="generated/magnet.py not generated yet")
 
 
-@needs_drive
 def test_driven_against_scipy_dop853():
     eff = E.make_effects([1.0, 1.0], damping=[0.05], drive=_drive())
     t_eval = np.linspace(0, 40, 201)
@@ -291,53 +289,52 @@ def test_driven_against_scipy_dop853():
     for method, opts, tol in [("dop853", dict(rtol=1e-12, atol=1e-14), 1e-9),
                               ("dopri5", dict(rtol=1e-10, atol=1e-12), 1e-7),
                               ("rk4", dict(dt=2e-3), 1e-8)]:
-        sol = solve(method, [0.5, 0.0], (0, 40), t_eval=t_eval, effects=eff, **opts)
+        sol = solve(method, [0.5, 0.0], (0, 40), t_eval=t_eval, args=eff, **opts)
         assert sol.status == 0
         assert np.max(np.abs(sol.y - ref.y)) < tol, method
 
 
-@needs_drive
 def test_drive_left_out_equals_zero_moment():
     damp = E.make_effects([1.0, 1.0], damping=[0.05])
     _drive()
     zero = E.make_effects([1.0, 1.0], damping=[0.05], drive=_drive(m1=0.0))
     t_eval = np.linspace(0, 20, 81)
-    a = solve("dop853", [0.5, 0.0], (0, 20), t_eval=t_eval, effects=damp, rtol=1e-10, atol=1e-12)
-    b = solve("dop853", [0.5, 0.0], (0, 20), t_eval=t_eval, effects=zero, rtol=1e-10, atol=1e-12)
+    a = solve("dop853", [0.5, 0.0], (0, 20), t_eval=t_eval, args=damp, rtol=1e-10, atol=1e-12)
+    b = solve("dop853", [0.5, 0.0], (0, 20), t_eval=t_eval, args=zero, rtol=1e-10, atol=1e-12)
     assert np.array_equal(a.y, b.y)
 
 
 # ---------------------------------------------------------------- outputs and failures
 
 def test_every_step_is_returned_without_t_eval():
-    sol = solve("dopri5", [1.0, 0.0], (0, 10), effects=FREE, rtol=1e-8, atol=1e-10)
+    sol = solve("dopri5", [1.0, 0.0], (0, 10), args=FREE, rtol=1e-8, atol=1e-10)
     assert sol.t[0] == 0 and sol.t[-1] == 10 and sol.t.size == sol.nsteps + 1
     assert np.all(np.diff(sol.t) > 0) and sol.nfev == 1 + 1 + 6 * (sol.nsteps + sol.nrejected)
 
 
 def test_max_steps_is_a_status():
-    sol = solve("dop853", [1.0, 0.0], (0, 1000), t_eval=[0.0, 500.0, 1000.0], effects=FREE,
+    sol = solve("dop853", [1.0, 0.0], (0, 1000), t_eval=[0.0, 500.0, 1000.0], args=FREE,
                 max_steps=10)
     assert sol.status == -1 and not sol.success and "max_steps" in sol.message
     assert sol.nsteps == 10 and sol.t.tolist() == [0.0] and sol.t_final < 1000
-    fixed = solve("rk4", [1.0, 0.0], (0, 1000), effects=FREE, dt=0.1, max_steps=5)
+    fixed = solve("rk4", [1.0, 0.0], (0, 1000), args=FREE, dt=0.1, max_steps=5)
     assert fixed.status == -1 and fixed.nsteps == 5 and fixed.t.size == 6
 
 
 def test_step_size_underflow_is_a_status():
     # at t = 1 the spacing of floats is 2.2e-16: no step can meet a tolerance of 1e-300
-    sol = solve("dopri5", [1.0, 0.0], (1.0, 11.0), effects=FREE, rtol=1e-300, atol=1e-300)
+    sol = solve("dopri5", [1.0, 0.0], (1.0, 11.0), args=FREE, rtol=1e-300, atol=1e-300)
     assert sol.status == -2 and "step size" in sol.message and not sol.success
 
 
 @pytest.mark.parametrize("method", METHODS)
 def test_non_finite_state_is_a_status(method):
     opts = dict(dt=0.1) if method in FIXED else {}
-    sol = solve(method, [np.nan, 0.0], (0, 1), effects=FREE, **opts)
+    sol = solve(method, [np.nan, 0.0], (0, 1), args=FREE, **opts)
     assert sol.status == -3 and "non-finite" in sol.message and sol.nsteps == 0
     # overflow within a run: omega0 = 1e308, theta passes the largest float in the first step
     if method in FIXED:
-        sol = solve(method, [0.0, 1e308], (0, 10), effects=FREE, dt=2.0)
+        sol = solve(method, [0.0, 1e308], (0, 10), args=FREE, dt=2.0)
         assert sol.status == -3 and sol.nsteps == 1
 
 
@@ -347,11 +344,18 @@ def test_non_finite_state_is_a_status(method):
     (dict(t_span=(1.0, 0.0)), "t1 > t0"),
     (dict(t_eval=[0.5, 0.2]), "sorted"),
     (dict(events=("zero",)), "unknown events"),
-    (dict(y0=[1.0, 0.0, 0.0]), "theta0, omega0"),
-    (dict(effects=(np.array([1, 1]), None, None, None, None)), "float64"),
+    (dict(y0=[1.0, 0.0, 0.0]), "theta.*omega"),
+    (dict(args=(np.array([1, 1]), None, None)), "float64"),
+    (dict(args=(np.array([1.0, 1.0]), None, None, None, None)), "3 entries"),
+    (dict(system="nonesuch"), "unknown system"),
+    (dict(rtol=-1.0), "rtol must be > 0"),
+    (dict(max_step=0.0), "max_step must be > 0"),
+    (dict(t_eval=[0.5, np.nan]), "finite"),
+    (dict(save=SaveAt(), t_eval=[0.5]), "not both"),
+    (dict(control=StepControl(), rtol=1e-3), "not both"),
 ])
 def test_bad_arguments_are_refused(kwargs, message):
-    args = dict(method="dopri5", y0=[1.0, 0.0], t_span=(0.0, 1.0), effects=FREE)
+    args = dict(method="dopri5", y0=[1.0, 0.0], t_span=(0.0, 1.0), args=FREE)
     args.update(kwargs)
     with pytest.raises(ValueError, match=message):
         solve(**args)

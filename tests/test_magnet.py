@@ -67,8 +67,9 @@ planes = st.sampled_from(sorted(drive.PLANES))
 
 
 def _args(theta, t, f, p, plane):
-    return (theta, t, f, p["r_m"], p["phi_m"], p["theta_bar"], p["c"], p["R"], p["d"],
-            p["m1"], p["m2"], MU0) + drive.rotor_plane(plane)
+    """(theta, t, p) of the generated kernels: p packs (f, placement) as DIPOLE_TORQUE_P."""
+    return (theta, t, np.array((f, p["r_m"], p["phi_m"], p["theta_bar"], p["c"], p["R"],
+                                p["d"], p["m1"], p["m2"], MU0) + drive.rotor_plane(plane)))
 
 
 @settings(max_examples=60, deadline=None)

@@ -73,15 +73,34 @@ def test_multiple_scales_kernels():
 
 
 def test_rhs_kernel_is_the_forced_mathieu_equation():
-    args = dict(tbar=0.7, x=0.3, v=-0.2, eps_mu=0.05, eps_gamma=0.4, w=2.1, phase_g=0.3,
-                eps_F=0.2, phase_F=-1.0)
-    dx, dv = gen.mathieu_rhs(*args.values())
-    a = args
-    assert dx == a["v"]
+    a = dict(tbar=0.7, x=0.3, v=-0.2, eps_mu=0.05, eps_gamma=0.4, w=2.1, phase_g=0.3,
+             eps_F=0.2, phase_F=-1.0)
+    out = np.empty(gen.MATHIEU_SYSTEM_SIZE)
+    p = np.array([a[k] for k in ("eps_mu", "eps_gamma", "w", "phase_g", "eps_F", "phase_F")])
+    gen.mathieu_system(a["tbar"], np.array([a["x"], a["v"]]), p, out)
+    assert out[0] == a["v"]
     expected = (-2 * a["eps_mu"] * a["v"]
                 - (1 + a["eps_gamma"] * math.cos(a["w"] * a["tbar"] + a["phase_g"])) * a["x"]
                 + a["eps_F"] * math.cos(a["w"] * a["tbar"] + a["phase_F"]))
-    assert dv == pytest.approx(expected, rel=1e-15)
+    assert out[1] == pytest.approx(expected, rel=1e-15)
+
+
+def test_variational_kernel_is_the_jacobian_of_the_system():
+    """Each column of Phi' is the system's directional derivative along that column of Phi
+    (central differences; the system is linear, so they are exact up to roundoff)."""
+    p = np.array([0.05, 0.4, 2.1, 0.3])
+    phi = np.array([0.7, -0.2, 0.4, 1.3])  # columns (0.7, -0.2), (0.4, 1.3)
+    out = np.empty(gen.MATHIEU_VARIATIONAL_SIZE)
+    gen.mathieu_variational(0.9, phi, p, out)
+    forced = np.concatenate([p, [0.2, -1.0]])
+    base = np.array([0.1, -0.3])
+    for col in range(2):
+        direction = phi[2 * col:2 * col + 2]
+        up, down = np.empty(2), np.empty(2)
+        gen.mathieu_system(0.9, base + 1e-3 * direction, forced, up)
+        gen.mathieu_system(0.9, base - 1e-3 * direction, forced, down)
+        np.testing.assert_allclose(out[2 * col:2 * col + 2], (up - down) / 2e-3, rtol=1e-12,
+                                   atol=1e-13)
 
 
 def _row(claim_id):

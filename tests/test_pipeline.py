@@ -2,6 +2,7 @@
 
 import math
 import os
+import re
 import subprocess
 import sys
 import textwrap
@@ -11,17 +12,17 @@ import pytest
 import sympy as sp
 
 from enneper_sym.derive import build, codegen
-from enneper_sym.derive.record import (Derivation, IdentityFailed, Kernel, VerdictChanged,
-                                       identity, paper_claim)
+from enneper_sym.derive.record import (Derivation, IdentityFailed, Kernel, Pack,
+                                       VerdictChanged, identity, paper_claim)
 
 GENERATED = Path(build.__file__).resolve().parents[1] / "generated"
 CLI = [sys.executable, "-m", "enneper_sym.cli"]
 
 
-@pytest.mark.parametrize("seed", ["0", "4242"])
-def test_regenerate_check_is_clean_under_any_hash_seed(seed):
-    """Byte-identical output: the committed files equal what a fresh run derives."""
-    env = {**os.environ, "PYTHONHASHSEED": seed}
+def test_regenerate_check_is_clean_under_another_hash_seed():
+    """Byte-identical output: the committed files equal what a fresh run derives, here
+    under a fixed PYTHONHASHSEED (tests/test_kernels.py checks this run's own seed)."""
+    env = {**os.environ, "PYTHONHASHSEED": "4242"}
     done = subprocess.run(CLI + ["regenerate", "--check"], env=env, capture_output=True,
                           text=True, timeout=600)
     assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-3000:]
@@ -55,13 +56,28 @@ def test_check_exit_status_and_unknown_names():
     assert "Traceback" not in done.stderr
 
 
-def test_header_names_source_versions_and_hash(geometry_files):
+def test_header_names_source_versions_config_and_hash(geometry_files):
     head = geometry_files["geometry_n1.py"].split('"""')[1]
     assert "GENERATED FILE: DO NOT EDIT" in head
     assert "derive/geometry.py derive(order=1)" in head
-    assert f"SymPy {sp.__version__}, generator {codegen.GENERATOR_VERSION}" in head
-    assert "sha256: " in head
-    assert not any(word in head.lower() for word in ("date", "time", "20"))
+    assert f"SymPy {sp.__version__}; {codegen.DEFAULT}" in head
+    # the hash covers the derivation, what it imports from derive/ and the generator
+    sources = head.split("Sources sha256: ")[1].split("\n")[0]
+    for label in ("derive/geometry.py", "derive/phases.py", "derive/codegen.py",
+                  "derive/record.py"):
+        assert label in sources
+    assert not re.search(r"\d{4}-\d\d-\d\d|\d\d:\d\d", head)  # no dates or times
+    assert "operations." in geometry_files["geometry_n1.py"]
+
+
+def test_hash_follows_every_imported_derivation_module():
+    """The transitive hash: editing a module the derivation imports changes the header."""
+    sources = build.derivation_sources("mathieu")
+    assert {"derive/mathieu.py", "derive/magnet.py", "derive/geometry.py",
+            "derive/phases.py"} <= set(sources)
+    base = codegen.source_hash(*(sources[k] for k in sorted(sources)))
+    edited = {**sources, "derive/phases.py": sources["derive/phases.py"] + "# edit\n"}
+    assert codegen.source_hash(*(edited[k] for k in sorted(edited))) != base
 
 
 def test_cancellation_free_rewrites_one_minus_cos():
@@ -71,9 +87,9 @@ def test_cancellation_free_rewrites_one_minus_cos():
     assert codegen.cancellation_free(3 - sp.cos(x)) == 3 - sp.cos(x)
 
 
-def _compile(tmp_path, kernel, name="tiny", **options):
+def _compile(tmp_path, kernel, name="tiny", config=codegen.DEFAULT):
     source = codegen.module_source(Derivation(name, "A test module", kernels=[kernel]),
-                                   "tests", "0", **options)
+                                   "tests", {}, config)
     (tmp_path / f"{name}.py").write_text(source)
     sys.path.insert(0, str(tmp_path))
     try:
@@ -86,7 +102,8 @@ def _compile(tmp_path, kernel, name="tiny", **options):
 def test_printer_emits_numba_float_code_that_keeps_accuracy(tmp_path):
     x, y = sp.symbols("x y", real=True)
     kernel = Kernel("energy", (x, y), (y * (1 - sp.cos(x)), sp.Rational(1, 3) * y**-2,
-                                       sp.sqrt(y) + x**7), "test kernel", ("a", "b", "c"))
+                                       sp.sqrt(y) + x**7), "test kernel", ("a", "b", "c"),
+                    array=True)
     source, module = _compile(tmp_path, kernel)
     assert "sympy" not in source and "Rational" not in source
     assert "0.3333333333333333" in source and "math.sin" in source
@@ -105,6 +122,35 @@ def test_kernel_refuses_symbols_missing_from_its_arguments():
     x, y = sp.symbols("x y")
     with pytest.raises(ValueError, match="not in args: y"):
         Kernel("bad", (x,), (x + y,), "")
+
+
+def test_kernel_refuses_duplicate_arguments():
+    x, y = sp.symbols("x y")
+    with pytest.raises(ValueError, match="duplicate arguments: x"):
+        Kernel("bad", (x, Pack("p", (x, y))), (x + y,), "")
+    with pytest.raises(ValueError, match="duplicate arguments: p"):
+        Kernel("bad", (Pack("p", (x,)), Pack("p", (y,))), (x + y,), "")
+
+
+def test_packed_arguments_and_output_arrays(tmp_path):
+    """A Pack arrives as one array (its layout a module constant); `into` fills an array;
+    an array loop shares the pack between its points; no array loop unless asked."""
+    import numpy as np
+
+    t, x, v, a, b = sp.symbols("t x v a b", real=True)
+    system = Kernel("system", (t, Pack("y", (x, v)), Pack("p", (a, b))),
+                    (v, -a * x - b * v + sp.cos(t)), "a test system", ("dx", "dv"), into="out")
+    source, module = _compile(tmp_path, system, name="tiny_system")
+    assert module.SYSTEM_Y == ("x", "v") and module.SYSTEM_P == ("a", "b")
+    assert module.SYSTEM_SIZE == 2 and "system_array" not in source
+    out = np.empty(2)
+    module.system(0.3, np.array([0.5, -1.0]), np.array([2.0, 0.1]), out)
+    assert out.tolist() == [-1.0, -2.0 * 0.5 + 0.1 + math.cos(0.3)]
+    scaled = Kernel("scaled", (x, Pack("p", (a, b))), (a * x + b,), "", ("s",), array=True)
+    _, module = _compile(tmp_path, scaled, name="tiny_scaled")
+    out = np.empty(3)
+    module.scaled_array(np.array([0.0, 1.0, 2.0]), np.array([3.0, 0.5]), out)
+    assert out.tolist() == [0.5, 3.5, 6.5]
 
 
 def test_claims_fail_loudly():

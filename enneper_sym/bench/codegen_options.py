@@ -1,7 +1,8 @@
 """The code generator's options, CSE on/off and fastmath on/off: time and error.
 
 The geometry derivation (order 1) is emitted four times into a temporary directory with
-``derive.codegen.module_source(..., cse=..., fastmath=...)``, each imported as a module; the
+``derive.codegen.module_source(..., CodegenConfig(cse=..., fastmath=...))``, each imported as
+a module; the
 array loops of a few kernels run on the same random points. Time is the minimum over
 repeats, the first call (compile) reported apart; the error is the max |difference| from the
 shipped module (``generated/geometry_n1``, CSE on, fastmath off) relative to max |value|.
@@ -50,8 +51,8 @@ def run(points=10**6, repeats=3, seed=0):
         for cse, fastmath in OPTIONS:
             label = f"cse={'on' if cse else 'off'}, fastmath={'on' if fastmath else 'off'}"
             modname = f"_bench_geometry_cse{int(cse)}_fm{int(fastmath)}"
-            source = codegen.module_source(record, "derive/geometry.py (bench)", "bench",
-                                           cse=cse, fastmath=fastmath)
+            source = codegen.module_source(record, "derive/geometry.py (bench)", {},
+                                           codegen.CodegenConfig(cse=cse, fastmath=fastmath))
             path = Path(tmp) / f"{modname}.py"
             path.write_text(source)
             module = _import(path, modname)

@@ -23,17 +23,12 @@ def _drive():
 
 
 def combinations():
-    """(label, effects) from the elastic restoring alone up to every effect."""
+    """(label, effects) from the elastic restoring alone up to every effect (shaking and
+    gravity are derived not to act on theta: nothing of theirs is compiled)."""
     elastic = [2e-6, 3e-4]
     rows = [("elastic", E.make_effects(elastic)),
             ("elastic+damping", E.make_effects(elastic, damping=[1e-8]))]
-    if E.HAVE_DRIVE:
-        rows.append(("elastic+damping+drive",
-                     E.make_effects(elastic, damping=[1e-8], drive=_drive())))
-        rows.append(("elastic+damping+drive+shaking+gravity",
-                     E.make_effects(elastic, damping=[1e-8], drive=_drive(),
-                                    shaking=[1e-3, 5.0, 0.0, 0.0, 1.0],
-                                    gravity=[0.0, 0.0, -9.81])))
+    rows.append(("elastic+damping+drive", E.make_effects(elastic, damping=[1e-8], drive=_drive())))
     return rows
 
 
@@ -43,7 +38,7 @@ def compare(steps=200_000, repeats=5, method="rk4"):
     t1 = 1.0
     dt = t1 / steps
     for label, effects in combinations():
-        kw = dict(effects=effects, t_eval=[t1])
+        kw = dict(args=effects, t_eval=[t1])
         if method == "rk4":
             kw["dt"] = dt
         else:

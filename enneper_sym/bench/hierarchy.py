@@ -6,10 +6,11 @@ over a range of amplitudes, with its cost:
 * linear closed form, on the free scene (paper-free-aged): the damped harmonic oscillator
   ``theta0 e^{-t/t_relax} (cos w_D t + sin(w_D t) / (w_D t_relax))``, ``t_relax = I/beta``,
   amplitude = the release angle theta0;
-* forced Mathieu (generated ``mathieu_rhs``, tbar = omega0 t, x = theta), on the bounded scene
-  (paper-bounded), integrated by a compiled fixed-step RK4 at 400 steps per drive-or-natural
-  period; the amplitude is set by scaling the rotor moment m2 and reported as the full
-  model's max |theta|. The linear closed form is not defined for the driven scene.
+* forced Mathieu (the generated ``mathieu_system``, tbar = omega0 t, x = theta), on the
+  bounded scene (paper-bounded), integrated by the package's RK4 (``system="mathieu"``) at
+  400 steps per drive-or-natural period; the amplitude is set by scaling the rotor moment m2
+  and reported as the full model's max |theta|. The linear closed form is not defined for
+  the driven scene.
 
 Error: max over the output times of |theta_model - theta_full|, and that relative to
 max |theta_full|.
@@ -19,13 +20,11 @@ from __future__ import annotations
 
 import math
 
-import numba
 import numpy as np
 
 from enneper_sym import drive, engine
 from enneper_sym import scene as scenes
 from enneper_sym.bench.workprecision import best_time
-from enneper_sym.generated.mathieu import mathieu_rhs
 from enneper_sym.integrators import solve
 
 AMPLITUDES = (1e-3, 1e-2, 0.1, 0.3, 1.0, 2.0, 3.0)           # release angle theta0 (rad)
@@ -42,49 +41,21 @@ def linear_closed_form(t, theta0, inertia, beta, stiffness):
     return theta0 * decay * (np.cos(w_d * t) + (lam / w_d) * np.sin(w_d * t))
 
 
-@numba.njit(cache=True, error_model="numpy")
-def mathieu_rk4(x0, v0, tbar_eval, n_steps, eps_mu, eps_gamma, w, phase_g, eps_F, phase_F):
-    """x(tbar_eval) of the forced Mathieu equation by RK4 with n_steps equal steps to the last
-    output time; outputs by cubic Hermite interpolation inside each step."""
-    t_end = tbar_eval[-1]
-    h = t_end / n_steps
-    out = np.full(tbar_eval.shape[0], np.nan)
-    j = 0
-    x, v, tb = x0, v0, 0.0
-    while j < out.shape[0] and tbar_eval[j] <= 0.0:
-        out[j] = x
-        j += 1
-    dx0, dv0 = mathieu_rhs(tb, x, v, eps_mu, eps_gamma, w, phase_g, eps_F, phase_F)
-    for i in range(n_steps):
-        k1x, k1v = dx0, dv0
-        k2x, k2v = mathieu_rhs(tb + h / 2, x + h / 2 * k1x, v + h / 2 * k1v, eps_mu, eps_gamma,
-                               w, phase_g, eps_F, phase_F)
-        k3x, k3v = mathieu_rhs(tb + h / 2, x + h / 2 * k2x, v + h / 2 * k2v, eps_mu, eps_gamma,
-                               w, phase_g, eps_F, phase_F)
-        k4x, k4v = mathieu_rhs(tb + h, x + h * k3x, v + h * k3v, eps_mu, eps_gamma,
-                               w, phase_g, eps_F, phase_F)
-        x1 = x + h / 6 * (k1x + 2 * k2x + 2 * k3x + k4x)
-        v1 = v + h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v)
-        t1 = t_end if i == n_steps - 1 else (i + 1) * h
-        dx1, dv1 = mathieu_rhs(t1, x1, v1, eps_mu, eps_gamma, w, phase_g, eps_F, phase_F)
-        while j < out.shape[0] and tbar_eval[j] <= t1 + 1e-12 * h:
-            s = (tbar_eval[j] - tb) / h
-            h00 = (1 + 2 * s) * (1 - s) ** 2
-            h10 = s * (1 - s) ** 2
-            h01 = s * s * (3 - 2 * s)
-            h11 = s * s * (s - 1)
-            out[j] = h00 * x + h10 * h * dx0 + h01 * x1 + h11 * h * dx1
-            j += 1
-        x, v, tb, dx0, dv0 = x1, v1, t1, dx1, dv1
-    return out
+def mathieu_trajectory(x0, v0, tbar_eval, n_steps, coef):
+    """x(tbar_eval) of the forced Mathieu equation by RK4 with n_steps equal steps to the
+    last output time (cubic Hermite output between steps)."""
+    args = (coef.eps_mu, coef.eps_gamma, coef.w, coef.phase_g, coef.eps_F, coef.phase_F)
+    t_end = float(tbar_eval[-1])
+    return solve("rk4", (x0, v0), (0.0, t_end), args, system="mathieu", dt=t_end / n_steps,
+                 t_eval=tbar_eval).y[0]
 
 
 def _full(scene, theta0, repeats):
     effects = engine.effects_of(scene)
     t_eval = engine.output_times(scene)
     first, best, sol = best_time(
-        lambda: solve("dop853", (theta0, 0.0), (0.0, scene.time["duration"]), t_eval=t_eval,
-                      effects=effects, rtol=1e-12, atol=1e-15), repeats)
+        lambda: solve("dop853", (theta0, 0.0), (0.0, scene.time["duration"]), effects,
+                      t_eval=t_eval, rtol=1e-12, atol=1e-15), repeats)
     return t_eval, sol.y[0], best
 
 
@@ -125,10 +96,8 @@ def run(quick=False, repeats=3):
         tbar = t * omega0
         period = 2 * math.pi / max(1.0, coef.w)
         n = int(math.ceil(tbar[-1] / period * 400))
-        _, best, x = best_time(lambda: mathieu_rk4(s.state["theta"], s.state["omega"] / omega0,
-                                                   tbar, n, coef.eps_mu, coef.eps_gamma, coef.w,
-                                                   coef.phase_g, coef.eps_F, coef.phase_F),
-                               repeats)
+        _, best, x = best_time(lambda: mathieu_trajectory(
+            s.state["theta"], s.state["omega"] / omega0, tbar, n, coef), repeats)
         rows.append(_row("forced Mathieu (generated, RK4)", s.name, None, f"m2x{scale:g}", x,
                          full, best, t_full))
         rows.append(_row("full nonlinear (dop853 1e-12)", s.name, None, f"m2x{scale:g}", full,

@@ -81,7 +81,7 @@ def sweep_breakdown(points=40):
 
     t0 = time.perf_counter()
     for _ in range(points):
-        solve("dop853", (0.0, 0.0), (0.0, s.time["duration"]), t_eval=t_eval, effects=effects,
+        solve("dop853", (0.0, 0.0), (0.0, s.time["duration"]), t_eval=t_eval, args=effects,
               rtol=s.solver["rtol"], atol=s.solver["atol"])
     integ = time.perf_counter() - t0
     return dict(points=points, load_ms=1e3 * load / points, simulate_ms=1e3 * sim / points,
@@ -106,7 +106,7 @@ t2 = time.perf_counter()
 from enneper_sym.integrators import solve
 from enneper_sym import equation
 t3 = time.perf_counter()
-solve("dop853", (0.5, 0.0), (0.0, 1.0), effects=equation.make_effects((1.0, 1.0)))
+solve("dop853", (0.5, 0.0), (0.0, 1.0), equation.make_effects((1.0, 1.0)))
 t4 = time.perf_counter()
 print(t1 - t0, t2 - t1, t3 - t2, t4 - t3)
 """

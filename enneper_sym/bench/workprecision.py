@@ -144,7 +144,7 @@ def measure(c: Case, theta_ref, *, methods=METHODS, quick=False, repeats=3, sett
                 kw = dict(dt=c.period / value)
             try:
                 first, best, sol = best_time(
-                    lambda: solve(method, c.y0, c.t_span, t_eval=c.t_eval, effects=c.effects,
+                    lambda: solve(method, c.y0, c.t_span, t_eval=c.t_eval, args=c.effects,
                                   **kw), repeats, budget=5.0)
             except ValueError as err:  # refused before running (e.g. symplectic + damping)
                 row.update(status="refused", message=str(err))

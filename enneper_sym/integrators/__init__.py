@@ -1,58 +1,92 @@
-"""Compiled integrators of the Bonnet-angle equation, and `solve`, their Python front.
+"""One compiled integrator library for every generated system, and `solve`, its Python front.
+
+The loops live once, in :mod:`.template` (bound there to a toy system); ``enneper-sym
+regenerate`` emits one module per system into ``generated/integrators/`` (see
+``derive/integrators.py``), and ``solve(method, y0, t_span, args, system=...)`` runs them.
 
 Methods (``solve(method=...)``):
 
-=============  ========================================================  ===========
-name           method                                                     dense order
-=============  ========================================================  ===========
-``dopri5``     adaptive Dormand-Prince 5(4) (alias ``RK45``)              4
-``dop853``     adaptive Hairer DOP853, 8(5,3) (alias ``DOP853``)          7
-``rk4``        classical RK4, fixed step ``dt``                           3 (Hermite)
-``verlet``     velocity Verlet, symplectic, fixed step ``dt``             3 (Hermite)
-``yoshida4``   Forest-Ruth / Yoshida 4th order, symplectic, fixed ``dt``  3 (Hermite)
-=============  ========================================================  ===========
+=============  ===========================================================  ===========
+name           method                                                        dense order
+=============  ===========================================================  ===========
+``dopri5``     adaptive Dormand-Prince 5(4) (alias ``RK45``)                 4
+``dop853``     adaptive Hairer DOP853, 8(5,3) (alias ``DOP853``)             7
+``rk4``        classical RK4, fixed step ``dt``                              3 (Hermite)
+``verlet``     velocity Verlet, symplectic, fixed step ``dt``                3 (Hermite)
+``yoshida4``   Forest-Ruth / Yoshida 4th order, symplectic (``symplectic``)  3 (Hermite)
+``sdirk4``     adaptive L-stable SDIRK 4(3), implicit, for stiff systems     3 (Hermite)
+``radau``      SciPy's Radau IIA (order 5), implicit, stepped from Python    SciPy's
+=============  ===========================================================  ===========
 
-The symplectic methods are for conservative scenes: they refuse damping and the drive.
+The symplectic methods are for conservative systems (acceleration from positions alone):
+they refuse damping and the drive. ``SaveAt(interpolant="hermite")`` serves the outputs
+and events of dopri5/dop853 from the cubic Hermite interpolant (no extra evaluations)
+instead of their own continuous extension.
 
-Each method is one module-level ``@numba.njit(cache=True)`` loop; it compiles once per
-combination of present/absent effects (float64 C-contiguous arrays or None, see
-:mod:`enneper_sym.equation`) and is loaded from Numba's on-disk cache afterwards.
+Each compiled loop is one module-level ``@numba.njit(cache=True)`` function per system
+module; it compiles once per combination of argument types (for the pendulum: per
+combination of present/absent effects, see :mod:`enneper_sym.equation`) and is loaded from
+Numba's on-disk cache afterwards.
 """
 
 from __future__ import annotations
 
+import importlib
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from enneper_sym import equation
-
 from . import _core
-from .fixed import VERLET, YOSHIDA4, rk4, splitting
-from .rk import dop853, dopri5
+from ._tableaus import DOP853, DOPRI5, RK4, SDIRK4, VERLET, YOSHIDA4
+from .systems import SYSTEMS
 
-METHODS = ("dopri5", "dop853", "rk4", "verlet", "yoshida4")
-ALIASES = {"RK45": "dopri5", "DOP853": "dop853", "RK4": "rk4"}
-ADAPTIVE = ("dopri5", "dop853")
+METHODS = ("dopri5", "dop853", "rk4", "verlet", "yoshida4", "sdirk4", "radau")
+ALIASES = {"RK45": "dopri5", "DOP853": "dop853", "RK4": "rk4", "Radau": "radau",
+           "symplectic": "yoshida4"}
+ADAPTIVE = ("dopri5", "dop853", "sdirk4", "radau")
+FIXED = ("rk4", "verlet", "yoshida4")
 SYMPLECTIC = ("verlet", "yoshida4")
-#: Built-in events, in the order of Solution.t_events.
-EVENTS = ("omega_zero", "over_top")
+IMPLICIT = ("sdirk4", "radau")
+TABLEAUS = {"dopri5": DOPRI5, "dop853": DOP853, "rk4": RK4, "sdirk4": SDIRK4,
+            "verlet": VERLET, "yoshida4": YOSHIDA4}
+INTERPOLANTS = ("native", "hermite")
+_EMPTY = np.empty(0)
+PAUSES = 100  # progress updates over a run
 
+STATUS_SUCCESS = _core.STATUS_SUCCESS
+STATUS_MAX_STEPS = _core.STATUS_MAX_STEPS
+STATUS_STEP_UNDERFLOW = _core.STATUS_STEP_UNDERFLOW
+STATUS_NONFINITE = _core.STATUS_NONFINITE
+STATUS_NEWTON = _core.STATUS_NEWTON
+STATUS_SOLVER_FAILED = -5
 MESSAGES = {
-    _core.STATUS_SUCCESS: "The solver successfully reached the end of the integration interval.",
-    _core.STATUS_MAX_STEPS: "Too many steps: max_steps reached before the end of the interval.",
-    _core.STATUS_STEP_UNDERFLOW: "Required step size is less than spacing between numbers.",
-    _core.STATUS_NONFINITE: "The state or its derivative became non-finite (inf or NaN).",
+    STATUS_SUCCESS: "The solver successfully reached the end of the integration interval.",
+    STATUS_MAX_STEPS: "Too many steps: max_steps reached before the end of the interval.",
+    STATUS_STEP_UNDERFLOW: "Required step size is less than spacing between numbers.",
+    STATUS_NONFINITE: "The state or its derivative became non-finite (inf or NaN).",
+    STATUS_NEWTON: "The implicit stages' Newton iteration did not converge, even at "
+                   "small steps.",
+    STATUS_SOLVER_FAILED: "SciPy's Radau failed:",
 }
+
+
+def canonical(method: str) -> str:
+    """The method's name in METHODS (aliases resolved), or ValueError."""
+    name = ALIASES.get(method, method)
+    if name not in METHODS:
+        raise ValueError(f"unknown method {method!r}; choose one of {METHODS} "
+                         f"(aliases {sorted(ALIASES)})")
+    return name
 
 
 @dataclass
 class Solution:
     """Result in the spirit of scipy's ``OdeResult``.
 
-    ``y`` has shape (2, n), rows theta and omega. ``t_events[i]`` / ``y_events[i]`` (shape
-    (m, 2)) / ``direction_events[i]`` belong to ``events[i]`` (names as in EVENTS).
-    ``t_final``, ``y_final``: where the integration stopped (t1 on success).
+    ``y`` has shape (N, n), one row per state component (``system.state``).
+    ``t_events[i]`` / ``y_events[i]`` (shape (m, N)) / ``direction_events[i]`` belong to
+    ``events[i]``. ``t_final``, ``y_final``: where the integration stopped (t1 on success).
     """
 
     t: np.ndarray
@@ -71,6 +105,7 @@ class Solution:
     y_final: np.ndarray | None = None
     njev: int = 0
     nlu: int = 0
+    system: str = "pendulum"
 
     @property
     def success(self) -> bool:
@@ -80,112 +115,287 @@ class Solution:
         return getattr(self, key)
 
 
-def _float_array(name, value, ndim=1):
-    arr = np.ascontiguousarray(np.asarray(value, dtype=np.float64))
-    if arr.ndim != ndim:
-        raise ValueError(f"{name} must be {ndim}-D, got shape {arr.shape}")
-    return arr
+def _number(name, value, *, low=None, strict=False, allow_inf=False):
+    try:
+        value = float(value)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a number, got {value!r}") from None
+    if math.isnan(value) or (math.isinf(value) and not allow_inf):
+        raise ValueError(f"{name} must be finite, got {value!r}")
+    if low is not None and (value < low or (strict and value == low)):
+        raise ValueError(f"{name} must be {'>' if strict else '>='} {low:g}, got {value!r}")
+    return value
 
 
-def solve(method, y0, t_span, t_eval=None, effects=None, rtol=1e-6, atol=1e-9, dt=None,
-          events=(), max_steps=10_000_000, first_step=None, max_step=np.inf, pi_beta=0.0):
-    """Integrate theta'' for the effects given, from y0 = (theta0, omega0) over t_span.
+@dataclass(frozen=True)
+class StepControl:
+    """Step-size control of the adaptive methods (validated here, not in the loops)."""
 
-    method: one of METHODS (or an alias). effects: the tuple of
-    :func:`enneper_sym.equation.make_effects`. t_eval: sorted output times inside t_span;
-    None outputs every accepted step (with t0). rtol, atol, first_step, max_step, pi_beta:
-    adaptive methods only. dt: the largest step of the fixed-step methods (the interval is
-    cut into ceil((t1 - t0)/dt) equal steps). events: names from EVENTS. max_steps: the run
-    stops with status -1 after that many accepted steps.
+    rtol: float = 1e-6
+    atol: float = 1e-9
+    first_step: float | None = None  # None: Hairer's HINIT chooses
+    max_step: float = math.inf
+    pi_beta: float = 0.0  # 0: SciPy's elementary controller; Hairer's DOPRI5 uses 0.04
+
+    def __post_init__(self):
+        _number("rtol", self.rtol, low=0, strict=True)
+        _number("atol", self.atol, low=0)
+        if self.first_step is not None:
+            _number("first_step", self.first_step, low=0, strict=True)
+        _number("max_step", self.max_step, low=0, strict=True, allow_inf=True)
+        _number("pi_beta", self.pi_beta, low=0)
+
+    def record(self, module, max_steps: int):
+        return module.Control(float(self.rtol), float(self.atol), 0.0, float(self.max_step),
+                              float(self.pi_beta), int(max_steps))
+
+
+@dataclass(frozen=True)
+class SaveAt:
+    """What a run keeps: the state at times ``t`` (sorted), or every step (``t=None``);
+    ``interpolant``: "native" (the method's own dense output) or "hermite" (cubic, from
+    the step's end values and derivatives; no extra evaluations)."""
+
+    t: np.ndarray | None = None
+    interpolant: str = "native"
+
+    def __post_init__(self):
+        if self.interpolant not in INTERPOLANTS:
+            raise ValueError(f"interpolant must be one of {INTERPOLANTS}, got "
+                             f"{self.interpolant!r}")
+        if self.t is not None:
+            t = np.ascontiguousarray(self.t, dtype=np.float64)
+            if t.ndim != 1:
+                raise ValueError(f"t_eval must be 1-D, got shape {t.shape}")
+            if not np.isfinite(t.sum()):  # one pass: inf or NaN anywhere makes the sum so
+                raise ValueError("t_eval must be finite")
+            if t.size > 1 and not (t[1:] >= t[:-1]).all():
+                raise ValueError("t_eval must be sorted and inside t_span")
+            object.__setattr__(self, "t", t)
+
+    def check_within(self, t0, t1):
+        if self.t is not None and self.t.size and (self.t[0] < t0 or self.t[-1] > t1):
+            raise ValueError("t_eval must be sorted and inside t_span")
+
+    def record(self, module, after=None):
+        """The loop's Save record; ``after``: keep only the times after it (a resumed run)."""
+        if self.t is None:
+            t = _EMPTY
+        elif after is None:
+            t = self.t
+        else:
+            t = np.ascontiguousarray(self.t[np.searchsorted(self.t, after, side="right"):])
+        return module.Save(t, self.t is None, self.interpolant == "native")
+
+
+_LOADED: dict = {}
+
+
+def module_of(system: str):
+    """The compiled module integrating ``system``, its Numba cache guarded on first use.
+
+    Its loops call the system's right-hand side in another file: if that (or any
+    generated module) changed since the cache was written, the cache is dropped.
+    """
+    if system not in SYSTEMS:
+        raise ValueError(f"unknown system {system!r}; known: {sorted(SYSTEMS)}")
+    if system not in _LOADED:
+        import inspect
+        from pathlib import Path
+
+        from enneper_sym import _cache_guard
+
+        module = importlib.import_module(SYSTEMS[system].module)
+        here = Path(__file__).parent
+        sources = [module.__file__, inspect.getfile(module.rhs.py_func), here / "_core.py",
+                   here / "_tableaus.py", *_cache_guard.generated_sources()]
+        _cache_guard.guard(f"integrators-{system}", _cache_guard.dispatchers_of(module),
+                           sources)
+        _LOADED[system] = module
+    return _LOADED[system]
+
+
+_EVENTS: dict = {}
+
+
+def _events_record(module, spec, names):
+    """The loop's Events record for these event names (built once per system and names)."""
+    key = (spec.name, names)
+    if key not in _EVENTS:
+        unknown = [e for e in names if e not in spec.events]
+        if unknown:
+            raise ValueError(f"unknown events {unknown}; the {spec.name} system's events are "
+                             f"{tuple(spec.events)}")
+        rows = [spec.events[e] for e in names]
+        _EVENTS[key] = module.Events(np.array([r[0] for r in rows], dtype=np.int64),
+                                     np.array([r[1] for r in rows], dtype=np.float64),
+                                     np.array([r[2] for r in rows], dtype=np.float64))
+    return _EVENTS[key]
+
+
+def solve(method, y0, t_span, args, *, system="pendulum", save=None, t_eval=None,
+          control=None, rtol=None, atol=None, first_step=None, max_step=None, pi_beta=None,
+          dt=None, events=(), max_steps=10_000_000, progress=False) -> Solution:
+    """Integrate ``system`` with parameters ``args`` from y0 over t_span by ``method``.
+
+    save: a :class:`SaveAt` (or ``t_eval``, the output times; neither: every accepted step
+    with t0). control: a :class:`StepControl` for the adaptive methods (or its fields as
+    keywords). dt: the largest step of the fixed-step methods (the interval is cut into
+    ceil((t1 - t0)/dt) equal steps). events: names from the system's events. max_steps:
+    the run stops with status -1 after that many accepted steps. progress: show a progress
+    bar (simulated time) on the terminal.
 
     Invalid arguments raise ValueError before anything runs; failures during the run are
     returned as a negative ``status`` with a ``message``.
     """
-    method = ALIASES.get(method, method)
-    if method not in METHODS:
-        raise ValueError(f"unknown method {method!r}; choose one of {METHODS}")
-    if effects is None:
-        raise ValueError("effects is required (see enneper_sym.equation.make_effects)")
-    effects = tuple(effects)
-    if len(effects) != len(equation.EFFECTS):
-        raise ValueError(f"effects must have {len(equation.EFFECTS)} entries {equation.EFFECTS}")
-    for name, e in zip(equation.EFFECTS, effects):
-        if e is not None and not (isinstance(e, np.ndarray) and e.dtype == np.float64
-                                  and e.ndim == 1 and e.flags.c_contiguous):
-            raise ValueError(f"effect {name!r} must be None or a C-contiguous 1-D float64 "
-                             f"array (use equation.make_effects)")
-    if effects[0] is None:
-        raise ValueError("effect 'elastic' is always on")
-    if method in SYMPLECTIC and (effects[1] is not None or effects[2] is not None):
-        raise ValueError(f"{method} is symplectic: it integrates conservative scenes only "
+    method = canonical(method)
+    module = module_of(system)
+    spec = SYSTEMS[system]
+    args = spec.check(args)
+    if method in SYMPLECTIC and not spec.conservative(args):
+        raise ValueError(f"{method} is symplectic: it integrates conservative systems only "
                          "(no damping, no drive)")
-    y0 = _float_array("y0", y0)
-    if y0.shape != (2,):
-        raise ValueError(f"y0 must be (theta0, omega0), got shape {y0.shape}")
+    y0 = np.ascontiguousarray(np.asarray(y0, dtype=np.float64))
+    if y0.shape != (spec.size,):
+        raise ValueError(f"y0 must be {spec.state}, got shape {y0.shape}")
     t0, t1 = (float(v) for v in t_span)
     if not (np.isfinite(t0) and np.isfinite(t1) and t1 > t0):
         raise ValueError(f"t_span must be finite with t1 > t0, got {t_span}")
-    save_steps = t_eval is None
-    t_eval = np.empty(0) if save_steps else _float_array("t_eval", t_eval)
-    if t_eval.size and (np.any(np.diff(t_eval) < 0) or t_eval[0] < t0 or t_eval[-1] > t1):
-        raise ValueError("t_eval must be sorted and inside t_span")
-    events = tuple(events)
-    unknown = [e for e in events if e not in EVENTS]
-    if unknown:
-        raise ValueError(f"unknown events {unknown}; built-in events are {EVENTS}")
-    ev_omega, ev_top = "omega_zero" in events, "over_top" in events
+    if save is None:
+        save = SaveAt(t=t_eval)
+    elif t_eval is not None:
+        raise ValueError("give save or t_eval, not both")
+    save.check_within(t0, t1)
+    names = tuple(events)
+    ev = _events_record(module, spec, names)
     max_steps = int(max_steps)
     if max_steps < 1:
         raise ValueError("max_steps must be >= 1")
-
+    keywords = dict(rtol=rtol, atol=atol, first_step=first_step, max_step=max_step,
+                    pi_beta=pi_beta)
+    given = {k: v for k, v in keywords.items() if v is not None}
     if method in ADAPTIVE:
-        if not (rtol > 0 and atol >= 0):
-            raise ValueError("rtol must be > 0 and atol >= 0")
-        h0 = 0.0 if first_step is None else float(first_step)
-        if first_step is not None and not h0 > 0:
-            raise ValueError("first_step must be > 0")
-        if not max_step > 0:
-            raise ValueError("max_step must be > 0")
-        loop = dopri5 if method == "dopri5" else dop853
-        out = loop(y0, t0, t1, t_eval, save_steps, effects, float(rtol), float(atol), h0,
-                   float(max_step), max_steps, ev_omega, ev_top, float(pi_beta))
-    else:
-        if dt is None or not dt > 0:
-            raise ValueError(f"{method} is a fixed-step method: give dt > 0")
-        n = max(1, int(np.ceil((t1 - t0) / dt * (1 - 1e-12))))
-        if method == "rk4":
-            out = rk4(y0, t0, t1, n, t_eval, save_steps, effects, max_steps, ev_omega, ev_top)
+        if control is not None and given:
+            raise ValueError("give control or its fields as keywords, not both")
+        control = control or StepControl(**given)
+    elif dt is None or not dt > 0 or not math.isfinite(dt):
+        raise ValueError(f"{method} is a fixed-step method: give dt > 0")
+    run = _Run(method, module, spec, args, y0, t0, t1, save, control, dt, ev, max_steps)
+    if method == "radau":
+        from .radau import solve_radau
+
+        result, message = solve_radau(run, _bar(progress, t0, t1))
+        return _solution(result, method, system, names, message)
+    return _solution(run.compiled(progress), method, system, names)
+
+
+@dataclass
+class _Run:
+    """One call of solve, resumable at pauses for a progress bar."""
+
+    method: str
+    module: object
+    spec: object
+    args: object
+    y0: np.ndarray
+    t0: float
+    t1: float
+    save: SaveAt
+    control: StepControl | None
+    dt: float | None
+    events: object
+    max_steps: int
+
+    def compiled(self, progress):
+        """Run the compiled loop, pausing PAUSES times to update a bar if asked."""
+        pauses = np.linspace(self.t0, self.t1, PAUSES + 1)[1:-1] if progress else []
+        bar = _bar(progress, self.t0, self.t1)
+        parts = []
+        y, t, h, err_old, steps = self.y0, self.t0, 0.0, 1e-4, 0
+        if self.method in FIXED:
+            n = max(1, int(np.ceil((self.t1 - self.t0) / self.dt * (1 - 1e-12))))
+            stops = [max(1, int(np.floor((p - self.t0) / (self.t1 - self.t0) * n)))
+                     for p in pauses] + [n]
+            i = 0
         else:
-            drift, kick = VERLET if method == "verlet" else YOSHIDA4
-            out = splitting(y0, t0, t1, n, drift, kick, t_eval, save_steps, effects,
-                            max_steps, ev_omega, ev_top)
+            h = 0.0 if self.control.first_step is None else float(self.control.first_step)
+            stops = list(pauses) + [self.t1]
+        for stop in stops:
+            save = self.save.record(self.module, after=t if parts else None)
+            if self.method in FIXED:
+                if stop <= i:
+                    continue
+                res = self._fixed(y, n, i, stop, self.max_steps - steps, save)
+                i += res.nsteps
+            else:
+                if stop <= t:
+                    continue
+                control = self.control.record(self.module, self.max_steps - steps)
+                loop = (self.module.sdirk if self.method == "sdirk4"
+                        else self.module.adaptive_erk)
+                res = loop(TABLEAUS[self.method], y, t, self.t1, stop, h, err_old, control,
+                           save, self.events, self.args)
+                h, err_old = res.h_next, res.err_old
+            parts.append(res)
+            steps += res.nsteps
+            y, t = res.y_final, res.t_final
+            if bar is not None:
+                bar.update(t - self.t0 - bar.n)
+            if res.status != _core.STATUS_PAUSED:
+                break
+        if bar is not None:
+            bar.close()
+        return _merge(parts, self.save.t is None)
 
-    t_out, y_out, status, nfev, nsteps, nrej, t_fin, y_fin, ev_t, ev_y, ev_kind, ev_dir = out
+    def _fixed(self, y, n, i, stop, budget, save):
+        if self.method == "rk4":
+            return self.module.fixed_erk(RK4, y, self.t0, self.t1, n, i, stop, budget, save,
+                                         self.events, self.args)
+        return self.module.splitting(TABLEAUS[self.method], y, self.t0, self.t1, n, i, stop,
+                                     budget, save, self.events, self.args)
+
+
+def _bar(progress, t0, t1):
+    """A tqdm bar over simulated time (None without progress; off when not a terminal)."""
+    if not progress:
+        return None
+    from tqdm import tqdm
+
+    return tqdm(total=t1 - t0, disable=None, unit="s", desc="simulated",
+                bar_format="{l_bar}{bar}| {n:.3g}/{total:.3g} s [{elapsed}<{remaining}]")
+
+
+def _merge(parts, steps):
+    """One result from the segments of a paused run (the first segment's t0 kept once)."""
+    if len(parts) == 1:
+        return parts[0]
+    last = parts[-1]
+    ts = [parts[0].t] + [p.t[1:] if steps else p.t for p in parts[1:]]
+    ys = [parts[0].y] + [p.y[1:] if steps else p.y for p in parts[1:]]
+    total = {k: sum(getattr(p, k) for p in parts) for k in ("nfev", "nsteps", "nrejected",
+                                                             "njev", "nlu")}
+    return last._replace(t=np.concatenate(ts), y=np.concatenate(ys),
+                         ev_t=np.concatenate([p.ev_t for p in parts]),
+                         ev_y=np.concatenate([p.ev_y for p in parts]),
+                         ev_kind=np.concatenate([p.ev_kind for p in parts]),
+                         ev_dir=np.concatenate([p.ev_dir for p in parts]), **total)
+
+
+def _solution(res, method, system, names, message=None) -> Solution:
+    status = int(res.status)
     t_events, y_events, d_events = [], [], []
-    for name in events:
-        sel = ev_kind == EVENTS.index(name)
-        t_events.append(ev_t[sel])
-        y_events.append(ev_y[sel])
-        d_events.append(ev_dir[sel])
-    return Solution(t=t_out, y=np.ascontiguousarray(y_out.T), status=int(status),
-                    message=MESSAGES[int(status)], nfev=int(nfev), nsteps=int(nsteps),
-                    nrejected=int(nrej), method=method, events=events, t_events=t_events,
-                    y_events=y_events, direction_events=d_events, t_final=float(t_fin),
-                    y_final=y_fin)
+    for k in range(len(names)):
+        sel = res.ev_kind == k
+        t_events.append(res.ev_t[sel])
+        y_events.append(res.ev_y[sel])
+        d_events.append(res.ev_dir[sel])
+    return Solution(t=res.t, y=np.ascontiguousarray(res.y.T), status=status,
+                    message=message or MESSAGES[status], nfev=int(res.nfev),
+                    nsteps=int(res.nsteps), nrejected=int(res.nrejected), method=method,
+                    events=names, t_events=t_events, y_events=y_events,
+                    direction_events=d_events, t_final=float(res.t_final),
+                    y_final=res.y_final, njev=int(res.njev), nlu=int(res.nlu), system=system)
 
 
-def _guard_cache():
-    from pathlib import Path
-
-    from enneper_sym import _cache_guard
-
-    from . import fixed, rk
-
-    here = Path(__file__).parent
-    sources = [*sorted(here.glob("*.py")), *equation._sources()]
-    _cache_guard.guard("integrators", _cache_guard.dispatchers_of(_core, rk, fixed), sources)
-
-
-_guard_cache()
-
-__all__ = ["solve", "Solution", "METHODS", "EVENTS", "dopri5", "dop853", "rk4", "splitting"]
+__all__ = ["solve", "Solution", "StepControl", "SaveAt", "METHODS", "ALIASES", "SYSTEMS",
+           "TABLEAUS", "canonical", "module_of"]

@@ -1,4 +1,4 @@
-"""Compiled pieces shared by every integrator: output at t_eval, event location, norms.
+"""Compiled pieces every integrator loop shares: records, output at t_eval, events, norms.
 
 Every method describes its solution on an accepted step [t_old, t_old + h] by one
 interpolant in Hairer's form, with x = (t - t_old)/h in [0, 1]:
@@ -6,42 +6,63 @@ interpolant in Hairer's form, with x = (t - t_old)/h in [0, 1]:
     y(x) = y_old + x (F0 + (1-x) (F1 + x (F2 + (1-x) (F3 + ...))))
 
 F0 = y_new - y_old, F1 = h f_old - F0, F2 = 2 F0 - h (f_old + f_new) give the cubic Hermite
-interpolant (fixed-step RK4 and the symplectic splittings); DOPRI5 adds F3 (order 4, Hairer's
-CONTD5), DOP853 F3..F6 (order 7). One routine evaluates them all, so the output at t_eval
-and the event location are the same code for every method.
+interpolant (every method can use it; the fixed-step and implicit methods always do);
+DOPRI5 adds F3 (order 4, Hairer's CONTD5), DOP853 F3..F6 (order 7). One routine evaluates
+them all, so the output at t_eval and the event location are the same code for every
+method. The state has any size N (the system's); nothing here knows what it means.
 
-Built-in events (flags passed to the loops):
+Events (:data:`Events`, one entry per event): component ``c`` of the state crosses
+``level + j period`` for any integer j (``period = 0``: the level alone). Direction +1 when
+the component increases. A crossing is detected from a sign change between the ends of an
+accepted step (a value exactly at the level at the end of a step counts, at its start does
+not, so a release from rest reports no event at t0, and a crossing is never reported
+twice), then located on the interpolant by Brent's method to |dx| <= 4 eps.
 
-* ``omega_zero`` (kind 0): omega = 0, a turning point (peak or trough) of theta;
-  direction +1 when omega goes from negative to positive (a trough of theta), -1 at a peak.
-* ``over_top`` (kind 1): theta crosses (2j+1) pi, the plate going over the top; direction
-  +1 for increasing theta. Summing the directions counts net rotations.
+Records passed to and returned by the loops (numba named tuples; built by the Python front
+in :mod:`enneper_sym.integrators`):
 
-Crossings are detected from a sign change between the ends of an accepted step (a value
-exactly zero at the end of a step counts, at its start does not, so a release from rest
-reports no event at t0, and a crossing is never reported twice); each is then located on the
-interpolant by Brent's method to |dx| <= 4 eps.
+* :data:`Control`: step-size control of the adaptive methods and the step budget;
+* :data:`Save`: output times (or every step), and which interpolant serves them;
+* :data:`Events`: the event specifications above;
+* :data:`Result`: what a loop returns, including what it needs to be resumed exactly
+  where it paused (``h_next``, ``err_old``).
+
+This module is inlined into every emitted integrator module (``enneper-sym regenerate``):
+it imports only math, collections, numba and numpy.
+
+Speed: Numba counts references to arrays, and each count is an atomic operation (~20 ns
+here). A loop that reads a record's array field, or a helper that receives arrays, pays two
+per array per step, several times the whole step of a two-component system (measured: the
+output check alone cost 220 ns a step). So the loops read each record's fields once, before
+stepping, and the helpers every step calls take those arrays and are compiled without
+reference counting (``_nrt=False``: they allocate nothing and keep no reference). Helpers
+that allocate, or call one that does, count as usual.
 """
 
-from __future__ import annotations
+from collections import namedtuple
 
 import math
 
 import numba
 import numpy as np
 
-KIND_OMEGA_ZERO = 0
-KIND_OVER_TOP = 1
-
 STATUS_SUCCESS = 0
+STATUS_PAUSED = 1
 STATUS_MAX_STEPS = -1
 STATUS_STEP_UNDERFLOW = -2
 STATUS_NONFINITE = -3
+STATUS_NEWTON = -4
 
 EPS = np.finfo(np.float64).eps
 
+Control = namedtuple("Control", "rtol atol first_step max_step pi_beta max_steps")
+Save = namedtuple("Save", "t_eval steps native")
+Events = namedtuple("Events", "component level period")
+Result = namedtuple("Result", "t y status nfev nsteps nrejected njev nlu t_final y_final "
+                              "h_next err_old ev_t ev_y ev_kind ev_dir")
 
-@numba.njit(cache=True, error_model="numpy")
+
+@numba.njit(cache=True, error_model="numpy", _nrt=False)
 def interp_component(x, y_old, F, m, comp):
     """One component of the Hairer-form interpolant at x (m coefficient rows in F)."""
     acc = 0.0
@@ -54,17 +75,17 @@ def interp_component(x, y_old, F, m, comp):
     return y_old[comp] + acc
 
 
-@numba.njit(cache=True, error_model="numpy")
+@numba.njit(cache=True, error_model="numpy", _nrt=False)
 def hermite_F(y_old, y_new, f_old, f_new, h, F):
     """Rows F0..F2 of the interpolant: the cubic Hermite part every method shares."""
-    for c in range(2):
+    for c in range(y_old.shape[0]):
         dy = y_new[c] - y_old[c]
         F[0, c] = dy
         F[1, c] = h * f_old[c] - dy
         F[2, c] = 2.0 * dy - h * (f_old[c] + f_new[c])
 
 
-@numba.njit(cache=True, error_model="numpy")
+@numba.njit(cache=True, error_model="numpy", _nrt=False)
 def _brent(y_old, F, m, comp, level, ga, gb):
     """Root of interp_component(x) - level on [0, 1], ga, gb its values at 0, 1 (bracketing).
 
@@ -134,19 +155,33 @@ def _brent(y_old, F, m, comp, level, ga, gb):
 
 
 @numba.njit(cache=True, error_model="numpy")
-def needs_dense(t_new, y_old, y_new, t_eval, i_eval, ev_omega, ev_top):
+def _crosses(a, b):
+    """A sign change from a (start of a step) to b (its end); b exactly zero counts."""
+    return (a < 0.0 and b >= 0.0) or (a > 0.0 and b <= 0.0)
+
+
+@numba.njit(cache=True, error_model="numpy")
+def _sectors(ya, yb, level, period):
+    """(ua, ub): the positions of ya, yb in units of period relative to level."""
+    return (ya - level) / period, (yb - level) / period
+
+
+@numba.njit(cache=True, error_model="numpy", _nrt=False)
+def event_in_step(y_old, y_new, comp, level, period):
+    """Whether the event (component comp crossing level + j period) happens in the step."""
+    if period == 0.0:
+        return _crosses(y_old[comp] - level, y_new[comp] - level)
+    ua, ub = _sectors(y_old[comp], y_new[comp], level, period)
+    return math.floor(ua) != math.floor(ub) or math.ceil(ua) != math.ceil(ub)
+
+
+@numba.njit(cache=True, error_model="numpy", _nrt=False)
+def needs_dense(t_new, y_old, y_new, t_eval, i_eval, ev_comp, ev_level, ev_period):
     """Whether the step ending at t_new needs its interpolant (output or an event inside)."""
     if i_eval < t_eval.shape[0] and t_eval[i_eval] <= t_new:
         return True
-    if ev_omega:
-        a = y_old[1]
-        b = y_new[1]
-        if (a < 0.0 and b >= 0.0) or (a > 0.0 and b <= 0.0):
-            return True
-    if ev_top:
-        ua = (y_old[0] - math.pi) / (2.0 * math.pi)
-        ub = (y_new[0] - math.pi) / (2.0 * math.pi)
-        if math.floor(ua) != math.floor(ub) or math.ceil(ua) != math.ceil(ub):
+    for k in range(ev_comp.shape[0]):
+        if event_in_step(y_old, y_new, ev_comp[k], ev_level[k], ev_period[k]):
             return True
     return False
 
@@ -157,7 +192,7 @@ def _grow_events(ev_t, ev_y, ev_kind, ev_dir, n_ev, extra):
         return ev_t, ev_y, ev_kind, ev_dir
     cap = max(2 * ev_t.shape[0], n_ev + extra + 16)
     t2 = np.empty(cap)
-    y2 = np.empty((cap, 2))
+    y2 = np.empty((cap, ev_y.shape[1]))
     k2 = np.empty(cap, dtype=np.int64)
     d2 = np.empty(cap, dtype=np.int64)
     t2[:n_ev] = ev_t[:n_ev]
@@ -171,33 +206,32 @@ def _grow_events(ev_t, ev_y, ev_kind, ev_dir, n_ev, extra):
 def _record(ev_t, ev_y, ev_kind, ev_dir, n_ev, t_old, h, x, y_old, F, m, kind, direction):
     ev_t, ev_y, ev_kind, ev_dir = _grow_events(ev_t, ev_y, ev_kind, ev_dir, n_ev, 1)
     ev_t[n_ev] = t_old + x * h
-    ev_y[n_ev, 0] = interp_component(x, y_old, F, m, 0)
-    ev_y[n_ev, 1] = interp_component(x, y_old, F, m, 1)
+    for c in range(y_old.shape[0]):
+        ev_y[n_ev, c] = interp_component(x, y_old, F, m, c)
     ev_kind[n_ev] = kind
     ev_dir[n_ev] = direction
     return ev_t, ev_y, ev_kind, ev_dir, n_ev + 1
 
 
 @numba.njit(cache=True, error_model="numpy")
-def locate_events(t_old, h, y_old, y_new, F, m, ev_omega, ev_top,
+def locate_events(t_old, h, y_old, y_new, F, m, ev_comp, ev_level, ev_period,
                   ev_t, ev_y, ev_kind, ev_dir, n_ev):
-    """Find the built-in events inside the step on its interpolant; append them."""
-    if ev_omega:
-        a = y_old[1]
-        b = y_new[1]
-        if (a < 0.0 and b >= 0.0) or (a > 0.0 and b <= 0.0):
+    """Find the events inside the step on its interpolant; append them in event order."""
+    for k in range(ev_comp.shape[0]):
+        comp = ev_comp[k]
+        level = ev_level[k]
+        period = ev_period[k]
+        a = y_old[comp] - level
+        b = y_new[comp] - level
+        if period == 0.0:
+            if not _crosses(a, b):
+                continue
             direction = 1 if b > a else -1
-            if b == 0.0:
-                x = 1.0
-            else:
-                x = _brent(y_old, F, m, 1, 0.0, a, b)
+            x = 1.0 if b == 0.0 else _brent(y_old, F, m, comp, level, a, b)
             ev_t, ev_y, ev_kind, ev_dir, n_ev = _record(
-                ev_t, ev_y, ev_kind, ev_dir, n_ev, t_old, h, x, y_old, F, m,
-                KIND_OMEGA_ZERO, direction)
-    if ev_top:
-        two_pi = 2.0 * math.pi
-        ua = (y_old[0] - math.pi) / two_pi
-        ub = (y_new[0] - math.pi) / two_pi
+                ev_t, ev_y, ev_kind, ev_dir, n_ev, t_old, h, x, y_old, F, m, k, direction)
+            continue
+        ua, ub = _sectors(y_old[comp], y_new[comp], level, period)
         if ub > ua:
             j_first = math.floor(ua) + 1.0
             j_last = math.floor(ub)
@@ -210,45 +244,29 @@ def locate_events(t_old, h, y_old, y_new, F, m, ev_omega, ev_top,
             direction = -1
         count = int(round((j_last - j_first) * step)) + 1
         for i in range(count):
-            j = j_first + i * step
-            level = math.pi + two_pi * j
-            ga = y_old[0] - level
-            gb = y_new[0] - level
-            if gb == 0.0:
-                x = 1.0
-            else:
-                x = _brent(y_old, F, m, 0, level, ga, gb)
+            lv = level + period * (j_first + i * step)
+            ga = y_old[comp] - lv
+            gb = y_new[comp] - lv
+            x = 1.0 if gb == 0.0 else _brent(y_old, F, m, comp, lv, ga, gb)
             ev_t, ev_y, ev_kind, ev_dir, n_ev = _record(
-                ev_t, ev_y, ev_kind, ev_dir, n_ev, t_old, h, x, y_old, F, m,
-                KIND_OVER_TOP, direction)
+                ev_t, ev_y, ev_kind, ev_dir, n_ev, t_old, h, x, y_old, F, m, k, direction)
     return ev_t, ev_y, ev_kind, ev_dir, n_ev
 
 
-@numba.njit(cache=True, error_model="numpy")
+@numba.njit(cache=True, error_model="numpy", _nrt=False)
 def write_t_eval(t_old, t_new, h, y_old, y_new, F, m, t_eval, i_eval, ys):
     """Write the requested outputs in (t_old, t_new]; returns the next index into t_eval."""
     while i_eval < t_eval.shape[0] and t_eval[i_eval] <= t_new:
         te = t_eval[i_eval]
         if te == t_new:
-            ys[i_eval, 0] = y_new[0]
-            ys[i_eval, 1] = y_new[1]
+            for c in range(y_new.shape[0]):
+                ys[i_eval, c] = y_new[c]
         else:
             x = (te - t_old) / h
-            ys[i_eval, 0] = interp_component(x, y_old, F, m, 0)
-            ys[i_eval, 1] = interp_component(x, y_old, F, m, 1)
+            for c in range(y_new.shape[0]):
+                ys[i_eval, c] = interp_component(x, y_old, F, m, c)
         i_eval += 1
     return i_eval
-
-
-@numba.njit(cache=True, error_model="numpy")
-def write_t0(t0, y0, t_eval, ys):
-    """Outputs requested at t0 itself (before any step)."""
-    i = 0
-    while i < t_eval.shape[0] and t_eval[i] <= t0:
-        ys[i, 0] = y0[0]
-        ys[i, 1] = y0[1]
-        i += 1
-    return i
 
 
 @numba.njit(cache=True, error_model="numpy")
@@ -257,37 +275,91 @@ def append_step(ts, ys, n, t, y):
     if n >= ts.shape[0]:
         cap = 2 * ts.shape[0] + 16
         t2 = np.empty(cap)
-        y2 = np.empty((cap, 2))
+        y2 = np.empty((cap, ys.shape[1]))
         t2[:n] = ts[:n]
         y2[:n] = ys[:n]
         ts = t2
         ys = y2
     ts[n] = t
-    ys[n, 0] = y[0]
-    ys[n, 1] = y[1]
+    for c in range(y.shape[0]):
+        ys[n, c] = y[c]
     return ts, ys
 
 
 @numba.njit(cache=True, error_model="numpy")
-def finish(save_steps, ts_steps, ys_steps, n_steps, t_eval, i_eval, ys, status, nfev, nsteps,
-           nrejected, t, y, ev_t, ev_y, ev_kind, ev_dir, n_ev):
-    """The tuple every loop returns: outputs (every step, or at t_eval), counters, events."""
-    if save_steps:
+def outputs_init(t0, y0, save):
+    """Output arrays of a run: (ys at t_eval, next t_eval index, step times, step states).
+
+    Outputs requested at t0 itself are written before any step; with ``save.steps`` the
+    step output starts with (t0, y0).
+    """
+    n = y0.shape[0]
+    t_eval = save.t_eval
+    ys = np.empty((t_eval.shape[0], n))
+    i_eval = 0
+    while i_eval < t_eval.shape[0] and t_eval[i_eval] <= t0:
+        for c in range(n):
+            ys[i_eval, c] = y0[c]
+        i_eval += 1
+    ts_steps = np.empty(0)
+    ys_steps = np.empty((0, n))
+    if save.steps:
+        ts_steps, ys_steps = append_step(ts_steps, ys_steps, 0, t0, y0)
+    return ys, i_eval, ts_steps, ys_steps
+
+
+@numba.njit(cache=True, error_model="numpy")
+def event_buffers(n):
+    """Empty event records (times, states, kinds, directions) for a state of size n."""
+    return (np.empty(8), np.empty((8, n)), np.empty(8, dtype=np.int64),
+            np.empty(8, dtype=np.int64), 0)
+
+
+@numba.njit(cache=True, error_model="numpy")
+def dense_step(t, t_new, h, y, y_new, F, m, t_eval, i_eval, ys, ev_comp, ev_level, ev_period,
+               ev_t, ev_y, ev_kind, ev_dir, n_ev):
+    """Dense output of one accepted step: the t_eval points it covers and its events."""
+    i_eval = write_t_eval(t, t_new, h, y, y_new, F, m, t_eval, i_eval, ys)
+    ev_t, ev_y, ev_kind, ev_dir, n_ev = locate_events(
+        t, h, y, y_new, F, m, ev_comp, ev_level, ev_period, ev_t, ev_y, ev_kind, ev_dir, n_ev)
+    return i_eval, ev_t, ev_y, ev_kind, ev_dir, n_ev
+
+
+@numba.njit(cache=True, error_model="numpy", _nrt=False)
+def advance(y, y_new, f, f_new):
+    """Move to the accepted step's state and slope."""
+    for c in range(y.shape[0]):
+        y[c] = y_new[c]
+        f[c] = f_new[c]
+
+
+@numba.njit(cache=True, error_model="numpy")
+def finish(save, ts_steps, ys_steps, n_steps, i_eval, ys, status, nfev, nsteps, nrejected,
+           njev, nlu, t, y, h_next, err_old, ev_t, ev_y, ev_kind, ev_dir, n_ev):
+    """The Result record: outputs (every step, or at t_eval), counters, events, resume state."""
+    if save.steps:
         t_out = ts_steps[:n_steps].copy()
         y_out = ys_steps[:n_steps].copy()
     else:
-        t_out = t_eval[:i_eval].copy()
+        t_out = save.t_eval[:i_eval].copy()
         y_out = ys[:i_eval].copy()
-    return (t_out, y_out, status, nfev, nsteps, nrejected, t, y,
-            ev_t[:n_ev].copy(), ev_y[:n_ev].copy(), ev_kind[:n_ev].copy(), ev_dir[:n_ev].copy())
+    return Result(t_out, y_out, status, nfev, nsteps, nrejected, njev, nlu, t, y.copy(),
+                  h_next, err_old, ev_t[:n_ev].copy(), ev_y[:n_ev].copy(),
+                  ev_kind[:n_ev].copy(), ev_dir[:n_ev].copy())
 
 
-@numba.njit(cache=True, error_model="numpy")
-def rms_norm(v0, v1):
-    return math.sqrt(0.5 * (v0 * v0 + v1 * v1))
+@numba.njit(cache=True, error_model="numpy", _nrt=False)
+def scaled_rms(v, y_old, y_new, atol, rtol):
+    """||v / (atol + rtol max(|y_old|, |y_new|))||_rms."""
+    acc = 0.0
+    n = v.shape[0]
+    for c in range(n):
+        sc = atol + max(abs(y_old[c]), abs(y_new[c])) * rtol
+        acc += (v[c] / sc) ** 2
+    return math.sqrt(acc / n)
 
 
-@numba.njit(cache=True, error_model="numpy")
+@numba.njit(cache=True, error_model="numpy", _nrt=False)
 def all_finite(v):
     for i in range(v.shape[0]):
         if not math.isfinite(v[i]):
@@ -295,41 +367,40 @@ def all_finite(v):
     return True
 
 
-@numba.njit(cache=True, error_model="numpy")
-def outputs_init(t0, y0, t_eval, save_steps):
-    """Output arrays of a run: (ys at t_eval, next t_eval index, step times, step states)."""
-    ys = np.empty((t_eval.shape[0], 2))
-    i_eval = write_t0(t0, y0, t_eval, ys)
-    ts_steps = np.empty(0)
-    ys_steps = np.empty((0, 2))
-    if save_steps:
-        ts_steps, ys_steps = append_step(ts_steps, ys_steps, 0, t0, y0)
-    return ys, i_eval, ts_steps, ys_steps
+@numba.njit(cache=True, error_model="numpy", _nrt=False)
+def lu_factor(a, piv):
+    """In-place LU with partial pivoting of the small dense matrix a (Doolittle)."""
+    n = a.shape[0]
+    for k in range(n):
+        p = k
+        for i in range(k + 1, n):
+            if abs(a[i, k]) > abs(a[p, k]):
+                p = i
+        piv[k] = p
+        if p != k:
+            for j in range(n):
+                a[k, j], a[p, j] = a[p, j], a[k, j]
+        if a[k, k] == 0.0:
+            return False
+        for i in range(k + 1, n):
+            a[i, k] /= a[k, k]
+            for j in range(k + 1, n):
+                a[i, j] -= a[i, k] * a[k, j]
+    return True
 
 
-@numba.njit(cache=True, error_model="numpy")
-def event_buffers():
-    """Empty event records (times, states, kinds, directions) and their count."""
-    return (np.empty(8), np.empty((8, 2)), np.empty(8, dtype=np.int64),
-            np.empty(8, dtype=np.int64), 0)
-
-
-@numba.njit(cache=True, error_model="numpy")
-def dense_step(t, t_new, h, y, y_new, F, m, t_eval, i_eval, ys, ev_omega, ev_top,
-               ev_t, ev_y, ev_kind, ev_dir, n_ev):
-    """Dense output of one accepted step: the t_eval points it covers and its events."""
-    i_eval = write_t_eval(t, t_new, h, y, y_new, F, m, t_eval, i_eval, ys)
-    ev_t, ev_y, ev_kind, ev_dir, n_ev = locate_events(
-        t, h, y, y_new, F, m, ev_omega, ev_top, ev_t, ev_y, ev_kind, ev_dir, n_ev)
-    return i_eval, ev_t, ev_y, ev_kind, ev_dir, n_ev
-
-
-@numba.njit(cache=True, error_model="numpy")
-def accept(y, y_new, f, f_new, t_new, save_steps, ts_steps, ys_steps, n_out):
-    """Move to the accepted step's state (and slope); record it if steps are saved."""
-    y[0], y[1] = y_new[0], y_new[1]
-    f[0], f[1] = f_new[0], f_new[1]
-    if save_steps:
-        ts_steps, ys_steps = append_step(ts_steps, ys_steps, n_out, t_new, y)
-        n_out += 1
-    return ts_steps, ys_steps, n_out
+@numba.njit(cache=True, error_model="numpy", _nrt=False)
+def lu_solve(lu, piv, b):
+    """Solve (LU) x = b in place in b, with the pivots of lu_factor."""
+    n = lu.shape[0]
+    for k in range(n):
+        p = piv[k]
+        if p != k:
+            b[k], b[p] = b[p], b[k]
+    for i in range(n):
+        for j in range(i):
+            b[i] -= lu[i, j] * b[j]
+    for i in range(n - 1, -1, -1):
+        for j in range(i + 1, n):
+            b[i] -= lu[i, j] * b[j]
+        b[i] /= lu[i, i]

@@ -1,4 +1,4 @@
-"""Butcher tableaux and dense-output coefficients of the explicit Runge-Kutta methods.
+"""Butcher tableaux, dense-output and splitting coefficients of every integrator method.
 
 Module constants, read by the compiled integrators (Numba freezes module-level arrays
 into the machine code).
@@ -10,7 +10,15 @@ into the machine code).
   stages). The decimal values are Hairer's, as transcribed in SciPy's
   ``scipy/integrate/_ivp/dop853_coefficients.py`` (BSD); ``tests/test_integrators.py``
   checks them against SciPy and checks the order conditions.
+* SDIRK4: Hairer & Wanner's L-stable singly diagonally implicit method of order 4(3).
+* The symplectic splittings: velocity Verlet and the Forest-Ruth / Yoshida triple jump.
+
+Each method is one record (:data:`DOPRI5`, :data:`DOP853`, :data:`SDIRK4`, :data:`VERLET`,
+:data:`YOSHIDA4`): the loops read stage counts and interpolant sizes from it. This module is
+inlined into every emitted integrator module, so it imports only numpy and collections.
 """
+
+from collections import namedtuple
 
 import numpy as np
 
@@ -227,3 +235,56 @@ DOP853_D[3, 12] = -0.43533456590011143754432175058e+2
 DOP853_D[3, 13] = 0.96324553959188282948394950600e+2
 DOP853_D[3, 14] = -0.39177261675615439165231486172e+2
 DOP853_D[3, 15] = -0.14972683625798562581422125276e+3
+
+# ---------------------------------------------------------------- SDIRK4 (implicit)
+# Hairer & Wanner, Solving ODEs II, Sec. IV.6, Table 6.5 (the "SDIRK4" method, Eq. 6.16):
+# five stages with gamma = 1/4 on the diagonal, L-stable and stiffly accurate (b is the last
+# row of A), order 4 with an embedded order-3 solution b_hat. Exact rationals.
+SDIRK4_C = np.array([1 / 4, 3 / 4, 11 / 20, 1 / 2, 1.0])
+SDIRK4_A = np.array([
+    [1 / 4, 0.0, 0.0, 0.0, 0.0],
+    [1 / 2, 1 / 4, 0.0, 0.0, 0.0],
+    [17 / 50, -1 / 25, 1 / 4, 0.0, 0.0],
+    [371 / 1360, -137 / 2720, 15 / 544, 1 / 4, 0.0],
+    [25 / 24, -49 / 48, 125 / 16, -85 / 12, 1 / 4],
+])
+SDIRK4_B = SDIRK4_A[4].copy()
+SDIRK4_B_HAT = np.array([59 / 48, -17 / 96, 225 / 32, -85 / 12, 0.0])
+
+# ---------------------------------------------------------------- the methods as data
+#: An explicit Runge-Kutta pair with its continuous extension. Stage s (1 <= s < stages)
+#: is at y + h sum_{j<s} a[s, j] k_j; y_new = y + h sum b k; the stage after them is the
+#: FSAL evaluation f(t + h, y_new); `dense_stages` more stages (rows of a after it) feed
+#: the interpolant rows F3.. = h d k (Hairer's form, see _core), so the interpolant has
+#: 3 + d.shape[0] rows and that order. Error: h sum e k; with e3 non-empty, Hairer's
+#: DOP853 combination of the 5th- and 3rd-order estimates.
+ExplicitRK = namedtuple("ExplicitRK", "c a b e e3 d stages dense_stages error_order")
+_DOPRI5_A = np.zeros((7, 7))
+_DOPRI5_A[:, :6] = DOPRI5_A
+DOPRI5 = ExplicitRK(DOPRI5_C, _DOPRI5_A, DOPRI5_A[6, :6].copy(), DOPRI5_E, np.zeros(0),
+                    DOPRI5_D.reshape(1, -1), 6, 0, 4)
+DOP853 = ExplicitRK(DOP853_C, DOP853_A, DOP853_B.copy(), DOP853_E5, DOP853_E3, DOP853_D,
+                    DOP853_N_STAGES, DOP853_N_STAGES_EXTENDED - DOP853_N_STAGES - 1,
+                    DOP853_INTERPOLATOR_POWER)
+
+#: Classical RK4 (Kutta 1901) as the same record: no error estimate, cubic Hermite output.
+_RK4_A = np.zeros((5, 5))
+_RK4_A[1, 0] = _RK4_A[2, 1] = 0.5
+_RK4_A[3, 2] = 1.0
+RK4 = ExplicitRK(np.array([0.0, 0.5, 0.5, 1.0, 1.0]), _RK4_A,
+                 np.array([1 / 6, 1 / 3, 1 / 3, 1 / 6]), np.zeros(5), np.zeros(0),
+                 np.zeros((0, 5)), 4, 0, 3)
+
+#: A singly diagonally implicit pair: stage i solves k_i = f(t + c_i h, y + h sum_{j<=i}
+#: a_ij k_j) by Newton on (I - h gamma J); error h sum (b - b_hat) k.
+DiagonallyImplicitRK = namedtuple("DiagonallyImplicitRK", "c a b e gamma order error_order")
+SDIRK4 = DiagonallyImplicitRK(SDIRK4_C, SDIRK4_A, SDIRK4_B, SDIRK4_B - SDIRK4_B_HAT, 0.25, 4, 3)
+
+#: A kick-drift-kick splitting: drift coefficients a, kick coefficients b (len(a) + 1).
+Splitting = namedtuple("Splitting", "drift kick order")
+_CBRT2 = 2.0 ** (1.0 / 3.0)
+_W1 = 1.0 / (2.0 - _CBRT2)
+_W0 = -_CBRT2 / (2.0 - _CBRT2)
+VERLET = Splitting(np.array([1.0]), np.array([0.5, 0.5]), 2)
+YOSHIDA4 = Splitting(np.array([_W1, _W0, _W1]),
+                     np.array([0.5 * _W1, 0.5 * (_W1 + _W0), 0.5 * (_W0 + _W1), 0.5 * _W1]), 4)

@@ -1,0 +1,101 @@
+"""Every emitted kernel equals its derivation record, evaluated independently by lambdify.
+
+The derivations run once here (in parallel processes, as `regenerate` runs them); what they
+emit is compared with generated/ (the byte-identity check at this run's hash seed; another
+seed runs in tests/test_pipeline.py), and every kernel of every module is evaluated at random
+points against a lambdify of the record's expressions (SymPy's NumPy printer, stages as
+assignments in order), without CSE, the cancellation-free rewrite or the generator's printer:
+what the generator adds must not change the values beyond roundoff.
+"""
+
+from __future__ import annotations
+
+import importlib
+from pathlib import Path
+
+import numpy as np
+import pytest
+from sympy.printing.numpy import NumPyPrinter
+
+from enneper_sym.derive import build
+from enneper_sym.derive.record import Pack
+from enneper_sym.derive.registry import DERIVATIONS
+
+GENERATED = Path(build.__file__).resolve().parents[1] / "generated"
+POINTS = 12
+
+
+@pytest.fixture(scope="module")
+def results():
+    return build.run_all(list(DERIVATIONS), keep=True)
+
+
+def test_emitted_files_are_the_committed_ones(results):
+    files = build.build(report=lambda _: None, results=results)
+    assert build.check(GENERATED, files, complete=True) == []
+
+
+def _reference(kernel):
+    """values -> the kernel's outputs from its record, NaN where a formula is undefined.
+
+    What ``sympy.lambdify(modules="numpy")`` builds, with the stages as assignments before
+    the outputs (lambdify takes expressions only, and lambdifying each stage apart costs
+    minutes for the shell's elements): SymPy's own NumPyPrinter on the raw record, no CSE,
+    no cancellation-free rewrite, none of the generator's printer.
+    """
+    printer = NumPyPrinter()
+    names = [str(s) for s in kernel.symbols]
+    lines = [f"def reference({', '.join(names)}):"]
+    for group in kernel.stages:
+        lines += [f"    {symbol} = {printer.doprint(e)}" for symbol, e in group]
+    lines.append(f"    return [{', '.join(printer.doprint(e) for e in kernel.outputs)}]")
+    namespace = {"numpy": np}
+    exec("\n".join(lines), namespace)  # noqa: S102 - our own record, printed by SymPy
+
+    def evaluate(values):
+        with np.errstate(all="ignore"):
+            out = namespace["reference"](*(np.float64(values[s]) for s in kernel.symbols))
+        return np.array(out, dtype=float)
+    return evaluate
+
+
+def _call(module, kernel, values):
+    args = [np.array([values[s] for s in a.symbols]) if isinstance(a, Pack) else values[a]
+            for a in kernel.args]
+    if kernel.array:  # the loop the runtime calls (its compiled specialisation is shared)
+        columns = [np.array([values[a]]) if not isinstance(a, Pack) else arg
+                   for a, arg in zip(kernel.args, args)]
+        out = np.empty((1, len(kernel.outputs))) if len(kernel.outputs) > 1 else np.empty(1)
+        getattr(module, f"{kernel.name}_array")(*columns, out)
+        return out.ravel()
+    fn = getattr(module, kernel.name)
+    if kernel.into:
+        out = np.empty(len(kernel.outputs))
+        fn(*args, out)
+        return out
+    got = fn(*args)
+    return np.atleast_1d(np.array(got, dtype=float))
+
+
+@pytest.mark.parametrize("name", sorted(DERIVATIONS))
+def test_every_kernel_equals_lambdify_of_its_record(results, name):
+    record = results[name][4]
+    if not record.kernels:
+        pytest.skip(f"{name} emits no kernels")
+    module = importlib.import_module(f"enneper_sym.generated.{name}")
+    rng = np.random.default_rng(20261216)
+    for kernel in record.kernels:
+        reference = _reference(kernel)
+        worst = 0.0
+        for _ in range(POINTS):
+            # positive, O(1), generic values: every kernel's formulas are defined there
+            values = {s: float(v) for s, v in zip(kernel.symbols,
+                                                  rng.uniform(0.4, 1.3, len(kernel.symbols)))}
+            want = reference(values)
+            got = _call(module, kernel, values)
+            finite = np.isfinite(want)
+            assert np.array_equal(finite, np.isfinite(got)), kernel.name
+            if finite.any():
+                scale = max(1.0, float(np.max(np.abs(want[finite]))))
+                worst = max(worst, float(np.max(np.abs(got[finite] - want[finite]))) / scale)
+        assert worst < 1e-11, (kernel.name, worst)
