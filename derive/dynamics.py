@@ -422,4 +422,31 @@ def derive() -> Derivation:
                "delta_c = beta^2/(k_1 I) at omega0 t_relax = 1 for I_delta = 0 (k = delta k_1).",
                ("delta_c",)),
     ]
+    _per_inertia(d, omega0, t_relax)
     return d
+
+
+def _per_inertia(d: Derivation, omega0, t_relax):
+    """What a fit of the free decay measures, f0 and t_relax, as the equation's coefficients
+    per unit inertia: beta/I and k/I, solved from the derived omega0 = sqrt(k/I) and
+    t_relax = I/beta (so that I theta'' + 2 beta theta' + k sin theta = 0 is integrated with
+    I = 1 in the fit of ``enneper-sym fit``)."""
+    f0_s = sp.Symbol("f0", positive=True)
+    tr_s = sp.Symbol("t_relax", positive=True)
+    (solution,) = sp.solve([omega0.subs(I_s, 1) - 2 * sp.pi * f0_s,
+                            t_relax.subs(I_s, 1) - tr_s], [beta_s, k_s], dict=True)
+    per_beta, per_k = solution[beta_s], solution[k_s]
+    d.claims.append(identity(
+        "dynamics.per_inertia", SECTION,
+        "(beta/I, k/I) from (f0, t_relax): (1/t_relax, 4 pi^2 f0^2), and back through "
+        "omega0 = sqrt(k/I), t_relax = I/beta at any I",
+        sp.Matrix([per_beta, per_k, (omega0 / (2 * sp.pi)).subs(
+            {k_s: per_k * I_s}), t_relax.subs(beta_s, per_beta * I_s)]),
+        sp.Matrix([1 / tr_s, 4 * sp.pi**2 * f0_s**2, f0_s, tr_s])))
+    for key, expr, expected in (("beta_per_inertia", per_beta, dim.RATE),
+                                ("k_per_inertia", per_k, dim.RATE**2)):
+        d.claims.append(dim.check(f"dynamics.dimension.{key}", SECTION, key, expr, expected))
+    d.kernels.append(Kernel(
+        "pendulum_per_inertia", (f0_s, tr_s), (per_beta, per_k),
+        "beta/I [1/s] and k/I [1/s^2] of a free decay with natural frequency f0 [Hz] and "
+        "relaxation time t_relax [s].", ("beta_per_I", "k_per_I")))

@@ -2,7 +2,7 @@
 
 GENERATED FILE: DO NOT EDIT. Regenerate with `enneper-sym regenerate`.
 Derivation: derive/dynamics.py derive()
-Derivation source sha256: 4150dbf1fc69a6c7
+Derivation source sha256: 36572dc76e587de8
 SymPy 1.14.0, generator 2
 """
 
@@ -154,3 +154,18 @@ def critical_aging_array(I, beta, k_1, out):
     """critical_aging over 1-D arrays of equal length n; out has shape (n,)."""
     for i in range(I.shape[0]):
         out[i] = critical_aging(I[i], beta[i], k_1[i])
+
+
+@numba.njit(cache=True, error_model="numpy")
+def pendulum_per_inertia(f0, t_relax):
+    """beta/I [1/s] and k/I [1/s^2] of a free decay with natural frequency f0 [Hz] and relaxation time t_relax [s]. Returns (beta_per_I, k_per_I)."""
+    return ((1.0/t_relax), 4.0*(math.pi*math.pi)*(f0*f0),)
+
+
+@numba.njit(cache=True, error_model="numpy")
+def pendulum_per_inertia_array(f0, t_relax, out):
+    """pendulum_per_inertia over 1-D arrays of equal length n; out has shape (n, 2)."""
+    for i in range(f0.shape[0]):
+        v = pendulum_per_inertia(f0[i], t_relax[i])
+        out[i, 0] = v[0]
+        out[i, 1] = v[1]
