@@ -9,7 +9,7 @@ from fractions import Fraction
 
 import numpy as np
 
-from . import geometry
+from . import camera, geometry
 
 # Criterion for "spinning": after the transient the Bonnet angle goes over the top
 # (crosses an odd multiple of pi) at least this many times. One crossing is an escape
@@ -98,32 +98,24 @@ def silhouette_moments(theta, c, R, r_edge, camera_height=None, order=1, n_r=32,
     for each Bonnet angle in ``theta``.
 
     The silhouette is the projection of the plate onto the horizontal plane, orthographic or
-    through a pinhole camera at ``camera_height`` above the mount; its moments are
-    quadratures of the projected area element |det d(x', y')/d(r, phi)| (Gauss–Legendre in
-    r, periodic in phi), valid while the projection does not fold (checked).
+    through a pinhole camera at ``camera_height`` above the mount (:mod:`camera`); its
+    moments are quadratures of the projected area element |det d(x', y')/d(r, phi)|
+    (Gauss–Legendre in r, periodic in phi), valid while the projection does not fold
+    (checked).
     """
     theta = np.atleast_1d(np.asarray(theta, float))
     r, phi, w = _silhouette_grid(r_edge, n_r, n_phi)
     th = theta[:, None, None]
     X = geometry.surface(r, phi, th, c, R, order=order)
     T = geometry.tangents(r, phi, th, c, R, order=order)
-    x, y, z = X[..., 0], X[..., 1], X[..., 2]
-    if camera_height is None:
-        s = np.ones_like(z)
-        ds = np.zeros(z.shape + (2,))
-    else:
-        if np.any(z >= camera_height):
-            raise ValueError("the camera is not above the plate")
-        s = camera_height / (camera_height - z)
-        ds = (s**2 / camera_height)[..., None] * T[..., :, 2]  # d s / d(r, phi)
-    # Jacobian of (s x, s y) with respect to (r, phi).
-    jx = s[..., None] * T[..., :, 0] + x[..., None] * ds
-    jy = s[..., None] * T[..., :, 1] + y[..., None] * ds
+    # Jacobian of the image (s x, s y) with respect to (r, phi).
+    jx, jy = camera.projected_tangents(X, T, camera_height)
     det = jx[..., 0] * jy[..., 1] - jx[..., 1] * jy[..., 0]
     if np.any(det > 0) and np.any(det < 0):
         raise ValueError("the top view folds over: its silhouette is not a simple projection")
     weight = np.abs(det) * w
-    xp, yp = s * x, s * y
+    image = camera.project(X, camera_height)
+    xp, yp = image[..., 0], image[..., 1]
     area = weight.sum(axis=(1, 2))
     mx, my = (weight * xp).sum(axis=(1, 2)) / area, (weight * yp).sum(axis=(1, 2)) / area
     dx, dy = xp - mx[:, None, None], yp - my[:, None, None]
