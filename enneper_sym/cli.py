@@ -1,4 +1,5 @@
-"""Command line: `enneper-sym run | quantities | sweep | modes | regenerate | figure | bench`.
+"""Command line: `enneper-sym run | quantities | sweep | modes | render | track | fit |
+regenerate | figure | bench`.
 
 Bad input (a scene, a --set or --over value) is refused before anything runs or is written:
 one line naming the file, the key and the reason, exit status 2.
@@ -167,6 +168,170 @@ def figure(args) -> int:
     return 0
 
 
+RENDER_HELP = """Frames of the plate through the experiment's camera (enneper_sym.camera: a pinhole
+at the scene's observables.camera_height above the mount, the same model the orientation
+observable integrates). Top view: the filled silhouette, shaded by |n . v|, integrated over
+each pixel, blurred, with seeded sensor noise, 8-bit grey. Writes footage.mp4 (H.264 at the
+capture frame rate) or footage.gif, optional frames/frame-NNNNN.png, truth.csv (t, theta,
+bonnet, orientation of the camera model per frame) and footage.json."""
+
+
+def render(args) -> int:
+    import json
+
+    import numpy as np
+
+    from enneper_sym import engine, scene
+    from enneper_sym import render as footage
+
+    source = Path(args.source or scene.DEFAULT_SCENE)
+    for flag, value, ok in (("--fps", args.fps, args.fps > 0 and np.isfinite(args.fps)),
+                            ("--resolution", args.resolution, args.resolution >= 16),
+                            ("--blur", args.blur, args.blur >= 0 and np.isfinite(args.blur)),
+                            ("--noise", args.noise, args.noise >= 0 and np.isfinite(args.noise)),
+                            ("--mesh", args.mesh, args.mesh is None or args.mesh >= 2)):
+        if not ok:
+            return _refused(f"{flag} {value}: out of range (see enneper-sym render --help)")
+    if args.format == "mp4" and args.resolution % 2:
+        return _refused(f"--resolution {args.resolution}: an MP4 (H.264, 4:2:0) needs an even "
+                        "number of pixels")
+    try:
+        if source.is_dir():  # a folder written by `enneper-sym run`
+            try:
+                data = np.load(source / "timeseries.npz")
+                t, theta, omega = data["t"], data["theta"], data["omega"]
+            except (OSError, KeyError, ValueError) as err:
+                return _refused(f"{source}: not a run folder (timeseries.npz with t, theta, "
+                                f"omega: {err})")
+            name = args.scene
+            if name is None:
+                try:
+                    name = json.loads((source / "summary.json").read_text())["scene"]
+                except (OSError, KeyError, ValueError):
+                    return _refused(f"{source}: no summary.json naming its scene: give --scene")
+            sc = scene.load(name, args.set)
+        else:
+            sc = scene.load(str(source), args.set)
+            # Samples at the frame times; the footage computes what was filmed itself.
+            run = engine.simulate(scene.load(str(source), args.set + [
+                f"time.output_step={1 / args.fps!r}", "observables.orientation=false",
+                "observables.energies=false"]))
+            if not run.solution.success:
+                print(f"enneper-sym render: {sc.name}: the solver failed "
+                      f"({run.solution.message}); nothing written", file=sys.stderr)
+                return 1
+            t, theta, omega = run.t, run.theta, run.solution.y[1]
+    except scene.SceneError as err:
+        return _refused(err)
+    rings = args.mesh or (footage.TOP_RINGS if args.camera == "top" else footage.PERSPECTIVE_RINGS)
+    height = sc.observables["camera_height"]
+    view = footage.TopView(args.resolution, args.blur, args.noise, args.shading == "normal",
+                           args.seed)
+    out = Path(args.out or f"out/{sc.name}-{args.camera}")
+    try:
+        film = footage.of_trajectory(sc.sheet, sc.name, t, theta, omega, args.fps, height,
+                                     rings)
+        if len(film.t) < 2:
+            return _refused(f"--fps {args.fps}: fewer than two frames in {t[-1] - t[0]:g} s")
+        written = footage.write(film, out, camera_view=args.camera, fmt=args.format,
+                                frames=args.frames, view=view, progress=not args.quiet,
+                                source=str(source))
+    except ValueError as err:  # the camera model: a camera not above the plate
+        return _refused(f"{sc.source}: observables.camera_height: {err}")
+    print(f"{sc.name}: {len(film.t)} frames at {film.fps:g} fps ({args.camera} camera"
+          + (f", {height:g} m above the mount" if height else ", orthographic") + ")")
+    print(f"wrote {', '.join(written)} to {out}")
+    return 0
+
+
+TRACK_HELP = """Assumes: one sheet filmed from above by a fixed camera; the largest connected region
+beyond a global Otsu threshold (skimage.filters.threshold_otsu) per frame is the sheet, bright
+on dark (--sheet dark for the reverse), wholly inside every frame; uniformly spaced frames
+(the video's frame rate, or --fps for a folder of images sorted by name or a GIF); less than
+pi/4 of orientation change between frames. Orientation: skimage.measure.regionprops' angle
+(from the image's row axis to the major axis) + pi/2, i.e. counter-clockwise from the image's
+column axis (lab x, image up = lab y), unwrapped (pi-periodic) from the first frame's value in
+(-pi/2, pi/2]. Writes frame, t, orientation, area (px), eccentricity (regionprops'),
+centroid_column, centroid_row, threshold. Refuses (exit 2, nothing written): unreadable files,
+blank frames, a lost sheet (area jump > 20 %, touching the border), a round silhouette, a
+jump of more than pi/4, fewer than 10 frames."""
+
+
+def track(args) -> int:
+    import numpy as np
+
+    from enneper_sym import track as tracker
+
+    if args.fps is not None and not (args.fps > 0 and np.isfinite(args.fps)):
+        return _refused(f"--fps {args.fps}: must be > 0")
+    try:
+        trace = tracker.track(Path(args.source), args.fps, args.sheet, progress=not args.quiet)
+    except tracker.TrackError as err:
+        return _refused(err)
+    path = tracker.write(trace, Path(args.out))
+    c = trace.columns
+    print(f"{args.source}: {c['t'].size} frames at {trace.fps:g} fps; orientation "
+          f"{c['orientation'].min():.4f}..{c['orientation'].max():.4f} rad; area "
+          f"{c['area'].mean():.0f} ± {c['area'].std():.1f} px; eccentricity "
+          f"{c['eccentricity'].mean():.4f}")
+    print(f"wrote {path}")
+    return 0
+
+
+FIT_HELP = """Reads columns t (s, increasing) and orientation (--angle orientation: converted to the
+total Bonnet angle by inverting the camera model at the scene's camera height) or theta
+(--angle bonnet). Fits the damped pendulum (theta0, f0, t_relax, phase, offset) to the whole
+trace by least squares with covariance errors, runs the Methods' peak procedure on the
+small-angle oscillations, and finds the aging and viscosity of the scene's sheet that give the
+fitted f0 and t_relax. Writes fitted-scene.toml (for enneper-sym run), summary.json, fit.csv,
+fit.png. Refuses (exit 2, nothing written): unreadable or short traces, missing columns, NaNs,
+non-increasing time, no peaks, an f0 the sheet cannot reach."""
+
+
+def fit(args) -> int:
+    import json
+
+    from enneper_sym import fit as fitting
+    from enneper_sym import scene
+
+    window = None
+    if args.methods_window:
+        try:
+            window = tuple(float(v) for v in args.methods_window.split(":"))
+            if len(window) != 2 or not window[0] < window[1]:
+                raise ValueError
+        except ValueError:
+            return _refused(f"--methods-window {args.methods_window}: expected START:STOP "
+                            "in seconds, START < STOP")
+    try:
+        sc = scene.load(args.scene, args.set)
+        result = fitting.fit(Path(args.trace), sc, args.angle, window)
+    except (scene.SceneError, fitting.FitError) as err:
+        return _refused(err)
+    out = Path(args.out or f"out/{Path(args.trace).stem}-fit")
+    written = fitting.write(result, sc, out)
+    summary = fitting.summary(result, sc)
+    if args.json:
+        print(json.dumps(summary, indent=2))
+    else:
+        p, e, m, s = result.pendulum.values, result.pendulum.errors, result.methods, result.sheet
+        print(f"{args.trace}: {result.t.size} samples, {result.angle} -> Bonnet angle"
+              + (f" (d orientation / d theta = {result.rate:.6g})" if result.rate else ""))
+        print(f"  least squares: f0 = {p['f0']:.6g} ± {e['f0']:.2g} Hz, t_relax = "
+              f"{p['t_relax']:.6g} ± {e['t_relax']:.2g} s, theta0 = {p['theta0']:.4g} rad, "
+              f"equilibrium {p['offset']:.6g} rad, residual rms "
+              f"{result.pendulum.residual_rms:.3g} rad")
+        if m is not None:
+            print(f"  Methods ({m.peak_times.size} peaks): f0 = {m.natural_frequency:.6g} Hz, "
+                  f"t_relax = {m.relaxation_time:.6g} s, f_D = {m.damped_frequency:.6g} Hz")
+        print(f"  sheet of {sc.name}: aging {s.aging:.6g} ± {result.errors[0]:.2g}, viscosity "
+              f"{s.viscosity:.6g} ± {result.errors[1]:.2g} Pa s")
+        for note in result.notes:
+            print(f"  note: {note}")
+        print(f"wrote {', '.join(written)} to {out}")
+    return 0
+
+
 def bench(args) -> int:
     if args.kernels_only:
         from enneper_sym.bench import effects, kernels
@@ -230,6 +395,61 @@ def parser() -> argparse.ArgumentParser:
                    help="Bonnet angles in units of pi")
     p.add_argument("--order", type=int, default=1)
     p.set_defaults(func=figure)
+    p = sub.add_parser("render", help="footage of a scene's (or a run folder's) trajectory "
+                       "through the experiment's camera: MP4/GIF, PNG frames, truth.csv",
+                       description=RENDER_HELP,
+                       formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("source", nargs="?", metavar="SCENE|RUN_DIR",
+                   help="a scene (run first) or a folder written by `enneper-sym run` "
+                   "(default: paper-free-aged)")
+    p.add_argument("--camera", choices=("top", "perspective"), default="top",
+                   help="top: the overhead camera's silhouette; perspective: a 3-D view with "
+                   "an edge point's path")
+    p.add_argument("--fps", type=float, default=250.0, help="frames per second (default 250)")
+    p.add_argument("--resolution", type=int, default=512, help="frame side in pixels (512)")
+    p.add_argument("--blur", type=float, default=1.0,
+                   help="Gaussian blur, standard deviation in pixels (1; top view)")
+    p.add_argument("--noise", type=float, default=0.02,
+                   help="sensor noise, standard deviation in units of full scale (0.02)")
+    p.add_argument("--shading", choices=("normal", "none"), default="normal",
+                   help="shade faces by |n . v| (normal) or a flat silhouette (none)")
+    p.add_argument("--seed", type=int, default=0, help="noise seed (0)")
+    p.add_argument("--mesh", type=int, help="rings of the disk mesh (top 40, perspective 16)")
+    p.add_argument("--format", choices=("mp4", "gif"), default="mp4")
+    p.add_argument("--frames", action="store_true", help="also write PNG frames in DIR/frames")
+    p.add_argument("--scene", help="a run folder's scene (default: the one its summary names)")
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help=set_help)
+    p.add_argument("--out", metavar="DIR", help="output folder (default out/SCENE-CAMERA)")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.set_defaults(func=render)
+    p = sub.add_parser("track", help="the orientation angle of the sheet in a video or a "
+                       "folder of frames, as a CSV trace", description=TRACK_HELP,
+                       formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("source", metavar="VIDEO|FRAMES_DIR")
+    p.add_argument("--out", default="trace.csv", help="the trace CSV (default trace.csv)")
+    p.add_argument("--fps", type=float, help="frame rate (required for a folder or a GIF; "
+                   "default: the video's)")
+    p.add_argument("--sheet", choices=("bright", "dark"), default="bright",
+                   help="the sheet is brighter (default) or darker than the background")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.set_defaults(func=track)
+    p = sub.add_parser("fit", help="fit a free-decay trace: Methods' estimates, least-squares "
+                       "damped pendulum, the sheet's aging and viscosity, a fitted scene",
+                       description=FIT_HELP,
+                       formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("trace", metavar="TRACE.csv")
+    p.add_argument("--scene", help="the sheet's geometry, material and camera height "
+                   "(default: paper-free-aged)")
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help=set_help)
+    p.add_argument("--angle", choices=("orientation", "bonnet"), default="orientation",
+                   help="the trace's angle: orientation (column orientation, converted "
+                   "through the camera model) or bonnet (column theta)")
+    p.add_argument("--methods-window", metavar="START:STOP",
+                   help="times (s) for the Methods' peak fit (default: the small-angle "
+                   "oscillations above the noise)")
+    p.add_argument("--out", metavar="DIR", help="output folder (default out/TRACE-fit)")
+    p.add_argument("--json", action="store_true", help="print the summary as JSON")
+    p.set_defaults(func=fit)
     p = sub.add_parser("bench", help="work-precision sets, alternatives, model hierarchy, "
                        "codegen options and the performance targets: tables, PNGs, "
                        "BENCHMARKS.md in --out")

@@ -16,7 +16,8 @@ import numpy as np
 
 @contextmanager
 def staged(directory: Path):
-    """Yield a temporary folder; on success move its files into ``directory``."""
+    """Yield a temporary folder; on success move its files (and folders, replacing folders of
+    the same name) into ``directory``."""
     directory = Path(directory)
     parent = directory.resolve().parent
     parent.mkdir(parents=True, exist_ok=True)
@@ -25,6 +26,8 @@ def staged(directory: Path):
         yield tmp
         directory.mkdir(exist_ok=True)
         for path in sorted(tmp.iterdir()):
+            if path.is_dir() and (directory / path.name).is_dir():
+                shutil.rmtree(directory / path.name)
             os.replace(path, directory / path.name)
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
