@@ -88,7 +88,10 @@ def derive() -> Derivation:
         "statement): 'twice' holds the other way round, the Bonnet angle is twice the "
         "orientation angle. The same 1/2 appears in the principal directions "
         "(psi = (pi - theta)/2 in the material frame). The orientation is defined only "
-        "through the camera's perspective, at O(plate size / camera height)",
+        "through the camera's perspective, at O(plate size / camera height). The pipeline "
+        "of the experiment shows the same: frames rendered through this pinhole and tracked "
+        "by thresholding and regionprops turn at 1/2 per radian of Bonnet angle "
+        "(`enneper-sym render | track`, tests/test_footage.py), not at 2",
         paper_text="orientation angle = 2 x Bonnet angle"))
     d.expressions["silhouette_second_moment_first_order"] = m2
     return d
