@@ -25,11 +25,23 @@ def paint(points, depth, faces, value, background, samples, nearest, image):
     ``points`` (N, 2): vertex positions in sample units (column, row; sample (i, j) is
     centred at column j, row i); ``depth`` (N,): distance from the camera along its axis;
     ``faces`` (M, 3) vertex indices; ``samples`` and ``nearest`` (rows, columns) scratch;
-    ``image`` (rows / s, columns / s), s the samples per pixel side.
+    ``image`` (rows / s, columns / s), s the samples per pixel side. Only the pixels under
+    the vertices' bounding box are sampled; the rest is background.
     """
     rows, cols = samples.shape
-    samples[:] = background
-    nearest[:] = np.inf
+    s = rows // image.shape[0]
+    image[:] = background
+    if faces.shape[0] == 0:
+        return
+    # Whole pixels around the faces: the only samples that can change.
+    p0 = max(int(math.floor(points[:, 1].min() / s)), 0)
+    p1 = min(int(math.floor(points[:, 1].max() / s)), image.shape[0] - 1)
+    q0 = max(int(math.floor(points[:, 0].min() / s)), 0)
+    q1 = min(int(math.floor(points[:, 0].max() / s)), image.shape[1] - 1)
+    if p1 < p0 or q1 < q0:
+        return
+    samples[p0 * s:(p1 + 1) * s, q0 * s:(q1 + 1) * s] = background
+    nearest[p0 * s:(p1 + 1) * s, q0 * s:(q1 + 1) * s] = np.inf
     for f in range(faces.shape[0]):
         a, b, c = faces[f, 0], faces[f, 1], faces[f, 2]
         ax, ay, bx, by, cx, cy = (points[a, 0], points[a, 1], points[b, 0], points[b, 1],
@@ -45,23 +57,22 @@ def paint(points, depth, faces, value, background, samples, nearest, image):
         y0 = max(int(math.ceil(min(ay, by, cy))), 0)
         y1 = min(int(math.floor(max(ay, by, cy))), rows - 1)
         for y in range(y0, y1 + 1):
+            # Edge functions (area times the barycentric weights of a, b, c) along the row:
+            # linear in x, stepped by their x-derivatives.
+            ea = (bx - x0) * (cy - y) - (by - y) * (cx - x0)
+            eb = (cx - x0) * (ay - y) - (cy - y) * (ax - x0)
+            ec = (ax - x0) * (by - y) - (ay - y) * (bx - x0)
             for x in range(x0, x1 + 1):
-                ea = (bx - x) * (cy - y) - (by - y) * (cx - x)  # area times barycentric a
-                if sign * ea < slack:
-                    continue
-                eb = (cx - x) * (ay - y) - (cy - y) * (ax - x)
-                if sign * eb < slack:
-                    continue
-                ec = (ax - x) * (by - y) - (ay - y) * (bx - x)
-                if sign * ec < slack:
-                    continue
-                d = ea * da + eb * db + ec * dc
-                if d < nearest[y, x]:
-                    nearest[y, x] = d
-                    samples[y, x] = value[f]
-    s = rows // image.shape[0]
-    for i in range(image.shape[0]):
-        for j in range(image.shape[1]):
+                if sign * ea >= slack and sign * eb >= slack and sign * ec >= slack:
+                    d = ea * da + eb * db + ec * dc
+                    if d < nearest[y, x]:
+                        nearest[y, x] = d
+                        samples[y, x] = value[f]
+                ea += by - cy
+                eb += cy - ay
+                ec += ay - by
+    for i in range(p0, p1 + 1):
+        for j in range(q0, q1 + 1):
             total = 0.0
             for u in range(s):
                 for v in range(s):

@@ -31,6 +31,8 @@ FIGURES = {
                              "05-hierarchy.png", "05-kernels.png", "05-effects.png"],
     "06-normal-modes.py": ["06-bonnet-mode.png", "06-flapping-mode.png",
                            "06-frequency-vs-aging.png", "06-mesh-convergence.png"],
+    "07-footage.py": ["07-frames.png", "07-tracking.png", "07-fit.png", "07-round-trip.png",
+                      "07-spinning.png"],
 }
 
 
