@@ -152,9 +152,11 @@ def least_squares_fit(t, theta, guess: dict) -> PendulumFit:
 
     low = [0.0, 1e-9, 1e-9, -np.inf, -np.inf]
     x0 = [guess[p] for p in PARAMETERS]
-    # Difference steps well above the integrator's tolerance, so J is smooth.
+    # Difference steps of 1e-4 (relative): the adaptive integrator's model is smooth in the
+    # parameters only down to its error; with steps of 1e-6 the noisy Jacobian stalled the
+    # iteration 0.3 standard errors from the optimum, depending on the start.
     res = least_squares(residuals, x0, bounds=(low, np.inf), x_scale="jac", xtol=1e-12,
-                        ftol=1e-12, gtol=1e-12, diff_step=1e-6)
+                        ftol=1e-12, gtol=1e-12, diff_step=1e-4)
     if not res.success:
         raise FitError("least squares", res.message)
     dof = max(t.size - len(PARAMETERS), 1)
@@ -171,13 +173,17 @@ def least_squares_fit(t, theta, guess: dict) -> PendulumFit:
 
 def methods_window(t, theta, equilibrium, noise, small=SMALL_ANGLE):
     """The oscillatory regime as the angle approaches equilibrium: from the first sample after
-    which |theta - equilibrium| stays below ``small`` to the last one above NOISE_WIDTHS
-    times ``noise``; a boolean mask."""
+    which |theta - equilibrium| stays below ``small`` to the zero crossing that closes the
+    last half-cycle reaching above NOISE_WIDTHS times ``noise``; a boolean mask."""
     dev = np.abs(theta - equilibrium)
     large = np.flatnonzero(dev > small)
     start = large[-1] + 1 if large.size else 0
     visible = np.flatnonzero(dev > NOISE_WIDTHS * noise)
     end = visible[-1] if visible.size else -1
+    if 0 <= end < t.size - 1:
+        side = np.signbit(theta[end:] - equilibrium)
+        crossing = np.flatnonzero(side != side[0])
+        end = end + crossing[0] if crossing.size else t.size - 1
     keep = np.zeros(t.size, bool)
     keep[start:end + 1] = True
     return keep

@@ -30,8 +30,8 @@
 # enneper-sym run fitted/fitted-scene.toml                 # the fitted sheet, simulated
 # ```
 #
-# Frames here are 384 pixels across (the commands' default is 512) to keep the notebook
-# light.
+# Frames here are 320 pixels across (the commands' default is 512) and short, to keep the
+# notebook light; the numbers at 512 pixels are in the closing table below.
 
 # %%
 import json
@@ -44,7 +44,7 @@ from IPython.display import Image, Video, display
 
 from enneper_sym import engine, fit, render, scene, track
 
-FPS, PIXELS = 250.0, 384
+FPS, PIXELS = 250.0, 320
 VIEW = render.TopView(pixels=PIXELS, blur=1.0, noise=0.02, shading=True, seed=0)
 
 
@@ -68,7 +68,7 @@ def filmed(name, overrides=(), fps=FPS, start=0.0, rings=render.TOP_RINGS):
 # integrating the area it sees, a Gaussian blur of 1 pixel, 2 % sensor noise, 8 bits.
 
 # %%
-aged, film = filmed("paper-free-aged", ["time.duration=1.5"])
+aged, film = filmed("paper-free-aged", ["time.duration=1.2"])
 out = Path("07-film")
 print(render.write(film, out, view=VIEW, progress=False))
 display(Video(str(out / "footage.mp4"), embed=True, width=320,
@@ -147,28 +147,35 @@ display(Image("07-fit.png"))
 # %% [markdown]
 # The least-squares fit uses every sample and the nonlinear pendulum (the release at pi/2 is
 # not small), so it recovers f0 and t_relax to a fraction of a per mille; the Methods'
-# estimate rests on a handful of small-angle peaks, each timed to a fraction of a frame,
-# and is good to a few per cent. Both are what the package reports; the fitted sheet is
+# estimate rests on a handful of small-angle peaks, each timed to a fraction of a frame:
+# f0 to a few per cent, and t_relax too long by 5-30 % (the maximum of a noisy half-cycle is
+# biased upwards, most for the last, smallest peaks, which flattens the envelope). Both are what the package reports; the fitted sheet is
 # written as a scene (`fitted-scene.toml`) that `enneper-sym run` simulates.
 #
 # ## The round trip at three agings
 #
-# The same loop for the aged sheet at three agings (t_relax does not depend on the aging;
-# f0 grows as sqrt(delta)): relative errors of what comes back.
+# The same loop for the aged sheet at two more agings (t_relax does not depend on the aging;
+# f0 grows as sqrt(delta)), 1 s at 256 pixels: relative errors of what comes back, with the
+# film above for delta = 0.42.
 
 # %%
-rows = []
-for aging in (0.42, 0.6, 0.9):
-    sc, movie = filmed("paper-free-aged", ["time.duration=1.5", f"sheet.aging={aging}"])
-    folder = Path(f"07-aging-{aging}")
-    render.write(movie, folder, view=VIEW, progress=False)
-    track.write(track.track(folder / "footage.mp4", progress=False), folder / "trace.csv")
-    got = fit.fit(folder / "trace.csv", scene.load("paper-free-aged"))
+def errors(sc, got):
     p = got.pendulum.values
-    rows.append((aging, p["f0"] / sc.sheet.natural_frequency - 1,
-                 p["t_relax"] / sc.sheet.relaxation_time - 1, got.sheet.aging / aging - 1))
-    print(f"aging {aging}: f0 {rows[-1][1]:+.2e}, t_relax {rows[-1][2]:+.2e}, "
-          f"aging {rows[-1][3]:+.2e} (relative errors)")
+    return (sc.sheet.aging, p["f0"] / sc.sheet.natural_frequency - 1,
+            p["t_relax"] / sc.sheet.relaxation_time - 1, got.sheet.aging / sc.sheet.aging - 1)
+
+
+rows = [errors(aged, result)]
+for aging in (0.6, 0.9):
+    sc, movie = filmed("paper-free-aged", ["time.duration=1", f"sheet.aging={aging}"],
+                       rings=32)
+    folder = Path(f"07-aging-{aging}")
+    render.write(movie, folder, view=render.TopView(pixels=256), progress=False)
+    track.write(track.track(folder / "footage.mp4", progress=False), folder / "trace.csv")
+    rows.append(errors(sc, fit.fit(folder / "trace.csv", scene.load("paper-free-aged"))))
+for row in rows:
+    print(f"aging {row[0]}: f0 {row[1]:+.2e}, t_relax {row[2]:+.2e}, aging {row[3]:+.2e} "
+          "(relative errors)")
 
 fig, ax = plt.subplots(figsize=(6.5, 3.6))
 x = np.arange(len(rows))
@@ -191,8 +198,9 @@ fig.savefig("07-round-trip.png", dpi=90, bbox_inches="tight")
 # orientation against the true Bonnet angle.
 
 # %%
-spin, spin_film = filmed("paper-spinning", ["time.duration=3", "time.transient=0"], start=2.5)
-render.write(spin_film, Path("07-spin"), view=render.TopView(pixels=256), progress=False)
+spin, spin_film = filmed("paper-spinning", ["time.duration=2", "time.transient=0"], start=1.6,
+                         rings=24)
+render.write(spin_film, Path("07-spin"), view=render.TopView(pixels=192), progress=False)
 spin_trace = track.track(Path("07-spin") / "footage.mp4", progress=False)
 bonnet = spin_film.truth["bonnet"]
 slope, intercept = np.polyfit(bonnet, spin_trace.orientation, 1)
@@ -222,8 +230,24 @@ fig.savefig("07-spinning.png", dpi=90, bbox_inches="tight")
 # frames of the spinning run, as a GIF).
 
 # %%
-_, few = filmed("paper-spinning", ["time.duration=3", "time.transient=0"], fps=20.0,
-                start=2.5, rings=render.PERSPECTIVE_RINGS)
+_, few = filmed("paper-spinning", ["time.duration=2", "time.transient=0"], fps=20.0,
+                start=1.6, rings=render.PERSPECTIVE_RINGS)
 render.write(few, Path("07-perspective"), camera_view="perspective", fmt="gif",
              view=render.TopView(pixels=320), progress=False)
 display(Image(str(Path("07-perspective") / "footage.gif")))
+
+# %% [markdown]
+# ## At full size
+#
+# The commands' defaults (512 pixels, blur 1 pixel, 2 % noise, 250 fps, 2 s, MP4), measured
+# with `enneper-sym render paper-free-aged --set sheet.aging=A`, `track`, `fit`
+# (relative errors; standard errors of the fit in brackets):
+#
+# | aging | f0 | t_relax | aging | viscosity | Methods: peaks, f0 | Methods' t_relax |
+# |---|---|---|---|---|---|---|
+# | 0.42 | -6.0e-5 (1.2e-4) | +2.7e-4 (6.1e-4) | -1.2e-4 (2.4e-4) | -2.7e-4 | 4, +2.8e-2 | +5.3e-2 |
+# | 0.6 | +2.4e-6 (8.9e-5) | +8.1e-4 (5.5e-4) | +4.8e-6 (1.8e-4) | -8.1e-4 | 5, -1.4e-2 | +3.2e-1 |
+# | 0.9 | +6.6e-5 (7.8e-5) | +4.8e-4 (6.0e-4) | +1.3e-4 (1.6e-4) | -4.8e-4 | 6, +1.5e-2 | +1.2e-1 |
+#
+# and `paper-spinning` filmed for 4 s (1001 frames, 78 rad of Bonnet angle): tracked
+# orientation against the true Bonnet angle, slope 0.500002.
