@@ -3,7 +3,8 @@
 The renderer films a :class:`Footage`, a surface per frame: triangles over vertices whose
 lab positions are given frame by frame. A pendulum trajectory gives them from the Bonnet
 angle through the geometry kernels (:func:`of_trajectory`); a discrete shell in time gives
-its mesh vertices directly, through the same code path.
+its mesh vertices directly, through the same code path:
+``Footage(name, t, disk.faces, lambda k: vertices[k], marker, camera_height)``.
 
 Two cameras:
 
@@ -35,8 +36,6 @@ SHEET = 0.85  # brightness of a face-on sheet, of full scale
 BACKGROUND = 0.12
 AMBIENT = 0.3  # a face seen edge-on still gets this fraction of the light
 FILL = 0.8  # the plate's widest extent over the footage spans this fraction of the frame
-CAMERAS = ("top", "perspective")
-FORMATS = ("mp4", "gif")
 TOP_RINGS, PERSPECTIVE_RINGS = 40, 16  # default meshes (mesh.disk rings) of the two views
 
 
