@@ -2,7 +2,7 @@
 
 GENERATED FILE: DO NOT EDIT. Regenerate with `enneper-sym regenerate`.
 Derivation: derive/dynamics.py derive()
-Sources sha256: 8bafe6f3a7d8e9ca (derive/__init__.py, derive/codegen.py, derive/dimensions.py, derive/dynamics.py, derive/energy.py, derive/geometry.py, derive/phases.py, derive/record.py)
+Sources sha256: 92c95dff9f880018 (derive/__init__.py, derive/codegen.py, derive/dimensions.py, derive/dynamics.py, derive/energy.py, derive/geometry.py, derive/phases.py, derive/record.py)
 SymPy 1.14.0; CodegenConfig(cse=True, cancellation_free=True, fastmath=False, error_model='numpy')
 """
 
@@ -88,3 +88,9 @@ def pendulum_constants(I, beta, k):
 def critical_aging(I, beta, k_1):
     """delta_c = beta^2/(k_1 I) at omega0 t_relax = 1 for I_delta = 0 (k = delta k_1). 3 operations."""
     return (beta*beta)/(I*k_1)
+
+
+@numba.njit(cache=True, error_model="numpy")
+def pendulum_per_inertia(f0, t_relax):
+    """beta/I [1/s] and k/I [1/s^2] of a free decay with natural frequency f0 [Hz] and relaxation time t_relax [s]. Returns (beta_per_I, k_per_I). 5 operations."""
+    return ((1.0/t_relax), 4.0*(math.pi*math.pi)*(f0*f0),)
