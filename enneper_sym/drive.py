@@ -210,6 +210,7 @@ class Tongue:
     f0: float = math.nan
     method: str = ""
     gamma_c: float = math.nan  # threshold in gamma (multiple scales)
+    note: str = ""  # why there are no edges, or how far to trust them
 
     @property
     def f_minus(self):
@@ -227,12 +228,24 @@ class Tongue:
 def tongue_multiple_scales(coef: MathieuCoefficients) -> Tongue:
     """First-order multiple-scales edges w = 2 + eps sigma_pm (NaN below gamma_c = 4 mu).
 
-    An expansion in eps gamma, eps mu: meaningful for eps gamma << 1 (error O(eps^2)).
+    An expansion in eps gamma, eps mu: meaningful for eps gamma << 1 (error O(eps^2)). A
+    lower edge at w <= 0 is the expansion outside its validity, not a tongue: NaN edges
+    with a note; for eps gamma >= 1 the edges carry a note that they are indicative only.
     """
     if coef.gamma < 4 * coef.mu:
-        return Tongue(math.nan, math.nan, coef.f0, "multiple scales", 4 * coef.mu)
+        return Tongue(math.nan, math.nan, coef.f0, "multiple scales", 4 * coef.mu,
+                      "below the threshold gamma_c = 4 mu")
     s_m, s_p, w_m, w_p, g_c = _mathieu.tongue_multiple_scales(coef.eps, coef.mu, coef.gamma)
-    return Tongue(w_m, w_p, coef.f0, "multiple scales", g_c)
+    if w_m <= 0:
+        return Tongue(math.nan, math.nan, coef.f0, "multiple scales", g_c,
+                      f"outside the method's validity: eps gamma = {coef.eps_gamma:.3g} is "
+                      f"not small and the first-order edges w = 2 + eps sigma are "
+                      f"[{w_m:.3g}, {w_p:.3g}], a lower edge below zero")
+    note = ""
+    if coef.eps_gamma >= 1:
+        note = (f"eps gamma = {coef.eps_gamma:.3g} is not small: the first-order edges are "
+                "indicative only (Floquet's are exact)")
+    return Tongue(w_m, w_p, coef.f0, "multiple scales", g_c, note)
 
 
 def growth_rate_multiple_scales(coef: MathieuCoefficients, w) -> float:
@@ -247,6 +260,13 @@ def tongue_floquet(coef: MathieuCoefficients, **options) -> Tongue:
     """Floquet edges of the principal tongue (see :func:`floquet.tongue_edges`)."""
     w_m, w_p = floquet.tongue_edges(coef.eps_mu, coef.eps_gamma, **options)
     return Tongue(w_m, w_p, coef.f0, "Floquet", 4 * coef.mu)
+
+
+def regions_floquet(coef: MathieuCoefficients, orders=(1, 2, 3, 4),
+                    **options) -> list[floquet.Region]:
+    """The Floquet instability regions of the given orders, each labelled by the resonance
+    it is born from (see :func:`floquet.instability_regions`); Hz = w f0."""
+    return floquet.instability_regions(coef.eps_mu, coef.eps_gamma, orders, **options)
 
 
 def instability_map_fd(f, d, placement: Placement, *, I, beta, k, steps=1024) -> np.ndarray:

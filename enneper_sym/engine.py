@@ -244,30 +244,47 @@ def quantities(scene: Scene) -> dict:
             for k, v in out.items()}
 
 
+# The instability regions `quantities` lists besides the principal 2:1 tongue: the next
+# resonances (1:1, 2:3, 1:2), and the one the scene's own drive frequency lies in.
+REPORTED_ORDERS = (1, 2, 3, 4)
+
+
 def mathieu(scene: Scene) -> dict:
-    """The small-angle forced Mathieu form of a driven scene and its 2:1 tongue (Hz)."""
-    from . import drive
+    """The small-angle forced Mathieu form of a driven scene, its principal 2:1 tongue (by
+    multiple scales and by Floquet numerics) and its other instability regions (Hz)."""
+    from . import drive, floquet
 
     sheet, f = scene.sheet, scene.effects["magnet"]["f"]
     coef = drive.coefficients(placement(scene), I=sheet.inertia, beta=sheet.damping,
                               k=sheet.stiffness, f=f)
     ms = drive.tongue_multiple_scales(coef)
-    note = None
-    try:
-        fl = drive.tongue_floquet(coef)
-    except ValueError as err:  # the drive is too strong for an isolated 2:1 tongue
-        fl = drive.Tongue(math.nan, math.nan, coef.f0, "Floquet")
-        note = (f"no isolated 2:1 tongue: eps gamma = {coef.eps_gamma:.3g} is not small "
-                f"({err})")
+    notes = [f"multiple scales: {ms.note}"] if ms.note else []
+    order = floquet.tongue_order(coef.eps_mu, coef.eps_gamma, coef.w)
+    regions = drive.regions_floquet(coef, sorted({*REPORTED_ORDERS, order} - {0}))
+    principal = [r for r in regions if r.order == 1]
+    fl = max(principal, key=lambda r: r.peak) if principal else None
+    if fl is None:
+        notes.append("Floquet: no principal tongue (below threshold)")
+    inside = [r for r in regions if r.w_minus <= coef.w <= r.w_plus]
+    for r in regions:
+        if r.note:
+            notes.append(f"Floquet {r.label}: {r.note}")
 
     def finite(v):
         return float(v) if math.isfinite(v) else None
 
     return {
-        "note": note,
+        "notes": notes,
         "epsilon": coef.eps, "mu": coef.mu, "gamma": coef.gamma, "F": coef.F,
+        "eps_mu": coef.eps_mu, "eps_gamma": coef.eps_gamma,
         "phase_gamma": coef.phase_g, "phase_F": coef.phase_F, "w": finite(coef.w),
         "f0_hz": coef.f0, "gamma_threshold": ms.gamma_c,
         "tongue_hz": [finite(ms.f_minus), finite(ms.f_plus)],
-        "floquet_tongue_hz": [finite(fl.f_minus), finite(fl.f_plus)],
+        "floquet_tongue_hz": ([fl.w_minus * coef.f0, fl.w_plus * coef.f0] if fl
+                              else [None, None]),
+        "instability_regions": [
+            {"label": r.label, "order": r.order, "w": [r.w_minus, r.w_plus],
+             "hz": [r.w_minus * coef.f0, r.w_plus * coef.f0]}
+            for r in regions if r is not fl],
+        "drive_region": inside[0].label if inside else None,
     }

@@ -15,10 +15,12 @@ multipliers leave the unit disk exactly when ``|tr M| > 1 + det M``; the indicat
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
+from fractions import Fraction
 
 import numba
 import numpy as np
-from scipy.optimize import brentq
+from scipy.optimize import brentq, minimize_scalar
 
 from enneper_sym.generated.mathieu import mathieu_rhs
 
@@ -124,47 +126,172 @@ def instability_map(w, eps_gamma, eps_mu, steps=DEFAULT_STEPS) -> np.ndarray:
     return out
 
 
-def tongue_edges(eps_mu: float, eps_gamma: float, *, center: float = 2.0,
-                 half_width: float | None = None, scan: int = 81,
+# --- which instability region is which ------------------------------------------------
+#
+# x = exp(-eps_mu tbar) y turns the damped equation into Hill's equation
+# y'' + (lambda + eps_gamma cos(w tbar)) y = 0 with lambda = 1 - eps_mu^2, and the
+# multipliers into exp(-eps_mu T) times Hill's: the damped motion can grow only inside a
+# tongue of Hill's equation (where |tr| > 2), and every damped instability region lies
+# in exactly one of them. By oscillation theory (Magnus & Winkler, "Hill's equation",
+# ch. 2) the periodic and antiperiodic eigenvalues of -d^2/dt^2 - eps_gamma cos(w t) on one
+# period interlace as e_0 < e_1 <= e_2 < e_3 <= e_4 < ..., the n-th tongue is
+# e_{2n-1} < lambda < e_{2n}: the number of these eigenvalues below lambda is 2n inside
+# the n-th tongue and odd in the stable bands between. The count labels a region, and
+# brackets it, without following it in the parameters: the n-th tongue is born at
+# w = 2/n (drive : response = 2 : n), and a strong drive bends it away from there.
+
+
+def _hill_count(eps_mu: float, eps_gamma: float, w: float) -> int:
+    """How many periodic and antiperiodic eigenvalues of -d^2/dt^2 - eps_gamma cos(w t)
+    lie below 1 - eps_mu^2 (Fourier bases exp(i k w t), k integer or half-integer: a
+    symmetric tridiagonal matrix each, truncated where (k w)^2 is far above the spectrum
+    in question, which leaves the low eigenvalues exact to rounding)."""
+    from scipy.linalg import eigvalsh_tridiagonal
+
+    lam = 1.0 - eps_mu**2
+    modes = int(math.ceil(math.sqrt(abs(lam) + 2.0 * abs(eps_gamma) + 1.0) / w)) + 24
+    count = 0
+    for shift in (0.0, 0.5):
+        k = np.arange(-modes, modes + (1 if shift == 0.0 else 0)) + shift
+        off = np.full(k.size - 1, -0.5 * eps_gamma)
+        count += int(np.count_nonzero(eigvalsh_tridiagonal((k * w) ** 2, off) < lam))
+    return count
+
+
+def tongue_order(eps_mu: float, eps_gamma: float, w: float) -> int:
+    """n if w lies in the n-th tongue of Hill's equation y'' + (1 - eps_mu^2 + eps_gamma
+    cos(w tbar)) y = 0, where any damped instability at w belongs; 0 in a stable band."""
+    _check(eps_mu, eps_gamma, w, DEFAULT_STEPS)
+    count = _hill_count(float(eps_mu), float(eps_gamma), float(w))
+    return count // 2 if count % 2 == 0 else 0
+
+
+def _edge(eps_mu, eps_gamma, target, w_low=1e-3):
+    """sup {w : count(w) >= target} (count falls with w: the kinetic term grows), or NaN
+    if the count stays below target down to w_low."""
+    def above(w):
+        return _hill_count(eps_mu, eps_gamma, w) >= target
+
+    hi = 4.0
+    while above(hi):
+        hi *= 2.0
+    lo = hi / 2.0
+    while not above(lo):
+        if lo < w_low:
+            return math.nan
+        hi, lo = lo, lo / 2.0
+    while hi - lo > 4 * np.finfo(float).eps * hi:
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if above(mid) else (lo, mid)
+    return lo
+
+
+def undamped_tongue(order: int, eps_mu: float, eps_gamma: float) -> tuple[float, float]:
+    """(w_lo, w_hi) of the n-th tongue of Hill's equation (the bracket of every damped
+    instability region of that order); (nan, nan) if it is empty (eps_gamma = 0)."""
+    if int(order) != order or order < 1:
+        raise ValueError(f"order must be an integer >= 1, got {order!r}")
+    _check(eps_mu, eps_gamma, 2.0, DEFAULT_STEPS)
+    eps_mu, eps_gamma = float(eps_mu), abs(float(eps_gamma))
+    hi = _edge(eps_mu, eps_gamma, 2 * order)
+    lo = _edge(eps_mu, eps_gamma, 2 * order + 1)
+    if not (lo < hi):  # no w with count exactly 2n (coexistence: a closed tongue)
+        return math.nan, math.nan
+    return lo, hi
+
+
+@dataclass(frozen=True)
+class Region:
+    """An interval of w = f/f0 where the damped motion grows, inside the ``order``-th tongue
+    of Hill's equation; ``peak`` is the largest indicator found in it."""
+
+    order: int
+    w_minus: float
+    w_plus: float
+    peak: float
+    note: str = ""
+
+    @property
+    def label(self) -> str:
+        """drive : response frequency at the resonance the region is born from, 2 : n."""
+        ratio = Fraction(2, self.order)
+        return f"{ratio.numerator}:{ratio.denominator}"
+
+
+def _regions_in(eps_mu, eps_gamma, order, lo, hi, scan, steps, xtol):
+    """The damped instability intervals inside the bracket [lo, hi] of one order."""
+    def g(w):
+        return indicator(eps_mu, eps_gamma, w, steps)
+
+    # At Hill's edges the damped indicator is -(1 - exp(-eps_mu T))^2 < 0. Undamped it is
+    # 0 there (step outward into the stable band for a sign); with a strong drive the
+    # monodromy's entries are large and its trace near an edge is lost to cancellation:
+    # then the region reaches the Hill edge to within that rounding, and says so.
+    ends, lost = [], []
+    for end, outward in ((lo, -1.0), (hi, 1.0)):
+        for rel in (0.0, 1e-12, 1e-10, 1e-8):
+            w = end * (1.0 + outward * rel)
+            if g(w) <= 0 and (rel == 0.0 or tongue_order(eps_mu, eps_gamma, w) == 0):
+                ends.append(w)
+                lost.append(False)
+                break
+        else:
+            ends.append(end)
+            lost.append(True)
+    ws = np.linspace(ends[0], ends[1], int(scan))
+    ind = np.array([g(w) for w in ws])
+    if not np.any(ind > 0):  # just above threshold: a region narrower than the scan
+        k = int(np.argmax(ind))
+        if 0 < k < ws.size - 1:
+            best = minimize_scalar(lambda w: -g(w), bounds=(ws[k - 1], ws[k + 1]),
+                                   method="bounded", options={"xatol": xtol})
+            if -best.fun > 0:
+                ws = np.array([ws[k - 1], best.x, ws[k + 1]])
+                ind = np.array([ind[k - 1], -best.fun, ind[k + 1]])
+    out = []
+    unstable = np.concatenate([[False], ind > 0, [False]]).astype(int)
+    starts = np.flatnonzero(np.diff(unstable) == 1)
+    stops = np.flatnonzero(np.diff(unstable) == -1)
+    for a, b in zip(starts, stops):  # ind[a:b] > 0
+        first, last = a == 0, b == ws.size
+        w_minus = float(ws[0]) if first else brentq(g, ws[a - 1], ws[a], xtol=xtol)
+        w_plus = float(ws[-1]) if last else brentq(g, ws[b - 1], ws[b], xtol=xtol)
+        sides = [s for s, hit in (("lower", first and lost[0]), ("upper", last and lost[1]))
+                 if hit]
+        note = (f"{' and '.join(sides)} edge at the Hill tongue's: the monodromy's trace is "
+                "lost to rounding there (a strong drive)") if sides else ""
+        out.append(Region(order, w_minus, w_plus, float(ind[a:b].max()), note))
+    return out
+
+
+def instability_regions(eps_mu: float, eps_gamma: float, orders=(1, 2, 3, 4), *,
+                        scan: int = 81, steps: int = DEFAULT_STEPS,
+                        xtol: float = 1e-13) -> list[Region]:
+    """The damped instability regions of the given orders (1: the principal 2:1 tongue),
+    highest w first: each order's Hill tongue is bracketed by its eigenvalue count, the
+    Floquet indicator scanned across it and both ends refined by Brent's method."""
+    _check(eps_mu, eps_gamma, 2.0, steps)
+    if int(scan) != scan or scan < 3:
+        raise ValueError(f"scan must be an integer >= 3, got {scan!r}")
+    out = []
+    for order in sorted(set(orders)):
+        lo, hi = undamped_tongue(order, eps_mu, eps_gamma)
+        if not math.isnan(lo):
+            out += _regions_in(float(eps_mu), float(eps_gamma), order, lo, hi, scan, steps,
+                               xtol)
+    return out
+
+
+def tongue_edges(eps_mu: float, eps_gamma: float, *, scan: int = 81,
                  steps: int = DEFAULT_STEPS, xtol: float = 1e-13) -> tuple[float, float]:
-    """Edges (w_minus, w_plus) of the principal (2:1) tongue at fixed eps_mu, eps_gamma.
-
-    Scans ``w`` in ``center +- half_width`` (default: 0.75 eps_gamma + 0.02, about 1.5 times
-    the multiple-scales half width, doubled while the tongue reaches the end of the scan) for
-    the unstable interval containing the most unstable point, then refines both ends with
-    Brent's method. Returns ``(nan, nan)`` if no scanned
-    point is unstable (below threshold, or a tongue narrower than the scan).
-    """
-    _check(eps_mu, eps_gamma, center, steps)
-    if half_width is None:
-        half_width = 0.75 * abs(eps_gamma) + 0.02
-    if not (0 < half_width < center):
-        raise ValueError(f"half_width must be in (0, center), got {half_width!r}")
-    while True:
-        ws = np.linspace(center - half_width, center + half_width, int(scan))
-        ind = np.array([_indicator(float(eps_mu), float(eps_gamma), x, int(steps)) for x in ws])
-        if not np.any(ind > 0):
-            return math.nan, math.nan
-        peak = int(np.argmax(ind))
-        lo = peak
-        while lo > 0 and ind[lo - 1] > 0:
-            lo -= 1
-        hi = peak
-        while hi < ws.size - 1 and ind[hi + 1] > 0:
-            hi += 1
-        if lo > 0 and hi < ws.size - 1:
-            break
-        if half_width >= 0.9 * center:
-            raise ValueError(f"the tongue at eps_gamma = {eps_gamma!r} is wider than "
-                             f"w in (0.1, 1.9) x center; not a small-parameter tongue")
-        half_width = min(2 * half_width, 0.9 * center)
-
-    def g(x):
-        return _indicator(float(eps_mu), float(eps_gamma), x, int(steps))
-
-    w_minus = brentq(g, ws[lo - 1], ws[lo], xtol=xtol)
-    w_plus = brentq(g, ws[hi], ws[hi + 1], xtol=xtol)
-    return w_minus, w_plus
+    """Edges (w_minus, w_plus) of the principal (2:1) tongue at fixed eps_mu, eps_gamma:
+    the damped instability region inside the first tongue of Hill's equation (the one born
+    at w = 2; see :func:`instability_regions`). ``(nan, nan)`` below threshold."""
+    regions = instability_regions(eps_mu, eps_gamma, (1,), scan=scan, steps=steps, xtol=xtol)
+    if not regions:
+        return math.nan, math.nan
+    best = max(regions, key=lambda r: r.peak)
+    return best.w_minus, best.w_plus
 
 
 def _guard():

@@ -75,3 +75,23 @@ def test_quantities_json():
     assert values["stiffness"] / aged["stiffness"] == pytest.approx(0.3 / 0.42, rel=1e-12)
     assert values["natural_frequency_hz"] / aged["natural_frequency_hz"] == pytest.approx(
         (0.3 / 0.42) ** 0.5, rel=1e-12)
+
+
+def test_quantities_reports_the_principal_tongue_and_labels_the_others():
+    """paper-bounded: the principal 2:1 tongue is the unstable interval containing f = 2 f0
+    (about 8.2 to 15.5 Hz), not the low-frequency region the old scan kept; the others are
+    listed apart, labelled, and the drive's own region (1 Hz: 1:5) named. paper-spinning:
+    the multiple-scales edges (lower edge -7.1 Hz) are outside the method's validity: null,
+    with the reason."""
+    bounded = json.loads(cli("quantities", "paper-bounded", "--json").stdout)["mathieu"]
+    lo, hi = bounded["floquet_tongue_hz"]
+    assert lo < 2 * bounded["f0_hz"] < hi and lo == pytest.approx(8.16, abs=0.01) \
+        and hi == pytest.approx(15.53, abs=0.01)
+    labels = [r["label"] for r in bounded["instability_regions"]]
+    assert labels[:3] == ["1:1", "2:3", "1:2"] and "2:1" not in labels
+    assert bounded["drive_region"] == "1:5"
+    assert all(r["hz"][1] < lo for r in bounded["instability_regions"])
+    spinning = json.loads(cli("quantities", "paper-spinning", "--json").stdout)["mathieu"]
+    assert spinning["tongue_hz"] == [None, None]
+    assert any("outside the method's validity" in n for n in spinning["notes"])
+    assert spinning["floquet_tongue_hz"][0] > 0

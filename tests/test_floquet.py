@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from scipy.optimize import brentq
 from scipy.special import mathieu_a, mathieu_b
 
 from enneper_sym import drive, floquet
@@ -119,3 +120,60 @@ def test_floquet_refuses_bad_input():
     with pytest.raises(ValueError, match="steps"):
         floquet.monodromy(0.1, 0.1, 2.0, steps=3)
     assert math.isnan(floquet.tongue_edges(0.1, 0.1)[0])  # below threshold
+
+
+def _scipy_tongue(order, eps_gamma):
+    """The n-th undamped tongue in w from SciPy's characteristic values (z = w t / 2,
+    a = 4/w^2, q = 2 eps_gamma/w^2): lower edge a = a_n(q), upper a = b_n(q)."""
+    def edge(char):
+        return brentq(lambda w: 4.0 / w**2 - char(order, 2.0 * eps_gamma / w**2),
+                      0.6 * 2 / order, 1.6 * 2 / order, xtol=1e-15)
+
+    return edge(mathieu_a), edge(mathieu_b)
+
+
+@pytest.mark.parametrize("eps_gamma", [0.3, 1.5])
+@pytest.mark.parametrize("order", [1, 2, 3])
+def test_hill_brackets_and_regions_are_the_mathieu_tongues(order, eps_gamma):
+    """Undamped, the eigenvalue-count bracket of order n and the Floquet region refined in
+    it are the n-th tongue of SciPy's characteristic values (measured agreement ~1e-14;
+    asserted 1e-9), labelled 2:n."""
+    ref = _scipy_tongue(order, eps_gamma)
+    assert floquet.undamped_tongue(order, 0.0, eps_gamma) == pytest.approx(ref, rel=1e-9)
+    (region,) = floquet.instability_regions(0.0, eps_gamma, (order,), steps=4096)
+    assert (region.w_minus, region.w_plus) == pytest.approx(ref, rel=1e-9)
+    assert region.label == {1: "2:1", 2: "1:1", 3: "2:3"}[order]
+
+
+def test_damped_regions_have_their_order_s_multipliers_and_edges():
+    """paper-bounded's eps mu, eps gamma: the principal tongue contains w = 2 (the scan of
+    the old selection reported a low-w region instead); each region's multipliers at its
+    middle are real with the sign (-1)^n of its order (period-2T motion in odd tongues,
+    period T in even ones) and leave the unit circle; just outside its edges it is stable;
+    it lies inside its Hill tongue (x = exp(-eps_mu t) y)."""
+    eps_mu, eps_gamma = 0.15888, 1.51663
+    regions = floquet.instability_regions(eps_mu, eps_gamma, (1, 2, 3, 4, 10))
+    assert [r.order for r in regions] == [1, 2, 3, 4, 10]
+    principal = regions[0]
+    assert principal.w_minus < 2.0 < principal.w_plus
+    assert (principal.w_minus, principal.w_plus) == floquet.tongue_edges(eps_mu, eps_gamma)
+    for r in regions:
+        lam = floquet.multipliers(eps_mu, eps_gamma, 0.5 * (r.w_minus + r.w_plus))
+        assert np.all(np.abs(lam.imag) < 1e-9 * abs(lam[0]))
+        assert abs(lam[0]) > 1 and np.sign(lam[0].real) == (-1) ** r.order
+        for w, inward in ((r.w_minus, 1), (r.w_plus, -1)):
+            assert floquet.indicator(eps_mu, eps_gamma, w * (1 - inward * 1e-6)) < 0
+            assert floquet.indicator(eps_mu, eps_gamma, w * (1 + inward * 1e-6)) > 0
+        lo, hi = floquet.undamped_tongue(r.order, eps_mu, eps_gamma)
+        assert lo < r.w_minus < r.w_plus < hi
+        assert floquet.tongue_order(eps_mu, eps_gamma, 0.5 * (r.w_minus + r.w_plus)) == r.order
+
+
+def test_principal_tongue_found_just_above_threshold():
+    """eps gamma 0.1 % above the multiple-scales threshold 4 eps mu: a tongue narrower than
+    the scan, found by maximising the indicator; its width against multiple scales."""
+    eps_mu = 0.02
+    coef = drive.dimensionless(1.0, eps_mu, 4 * eps_mu * 1.001)
+    w_m, w_p = floquet.tongue_edges(coef.eps_mu, coef.eps_gamma)
+    assert w_m < w_p and abs(0.5 * (w_m + w_p) - 2.0) < 1e-3
+    assert floquet.indicator(eps_mu, coef.eps_gamma, 0.5 * (w_m + w_p)) > 0
