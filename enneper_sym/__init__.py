@@ -4,3 +4,16 @@ Importing the package is cheap: submodules (``geometry``, ...) load their kernel
 """
 
 __version__ = "0.1.0"
+
+
+def _numba_cache():
+    import sys
+
+    from ._cache_dir import ensure
+
+    note = ensure()
+    if note:
+        print(f"enneper-sym: note: {note}", file=sys.stderr)
+
+
+_numba_cache()

@@ -156,3 +156,40 @@ def test_no_top_level_derive_or_generated_is_installed(tmp_path):
     done = subprocess.run([sys.executable, "-c", script], cwd=tmp_path, capture_output=True,
                           text=True, timeout=120, check=True)
     assert done.stdout.split() == ["None", "None"]
+
+
+def test_read_only_install_without_a_writable_home_falls_back_to_a_private_cache(tmp_path):
+    """No NUMBA_CACHE_DIR, no writable __pycache__ beside the sources, no writable HOME
+    (each blocked by a plain file where a folder must go, which holds even for root): Numba
+    alone fails with "cannot cache function"; the package puts the cache in a private
+    temporary folder and says so, and the kernel runs (and is cached there)."""
+    import shutil
+
+    import enneper_sym
+
+    root = Path(enneper_sym.__file__).parent
+    install = tmp_path / "site" / "enneper_sym"
+    shutil.copytree(root, install, ignore=shutil.ignore_patterns("__pycache__", "*.pyc"))
+    for mapped in ("generated", "derive"):
+        shutil.copytree(root / mapped if (root / mapped).is_dir() else root.parent / mapped,
+                        install / mapped, dirs_exist_ok=True,
+                        ignore=shutil.ignore_patterns("__pycache__", "*.pyc"))
+    for folder in [install, *[p for p in install.rglob("*") if p.is_dir()]]:
+        (folder / "__pycache__").write_text("not a folder")
+    (tmp_path / "home").write_text("not a folder")
+    temp = tmp_path / "tmp"
+    temp.mkdir()
+    env = {k: v for k, v in os.environ.items() if not k.startswith("NUMBA_")}
+    env.update(PYTHONPATH=str(install.parent), HOME=str(tmp_path / "home" / "user"),
+               XDG_CACHE_HOME=str(tmp_path / "home" / "cache"), TMPDIR=str(temp),
+               PYTHONDONTWRITEBYTECODE="1")
+    script = ("import enneper_sym.generated.mathieu as m, sys; assert m.__file__.startswith("
+              f"{str(install)!r}); print(m.mathieu_rhs(0.0, 1.0, 0.0, 0.1, 0.2, 2.0, 0.0, 0.0, "
+              "0.0))")
+    done = subprocess.run([sys.executable, "-c", script], env=env, capture_output=True,
+                          text=True, timeout=300, cwd=tmp_path)
+    assert done.returncode == 0, done.stderr
+    assert "(0.0, -1.2)" in done.stdout
+    assert "note: the install and the user cache" in done.stderr and "Traceback" not in done.stderr
+    cached = [p.name for p in temp.rglob("*.nbi")]
+    assert any(n.startswith("mathieu.mathieu_rhs") for n in cached), cached
