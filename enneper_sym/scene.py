@@ -9,6 +9,8 @@ file, the key and the reason.
 from __future__ import annotations
 
 import math
+import os
+import re
 import tomllib
 from dataclasses import dataclass, field
 from importlib import resources
@@ -77,6 +79,12 @@ SCHEMA: dict[str, dict[str, Field]] = {
         "plane": Q("choice", default="vertical", choices=("vertical", "axial", "horizontal")),
         # The sheet magnet's moment: along the local normal, or the material radial tangent.
         "moment": Q("choice", default="normal", choices=("normal", "tangent")),
+        # The magnets' bodies (Methods: a disk 1.5 cm x 1 mm on the sheet, the rotor 4 cm x
+        # 2.5 cm): the dipoles are points, but the bodies bound how close d can be.
+        "magnet_diameter": Q("quantity", "m", 0.015, 0, None, low_open=True),
+        "magnet_thickness": Q("quantity", "m", 0.001, 0, None, low_open=True),
+        "rotor_diameter": Q("quantity", "m", 0.04, 0, None, low_open=True),
+        "rotor_thickness": Q("quantity", "m", 0.025, 0, None, low_open=True),
     },
     "shaking": {
         "amplitude": Q("quantity", "m", required=True, low=0),
@@ -118,6 +126,8 @@ SCHEMA: dict[str, dict[str, Field]] = {
 EFFECTS = ("damping", "magnet", "shaking", "gravity")
 ALWAYS = ("sheet", "state", "solver", "time", "observables", "sweep", "modes")
 SCENE_DIR = "scenes"
+# A scene's name names its output folder out/NAME: one plain path component.
+_NAME = re.compile(r"[A-Za-z0-9_][A-Za-z0-9._-]{0,99}")
 DEFAULT_SCENE = "paper-free-aged"
 
 
@@ -150,24 +160,82 @@ def _units():
     return _UREG
 
 
+# Operators a unit expression cannot end (or begin, but for a sign) with.
+_OPERATORS = "*/^+-"
+
+
+def _angle_power(quantity) -> int:
+    """The power of angle in a quantity's units (pint treats angles as dimensionless, but
+    keeps radian in its root units: rpm -> radian/second, deg -> radian)."""
+    return int(dict(quantity.to_root_units().unit_items()).get("radian", 0))
+
+
+def _read_quantity(text: str, where: str, source: str):
+    """``text`` as a pint Quantity, or a refusal saying what is wrong with it."""
+    import pint
+
+    stripped = text.strip()
+    depth = 0
+    for char in stripped:
+        depth += {"(": 1, ")": -1}.get(char, 0)
+        if depth < 0:
+            break
+    if depth != 0:
+        raise SceneError(source, where, f"cannot read {text!r} as a quantity: unbalanced "
+                         "parentheses")
+    if not stripped or stripped[-1] in _OPERATORS or stripped[0] in "*/^":
+        raise SceneError(source, where, f"cannot read {text!r} as a quantity: "
+                         + ("empty" if not stripped else "it begins or ends with an operator"))
+    try:
+        quantity = _units().Quantity(stripped)
+    except pint.errors.PintError as err:
+        raise SceneError(source, where, f"cannot read {text!r} as a quantity ({err})")
+    except Exception as err:  # pint's parser lets tokenizer and arithmetic errors through
+        raise SceneError(source, where, f"cannot read {text!r} as a quantity "
+                         f"({type(err).__name__}: {err})".replace(" ()", ""))
+    if not isinstance(quantity, pint.Quantity):
+        quantity = _units().Quantity(quantity)
+    return quantity
+
+
 def to_si(value, unit: str, where: str, source: str) -> float:
-    """A number (already SI) or a string with units, as an SI float in ``unit``."""
+    """A number (already SI) or a string with units, as an SI float in ``unit``.
+
+    Angles are kept apart from pure numbers (pint does not): a frequency in Hz may be given
+    as an angular velocity ("240 rpm" = 4 Hz, "2 pi rad/s" = 1 Hz), an angular velocity in
+    rad/s as a frequency ("1 Hz" = 2 pi rad/s), an angle in rad as a pure number (radians);
+    an angle where none belongs ("57 deg" for the aging) is refused.
+    """
     if isinstance(value, bool) or not isinstance(value, (int, float, str)):
         raise SceneError(source, where, f"expected a number or a string with units, "
                          f"got {type(value).__name__}")
     if isinstance(value, str):
-        import pint
-
+        quantity = _read_quantity(value, where, source)
         ureg = _units()
-        try:
-            quantity = ureg.Quantity(value)
-        except (pint.errors.PintError, ValueError, TypeError, AttributeError, SyntaxError) as err:
-            raise SceneError(source, where, f"cannot read {value!r} as a quantity ({err})")
         target = ureg.Quantity(1, unit or "dimensionless")
         if quantity.dimensionality != target.dimensionality:
             raise SceneError(source, where, f"{value!r} is not in units of {unit or 'a pure number'}")
-        value = quantity.to(target.units).magnitude
-    value = float(value)
+        turn = 2 * math.pi
+        per_time = target.dimensionality == ureg.Quantity(1, "Hz").dimensionality
+        try:
+            given, wanted = _angle_power(quantity), _angle_power(target)
+            magnitude = float(quantity.to(target.units).magnitude)
+        except OverflowError:
+            raise SceneError(source, where, f"{value!r} is too large") from None
+        if given == wanted or (given == 0 and wanted == 1 and not per_time):
+            value = magnitude  # same kind, or a pure number for an angle: radians
+        elif per_time and (given, wanted) == (1, 0):
+            value = magnitude / turn  # an angular velocity for a frequency
+        elif per_time and (given, wanted) == (0, 1):
+            value = magnitude * turn  # a frequency for an angular velocity
+        else:
+            kind = "an angle" if given else "not an angle"
+            raise SceneError(source, where, f"{value!r} is {kind}: {where} takes "
+                             f"{unit or 'a pure number'}")
+    try:
+        value = float(value)
+    except OverflowError:
+        raise SceneError(source, where, f"{value} is too large for a float") from None
     if not math.isfinite(value):
         raise SceneError(source, where, "must be finite")
     return value
@@ -190,6 +258,8 @@ def _value(f: Field, raw, where: str, source: str):
     if f.kind == "int":
         if isinstance(raw, bool) or not isinstance(raw, int):
             raise SceneError(source, where, f"expected an integer, got {raw!r}")
+        if abs(raw) >= 2**63:
+            raise SceneError(source, where, f"{raw} does not fit a 64-bit integer")
         if f.choices and raw not in f.choices:
             raise SceneError(source, where, f"{raw} is not one of {', '.join(map(str, f.choices))}")
         _check_range(f, raw, where, source)
@@ -267,20 +337,47 @@ def _deep_copy(raw):
     return {k: _deep_copy(v) if isinstance(v, dict) else v for k, v in raw.items()}
 
 
+def _looks_like_a_path(text: str) -> bool:
+    return text.endswith(".toml") or any(sep in text for sep in ("/", os.sep)) \
+        or text.startswith(("~", "."))
+
+
+def _decode(data: bytes, source: str) -> str:
+    """TOML is UTF-8 (tomllib reads bytes as such): anything else is refused with where."""
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as err:
+        line = data[:err.start].count(b"\n") + 1
+        raise SceneError(source, "(file)", f"not UTF-8 text, as TOML must be: byte "
+                         f"{data[err.start]:#04x} on line {line} ({err.reason})") from None
+
+
 def locate(name_or_path: str | None) -> tuple[str, str]:
-    """(source label, TOML text) of a shipped scene name or a path."""
+    """(source label, TOML text) of a shipped scene name or a path.
+
+    A path is what looks like one (ends in .toml, has a folder separator, starts with . or
+    ~); anything else is a shipped scene's name, so a folder or file in the working
+    directory named like a shipped scene does not shadow it (the label says so).
+    """
     name_or_path = name_or_path or DEFAULT_SCENE
-    path = Path(name_or_path)
-    if path.suffix == ".toml" or path.exists():
+    if _looks_like_a_path(name_or_path):
+        path = Path(name_or_path).expanduser()
         try:
-            return str(path), path.read_text()
+            data = path.read_bytes()
         except OSError as err:
             raise SceneError(str(path), "(file)", f"cannot read: {err.strerror or err}")
+        return str(path), _decode(data, str(path))
     shipped = resources.files("enneper_sym") / SCENE_DIR / f"{name_or_path}.toml"
+    local = Path(name_or_path)
     if not shipped.is_file():
+        hint = (f"; ./{name_or_path} exists: give a path (./{name_or_path}) to read it"
+                if local.exists() else "")
         raise SceneError(name_or_path, "(scene)", "no such file and no shipped scene of that "
-                         f"name (shipped: {', '.join(shipped_scenes())})")
-    return f"{name_or_path} (shipped)", shipped.read_text()
+                         f"name (shipped: {', '.join(shipped_scenes())}){hint}")
+    label = f"{name_or_path} (shipped)"
+    if local.exists():
+        label = f"{name_or_path} (shipped; not ./{name_or_path}: give a path to read that)"
+    return label, _decode(shipped.read_bytes(), label)
 
 
 def shipped_scenes() -> list[str]:
@@ -327,10 +424,34 @@ def validate(raw: dict, source: str) -> Scene:
     for key in ("name", "description"):
         if key in raw and not isinstance(raw[key], str):
             raise SceneError(source, key, "expected a string")
-    scene = Scene(source=source, name=raw.get("name", Path(source).stem),
+    name = raw.get("name", Path(source.split(" (shipped")[0]).stem)
+    if not _NAME.fullmatch(name):
+        raise SceneError(source, "name", f"{name!r} is not a folder name for the output "
+                         "(out/NAME): letters, digits, '.', '_', '-', not starting with '.' "
+                         "or '-', at most 100 characters")
+    scene = Scene(source=source, name=name,
                   description=raw.get("description", ""), effects=effects, **sections)
     _consistency(scene)
     return scene
+
+
+def _magnets_apart(magnet: dict, src: str):
+    """The dipoles are points, the magnets are not: refuse a distance d (horizontal, from
+    the sheet magnet's rest position to the rotor's centre) at which their bodies can touch.
+    Each turning disk of diameter D and thickness h stays within its half-diagonal
+    sqrt(D^2 + h^2)/2 of its centre, so the bodies cannot meet for d >= the sum of the two."""
+    reach = [math.hypot(magnet[f"{body}_diameter"], magnet[f"{body}_thickness"]) / 2
+             for body in ("rotor", "magnet")]
+    d_min = sum(reach)
+    if magnet["d"] < d_min:
+        raise SceneError(src, "effects.magnet.d", f"{magnet['d']:g} m: the magnets' bodies "
+                         f"can touch: the rotor ({100 * magnet['rotor_diameter']:g} cm x "
+                         f"{100 * magnet['rotor_thickness']:g} cm) reaches "
+                         f"{100 * reach[0]:.3g} cm from its centre as it turns, the sheet "
+                         f"magnet ({100 * magnet['magnet_diameter']:g} cm x "
+                         f"{100 * magnet['magnet_thickness']:g} cm) {100 * reach[1]:.3g} cm: "
+                         f"d must be >= {100 * d_min:.3g} cm (sizes: effects.magnet."
+                         "rotor_diameter, rotor_thickness, magnet_diameter, magnet_thickness)")
 
 
 def _consistency(s: Scene):
@@ -350,6 +471,7 @@ def _consistency(s: Scene):
         if magnet["r_m"] > sheet.r_edge:
             raise SceneError(src, "effects.magnet.r_m", f"{magnet['r_m']:g} m lies beyond the "
                              f"plate's edge r_edge = {sheet.r_edge:g} m")
+        _magnets_apart(magnet, src)
     method = s.solver["method"]
     if method in SYMPLECTIC:
         driven = [e for e in ("damping", "magnet", "shaking") if e in s.effects]
@@ -358,6 +480,16 @@ def _consistency(s: Scene):
                              f"conservative scene, but it calls for {', '.join(driven)}")
     if (method == "rk4" or method in SYMPLECTIC) and s.solver["dt"] is None:
         raise SceneError(src, "solver.dt", f"{method} is fixed-step: give a step dt")
+    dt, duration = s.solver["dt"], s.time["duration"]
+    if dt is not None:
+        if dt < 1e-12 * duration:
+            raise SceneError(src, "solver.dt", f"{dt:g} s is below the resolution of the "
+                             f"time t <= {duration:g} s (t + dt rounds to t beyond 1e12 steps)")
+        steps = math.ceil(duration / dt)
+        if (method == "rk4" or method in SYMPLECTIC) and steps > s.solver["max_steps"]:
+            raise SceneError(src, "solver.dt", f"{dt:g} s cuts the {duration:g} s run into "
+                             f"{steps:.3g} steps, more than solver.max_steps = "
+                             f"{s.solver['max_steps']}")
     if s.time["output_step"] > s.time["duration"]:
         raise SceneError(src, "time.output_step", "longer than time.duration")
     if s.time["transient"] >= s.time["duration"]:

@@ -98,6 +98,29 @@ REFUSALS = [
     ("orientation without camera", BASE, ["observables.orientation=true"],
      "observables.camera_height", "isotropic"),
     ("bad TOML", BASE + "[[[", [], "(syntax)", ""),
+    ("an angle for a pure number", BASE, ["sheet.aging=57 deg"], "sheet.aging",
+     "'57 deg' is an angle: sheet.aging takes a pure number"),
+    ("an angle times a length", BASE, ["sheet.R=3 rad*cm"], "sheet.R", "is an angle"),
+    ("unbalanced parentheses", BASE, ["sheet.R=(12 cm"], "sheet.R", "unbalanced parentheses"),
+    ("closing parenthesis first", BASE, ["sheet.R=12) cm("], "sheet.R",
+     "unbalanced parentheses"),
+    ("trailing operator", BASE, ["sheet.R=12 cm *"], "sheet.R", "ends with an operator"),
+    ("trailing slash", BASE, ["sheet.R=12 cm/"], "sheet.R", "ends with an operator"),
+    ("huge integer", BASE, [f"sheet.R={10**400}"], "sheet.R", "too large for a float"),
+    ("huge power", BASE, ["sheet.R=10**400 cm"], "sheet.R", "too large"),
+    ("integer beyond 64 bits", BASE, [f"solver.max_steps={10**23}"], "solver.max_steps",
+     "64-bit"),
+    ("dt below the time's resolution", BASE, ["solver.dt=1e-300"], "solver.dt",
+     "below the resolution"),
+    ("dt beyond max_steps", BASE, ["solver.method='rk4'", "solver.dt=1e-8"], "solver.dt",
+     "more than solver.max_steps"),
+    ("magnets touching", BASE + MAGNET, ["effects.magnet.d=1e-12"], "effects.magnet.d",
+     "d must be >= 3.11 cm"),
+    ("magnets touching, bigger rotor", BASE + MAGNET, ["effects.magnet.rotor_diameter=10 cm"],
+     "effects.magnet.d", "d must be >= 5.91 cm"),
+    ("name escaping out/", 'name = "../../escape"\n' + BASE, [], "name",
+     "not a folder name"),
+    ("empty name", 'name = ""\n' + BASE, [], "name", "not a folder name"),
 ]
 
 
@@ -118,3 +141,46 @@ def test_missing_scene_file_and_unknown_name(tmp_path):
         scene.load(str(tmp_path / "absent.toml"))
     with pytest.raises(SceneError, match="no shipped scene of that name"):
         scene.load("paper-nonesuch")
+
+
+@pytest.mark.parametrize("key,text,si", [
+    ("effects.magnet.f", "240 rpm", 4.0),
+    ("effects.magnet.f", "4 rad/s", 4 / (2 * math.pi)),
+    ("effects.magnet.f", "3 cycle/s", 3.0),
+    ("effects.magnet.f", "0.5 kHz", 500.0),
+    ("state.omega", "1 Hz", 2 * math.pi),
+    ("state.omega", "60 rpm", 2 * math.pi),
+    ("state.omega", "4 rad/s", 4.0),
+    ("state.omega", "90 deg/s", math.pi / 2),
+    ("state.theta", "57 deg", math.radians(57)),
+    ("state.theta", "0.25 turn", math.pi / 2),
+    ("state.theta", "1.5", 1.5),
+    ("effects.magnet.d", "5 cm", 0.05),
+])
+def test_angles_are_not_pure_numbers(tmp_path, key, text, si):
+    """A frequency (Hz) and an angular velocity (rad/s) differ by 2 pi (pint alone makes
+    240 rpm 25.13 Hz and 1 Hz 1 rad/s); an angle given as a pure number is in radians."""
+    s = scene.load(write(tmp_path, BASE + MAGNET), [f"{key}={text}"])
+    section, name = key.rsplit(".", 1)
+    values = s.effects["magnet"] if section == "effects.magnet" else getattr(s, section)
+    assert values[name] == pytest.approx(si, rel=1e-14)
+
+
+def test_non_utf8_scene_file_is_refused_with_the_byte(tmp_path):
+    path = tmp_path / "latin1.toml"
+    path.write_bytes(BASE.encode() + 'description = "caf\xe9"\n'.encode("latin-1"))
+    with pytest.raises(SceneError) as info:
+        scene.load(str(path))
+    assert info.value.key == "(file)" and "not UTF-8" in info.value.reason
+    assert "0xe9 on line 10" in info.value.reason
+
+
+def test_a_local_folder_named_like_a_shipped_scene_does_not_shadow_it(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "paper-spinning").mkdir()
+    s = scene.load("paper-spinning")
+    assert s.name == "paper-spinning" and s.source.startswith("paper-spinning (shipped; not ")
+    (tmp_path / "mine").write_text(BASE)
+    with pytest.raises(SceneError, match=r"give a path \(\./mine\)"):
+        scene.load("mine")
+    assert scene.load("./mine").name == "mine"
