@@ -93,6 +93,12 @@ def _silhouette_grid(r_edge, n_r=32, n_phi=96):
     return r[:, None], phi[None, :], wr[:, None] * (2 * np.pi / n_phi)
 
 
+# Bonnet angles per block in the silhouette quadrature: the arrays of one block are
+# (block, n_r, n_phi, 2, 3) floats (~2.4 MB per angle at the default grid, so ~40 MB), and
+# nothing larger is ever held, whatever the number of angles.
+MOMENT_BLOCK = 16
+
+
 def silhouette_moments(theta, c, R, r_edge, camera_height=None, order=1, n_r=32, n_phi=96):
     """Area, centroid (x, y) and covariance (xx, yy, xy) of the plate's top-view silhouette
     for each Bonnet angle in ``theta``.
@@ -100,10 +106,20 @@ def silhouette_moments(theta, c, R, r_edge, camera_height=None, order=1, n_r=32,
     The silhouette is the projection of the plate onto the horizontal plane, orthographic or
     through a pinhole camera at ``camera_height`` above the mount; its moments are
     quadratures of the projected area element |det d(x', y')/d(r, phi)| (Gauss–Legendre in
-    r, periodic in phi), valid while the projection does not fold (checked).
+    r, periodic in phi), valid while the projection does not fold (checked). Evaluated in
+    blocks of MOMENT_BLOCK angles.
     """
     theta = np.atleast_1d(np.asarray(theta, float))
-    r, phi, w = _silhouette_grid(r_edge, n_r, n_phi)
+    grid = _silhouette_grid(r_edge, n_r, n_phi)
+    parts = [_moments_block(theta[i:i + MOMENT_BLOCK], grid, c, R, camera_height, order)
+             for i in range(0, theta.size, MOMENT_BLOCK)]
+    area, centroid, cov = (np.concatenate(p) for p in zip(*parts)) if parts else \
+        (np.empty(0), np.empty((0, 2)), np.empty((0, 3)))
+    return area, centroid, cov
+
+
+def _moments_block(theta, grid, c, R, camera_height, order):
+    r, phi, w = grid
     th = theta[:, None, None]
     X = geometry.surface(r, phi, th, c, R, order=order)
     T = geometry.tangents(r, phi, th, c, R, order=order)
@@ -113,7 +129,8 @@ def silhouette_moments(theta, c, R, r_edge, camera_height=None, order=1, n_r=32,
         ds = np.zeros(z.shape + (2,))
     else:
         if np.any(z >= camera_height):
-            raise ValueError("the camera is not above the plate")
+            raise ValueError(f"the camera ({camera_height:g} m) is not above the plate "
+                             f"(which reaches z = {z.max():.3g} m)")
         s = camera_height / (camera_height - z)
         ds = (s**2 / camera_height)[..., None] * T[..., :, 2]  # d s / d(r, phi)
     # Jacobian of (s x, s y) with respect to (r, phi).
@@ -131,14 +148,79 @@ def silhouette_moments(theta, c, R, r_edge, camera_height=None, order=1, n_r=32,
     return area, np.stack([mx, my], -1), np.stack(cov, -1)
 
 
+# The orientation on a periodic grid of one turn of the Bonnet angle: start with this many
+# angles, double until the trigonometric interpolant's highest harmonics are below
+# ORIENTATION_TOL of the moments' scale (and ORIENTATION_TOL rad for the phase) (the moments are analytic in theta), at most 4096.
+ORIENTATION_GRID = 64
+ORIENTATION_TOL = 1e-12
+ORIENTATION_SAMPLES_BLOCK = 8192
+
+
+class Orientation:
+    """The silhouette's second moments and its orientation as functions of the Bonnet
+    angle alone, from one period (2 pi) of them: the moments are 2 pi periodic in theta,
+    the axis angle psi = atan2(2 cxy, cxx - cyy) / 2 winds by k pi per period, so
+    psi - k theta / 2 and the moments are smooth periodic functions, interpolated
+    trigonometrically (spectrally accurate); psi is unwrapped on the fine grid, never on
+    the samples, so it does not depend on how a trajectory is sampled."""
+
+    def __init__(self, c, R, r_edge, camera_height=None, order=1):
+        n = ORIENTATION_GRID
+        while True:
+            grid = 2 * np.pi * np.arange(n) / n
+            _, _, cov = silhouette_moments(grid, c, R, r_edge, camera_height, order)
+            spread = np.hypot(cov[:, 0] - cov[:, 1], 2 * cov[:, 2])
+            if np.any(spread <= 1e-9 * (cov[:, 0] + cov[:, 1])):
+                where = grid[int(np.argmin(spread))]
+                raise ValueError(f"the silhouette is isotropic (at a Bonnet angle "
+                                 f"{where:.3g} rad): its orientation angle is undefined")
+            phase = np.unwrap(np.arctan2(2 * cov[:, 2], cov[:, 0] - cov[:, 1]))
+            closing = np.arctan2(2 * cov[0, 2], cov[0, 0] - cov[0, 1])
+            step = phase[-1] + np.angle(np.exp(1j * (closing - phase[-1])))  # phase at 2 pi
+            self.winding = int(round((step - phase[0]) / (2 * np.pi)))
+            periodic = np.column_stack([cov, phase - self.winding * grid])
+            self.coefficients = np.fft.rfft(periodic, axis=0) / n
+            tail = np.abs(self.coefficients[-max(2, n // 16):]).max(axis=0)
+            scale = np.array([*[np.abs(cov).max()] * 3, 1.0])  # moments; the phase in rad
+            if np.all(tail <= ORIENTATION_TOL * scale):
+                break
+            if n >= 4096:
+                raise ValueError("the silhouette's moments are not resolved by 4096 Bonnet "
+                                 "angles per turn")
+            n *= 2
+        self.n = n
+
+    def _periodic(self, theta):
+        """The four periodic parts (cxx, cyy, cxy, phase - k theta) at the angles theta."""
+        k = np.arange(self.coefficients.shape[0])
+        weights = np.full(k.size, 2.0)
+        weights[0] = 1.0
+        if self.n % 2 == 0:
+            weights[-1] = 1.0  # the Nyquist harmonic counts once
+        out = np.empty((theta.size, 4))
+        for i in range(0, theta.size, ORIENTATION_SAMPLES_BLOCK):
+            block = theta[i:i + ORIENTATION_SAMPLES_BLOCK]
+            modes = np.exp(1j * np.outer(block, k)) * weights
+            out[i:i + block.size] = (modes @ self.coefficients).real
+        return out
+
+    def __call__(self, theta):
+        """(orientation angle psi (rad), eccentricity 1 - minor/major axis) at theta."""
+        theta = np.asarray(theta, float)
+        parts = self._periodic(theta.ravel())
+        cxx, cyy, cxy, periodic_phase = parts.T
+        angle = 0.5 * (periodic_phase + self.winding * theta.ravel())
+        spread = np.hypot(cxx - cyy, 2 * cxy)
+        major, minor = 0.5 * (cxx + cyy + spread), 0.5 * (cxx + cyy - spread)
+        ecc = 1 - np.sqrt(np.maximum(minor, 0) / major)
+        return angle.reshape(theta.shape), ecc.reshape(theta.shape)
+
+
 def orientation_angle(theta, c, R, r_edge, camera_height=None, order=1):
     """The experiment's orientation angle (rad): the major axis of the second-moment ellipse
-    of the top-view silhouette, unwrapped along ``theta``. Returns (angle, eccentricity
-    1 - minor/major axis); eccentricity zero means the orientation is undefined, as it is
-    for the orthographic view (ledger: observables.orthographic_isotropic)."""
-    _, _, cov = silhouette_moments(theta, c, R, r_edge, camera_height, order)
-    cxx, cyy, cxy = cov[:, 0], cov[:, 1], cov[:, 2]
-    angle = 0.5 * np.unwrap(np.arctan2(2 * cxy, cxx - cyy))
-    spread = np.hypot(cxx - cyy, 2 * cxy)
-    major, minor = 0.5 * (cxx + cyy + spread), 0.5 * (cxx + cyy - spread)
-    return angle, 1 - np.sqrt(np.maximum(minor, 0) / major)
+    of the top-view silhouette, continuous in ``theta`` (see :class:`Orientation`: it does
+    not depend on the sampling of ``theta``, and memory stays a few arrays of its size).
+    Returns (angle, eccentricity 1 - minor/major axis); eccentricity zero means the
+    orientation is undefined, as it is for the orthographic view (ledger:
+    observables.orthographic_isotropic)."""
+    return Orientation(c, R, r_edge, camera_height, order)(theta)

@@ -78,3 +78,54 @@ def test_orientation_turns_at_half_the_bonnet_angle():
     slope = np.polyfit(theta, angle, 1)[0]
     assert slope == pytest.approx(0.5, abs=1e-9)
     assert np.all(ecc > 0.01)
+
+
+def test_orientation_does_not_depend_on_the_output_grid():
+    """paper-spinning (shortened to 4 s) sampled every 1 ms and every 0.25 s: the Bonnet
+    angle agrees at the common times and so must the orientation (unwrapping the coarse
+    samples used to alias: 0.13 rad against -97.26 rad at 10 s). Each value is the
+    silhouette's axis at that Bonnet angle (direct quadrature, modulo pi)."""
+    from enneper_sym import engine, scene
+
+    runs = [engine.simulate(scene.load("paper-spinning", ["time.duration=4.0",
+                                                          "time.transient=1.0",
+                                                          f"time.output_step={step!r}"]))
+            for step in (1e-3, 0.25)]
+    fine, coarse = runs
+    common = np.isin(np.round(fine.t, 9), np.round(coarse.t, 9))
+    assert common.sum() == coarse.t.size == 17
+    assert np.allclose(fine.theta[common], coarse.theta, rtol=0, atol=1e-9)
+    assert np.abs(coarse.theta).max() > 20  # it spins: several turns between coarse samples
+    assert np.allclose(fine.observables["orientation"][common],
+                       coarse.observables["orientation"], rtol=0, atol=1e-9)
+    sheet = coarse.scene.sheet
+    total = coarse.theta + sheet.preferred_angle
+    _, _, cov = analysis.silhouette_moments(total, sheet.c, sheet.R, sheet.r_edge,
+                                            coarse.scene.observables["camera_height"])
+    axis = 0.5 * np.arctan2(2 * cov[:, 2], cov[:, 0] - cov[:, 1])
+    off = np.angle(np.exp(2j * (coarse.observables["orientation"] - axis))) / 2
+    assert np.abs(off).max() < 1e-12
+
+
+def test_orientation_memory_does_not_grow_with_the_samples():
+    """Peak traced allocation (NumPy reports to tracemalloc) of orientation_angle for 2 000
+    and 40 000 angles: bounded by the quadrature blocks, not by the number of samples (the
+    old full (samples, n_r, n_phi, 2, 3) arrays took ~0.55 MB per sample: 1.1 GB and 22 GB).
+    Measured 48 MB and 14 MB; asserted < 100 MB and a difference < 10 MB."""
+    import tracemalloc
+
+    peaks = []
+    for n in (2_000, 40_000):
+        theta = np.linspace(-50, 50, n)
+        tracemalloc.start()
+        analysis.orientation_angle(theta, C, R, R_EDGE, camera_height=0.4)
+        peaks.append(tracemalloc.get_traced_memory()[1] / 2**20)
+        tracemalloc.stop()
+    assert max(peaks) < 100 and peaks[1] - peaks[0] < 10, peaks
+
+
+def test_isotropic_silhouette_is_refused():
+    """Order 2 (three-fold symmetric plate): the second-moment ellipse is a circle, so it
+    has no axis (the old unwrapping returned rounding noise)."""
+    with pytest.raises(ValueError, match="isotropic"):
+        analysis.orientation_angle([0.1, 0.2], C, R, R_EDGE, camera_height=0.4, order=2)
