@@ -238,7 +238,7 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--out", help="output folder (default out/bench or out/bench-quick)")
     p.add_argument("--only", nargs="+", metavar="PART",
                    choices=("workprecision", "alternatives", "hierarchy", "codegen", "kernels",
-                            "sweep", "regenerate", "import"),
+                            "sweep", "regenerate", "import", "memory"),
                    help="run only these parts")
     p.add_argument("--kernels-only", action="store_true",
                    help="the old quick print: kernels vs lambdify and the cost of each effect")

@@ -69,3 +69,17 @@ def test_alternatives_and_markdown(tiny, tmp_path):
                                 alt=alt, alt_ours=rows, trajectory_ratio=tr))
     assert "## Work-precision sets" in text and "nproc" in text
     assert report.plot_workprecision(rows, tmp_path)
+
+
+def test_shipped_driven_scene_runs_well_under_a_gigabyte():
+    """`enneper-sym run paper-spinning` (10 s, 10 001 samples, orientation on) measured in a
+    subprocess by the bench's memory part: it peaked at 5.7 GB before the orientation was
+    computed from moments per Bonnet angle; measured ~235 MB (of which ~200 MB the imports,
+    the baseline row). Asserted < 512 MB."""
+    from enneper_sym.bench import memory
+
+    row = memory.scene_peak("paper-spinning")
+    assert row["exit"] == 0 and row["samples"] == 10001, row
+    assert row["peak_rss_mb"] < 512, row
+    floor = memory.baseline()["peak_rss_mb"]
+    assert 50 < floor < row["peak_rss_mb"]

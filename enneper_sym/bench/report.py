@@ -11,6 +11,8 @@ import sys
 import time
 from pathlib import Path
 
+PARTS = ("workprecision", "alternatives", "hierarchy", "codegen", "kernels", "sweep",
+         "regenerate", "import", "memory")
 WP_FIELDS = ("case", "solver", "method", "setting", "value", "status", "message", "nfev",
              "first_s", "time_s", "compile_s", "err_final", "err_dense")
 
@@ -127,11 +129,10 @@ def _table(rows, cols, headers=None):
 
 def run(out: Path, quick=False, log=print, command=None, parts=None) -> dict:
     """Run the measurements; write DIR/*.csv, DIR/*.png, DIR/BENCHMARKS.md. Returns results."""
-    from enneper_sym.bench import (alternatives, codegen_options, hierarchy, kernels,
+    from enneper_sym.bench import (alternatives, codegen_options, hierarchy, kernels, memory,
                                    performance, workprecision)
 
-    parts = set(parts or ("workprecision", "alternatives", "hierarchy", "codegen", "kernels",
-                          "sweep", "regenerate", "import"))
+    parts = set(parts or PARTS)
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     started = time.perf_counter()
@@ -186,6 +187,10 @@ def run(out: Path, quick=False, log=print, command=None, parts=None) -> dict:
     if "import" in parts:
         log("import + first call ...")
         res["import"] = performance.import_first_call(2 if quick else 3)
+    if "memory" in parts:
+        log("peak memory of the shipped scenes ...")
+        res["memory"] = memory.run(log=log)
+        write_csv(out / "memory.csv", res["memory"])
     res["seconds"] = time.perf_counter() - started
     res["load_after"] = os.getloadavg()
     (out / "BENCHMARKS.md").write_text(markdown(res))
@@ -339,6 +344,15 @@ def markdown(res) -> str:
                   _table(res["hierarchy"], ["model", "scene", "parameter", "amplitude",
                                             "err_max", "err_rel", "time_s", "full_time_s"]),
                   ""]
+    if res.get("memory"):
+        parts += ["## Memory of the shipped scenes", "",
+                  "`enneper-sym run SCENE` (simulate, observables, write the outputs) in a "
+                  "fresh interpreter each: peak resident set size (`getrusage`), the "
+                  "interpreter, NumPy, SciPy, Numba and the loaded kernels included.", "",
+                  _table(res["memory"], ["scene", "samples", "orientation", "peak_rss_mb",
+                                         "seconds", "exit"],
+                         ["scene", "output samples", "orientation", "peak RSS (MB)",
+                          "wall (s)", "exit"]), ""]
     if res.get("codegen"):
         parts += ["## Code generator options", "",
                   "The geometry derivation (order 1) emitted with "
