@@ -15,29 +15,47 @@ from . import geometry
 # (crosses an odd multiple of pi) at least this many times. One crossing is an escape
 # into the next well, not a rotation.
 SPINNING_CROSSINGS = 2
+# The regime and the locking ratio are read off the samples after the transient: fewer
+# than this many is not a measurement (one sample has no motion; a handful aliases).
+MIN_SAMPLES = 10
+
+
+class TooFewSamples(ValueError):
+    """Not enough samples after the transient to classify the motion."""
+
+
+def _after_transient(t, theta, transient, what):
+    t, theta = np.asarray(t, float), np.asarray(theta, float)
+    keep = t >= transient
+    n = int(np.count_nonzero(keep))
+    if n < MIN_SAMPLES:
+        raise TooFewSamples(f"{what} needs at least {MIN_SAMPLES} samples after the transient "
+                            f"(t >= {transient:g} s), got {n}: shorten time.output_step or "
+                            "time.transient")
+    return t[keep], theta[keep]
 
 
 def over_the_top_crossings(theta) -> int:
-    """How many times theta crosses an odd multiple of pi."""
+    """How many times theta crosses an odd multiple of pi (every multiple passed between
+    two samples counts: a spinning trajectory sampled coarsely is not undercounted)."""
     sector = np.floor((np.asarray(theta) + np.pi) / (2 * np.pi))
-    return int(np.count_nonzero(np.diff(sector)))
+    return int(np.abs(np.diff(sector)).sum())
 
 
 def regime(t, theta, transient=0.0) -> str:
     """'spinning' if theta goes over the top at least SPINNING_CROSSINGS times after the
-    transient, else 'bounded'."""
-    keep = np.asarray(t) >= transient
-    return "spinning" if over_the_top_crossings(np.asarray(theta)[keep]) >= SPINNING_CROSSINGS \
-        else "bounded"
+    transient, else 'bounded'. Raises TooFewSamples below MIN_SAMPLES samples after it."""
+    _, theta = _after_transient(t, theta, transient, "the regime")
+    return "spinning" if over_the_top_crossings(theta) >= SPINNING_CROSSINGS else "bounded"
 
 
 def locking_ratio(t, theta, drive_frequency, transient=0.0, max_denominator=8):
     """The paper's n/m in theta(t) = 2 pi (f/2) (n/m) t: the mean angular velocity of the
     Bonnet angle after the transient over pi f, and its nearest fraction with a small
-    denominator. Returns (ratio, Fraction)."""
-    t, theta = np.asarray(t), np.asarray(theta)
-    keep = t >= transient
-    slope = np.polyfit(t[keep], theta[keep], 1)[0]
+    denominator. Returns (ratio, Fraction). Raises TooFewSamples below MIN_SAMPLES samples
+    after the transient."""
+    t, theta = _after_transient(t, theta, transient, "the locking ratio")
+    slope = np.polyfit(t, theta, 1)[0]
     ratio = slope / (math.pi * drive_frequency)
     return ratio, Fraction(abs(ratio)).limit_denominator(max_denominator) * (1 if ratio >= 0 else -1)
 

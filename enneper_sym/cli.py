@@ -60,10 +60,15 @@ def run(args) -> int:
     summary = result.summary()
     if args.json:
         print(json.dumps(summary, indent=2))
+    elif not result.solution.success:
+        print(f"{sc.name}: FAILED: {summary['message']} (status {summary['status']}, "
+              f"{summary['method']}, {summary['nfev']} evaluations)")
     else:
-        print(f"{sc.name}: {summary['regime']}, final theta {summary['final_theta']:.6g} rad, "
+        regime = summary["regime"] or "no regime (see the note)"
+        print(f"{sc.name}: {regime}, final theta {summary['final_theta']:.6g} rad, "
               f"max |theta| {summary['max_abs_theta']:.6g} rad ({summary['method']}, "
               f"{summary['nfev']} evaluations)")
+    if not args.json:
         for note in summary["notes"]:
             print(f"  note: {note}")
         print(f"wrote {', '.join(written)} to {out}")

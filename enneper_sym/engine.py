@@ -52,26 +52,41 @@ class Run:
         return self.solution.y[0]
 
     def summary(self) -> dict:
-        s, t, theta = self.scene, self.t, self.theta
+        """What the run found. A failed run (negative status) reports its failure and no
+        regime or locking ratio; too few samples after the transient give null with the
+        reason in the notes."""
+        s, t, theta, sol = self.scene, self.t, self.theta, self.solution
         magnet = s.effects.get("magnet")
         transient = s.time["transient"]
+        notes = list(self.notes)
         out = {
             "scene": s.name,
-            "status": self.solution.status,
-            "message": self.solution.message,
+            "source": s.source,
+            "status": sol.status,
+            "message": sol.message,
             "method": self.method,
-            "nfev": self.solution.nfev,
+            "nfev": sol.nfev,
             "effects": sorted(s.effects),
-            "regime": analysis.regime(t, theta, transient),
-            "final_theta": float(theta[-1]),
-            "max_abs_theta": float(np.max(np.abs(theta))),
+            "t_final": float(sol.t_final),
+            "regime": None,
+            "final_theta": float(theta[-1]) if theta.size else None,
+            "max_abs_theta": float(np.max(np.abs(theta))) if theta.size else None,
             "locking_ratio": None,
-            "notes": self.notes,
+            "notes": notes,
         }
-        if magnet is not None:
-            ratio, frac = analysis.locking_ratio(t, theta, magnet["f"], transient)
-            out["locking_ratio"] = float(ratio)
-            out["locking_fraction"] = str(frac)
+        if not sol.success:
+            notes.append(f"the run failed (status {sol.status}: {sol.message}) at t = "
+                         f"{sol.t_final:g} s of {s.time['duration']:g} s: no regime or "
+                         "locking ratio")
+            return out
+        try:
+            out["regime"] = analysis.regime(t, theta, transient)
+            if magnet is not None:
+                ratio, frac = analysis.locking_ratio(t, theta, magnet["f"], transient)
+                out["locking_ratio"] = float(ratio)
+                out["locking_fraction"] = str(frac)
+        except analysis.TooFewSamples as err:
+            notes.append(f"no regime or locking ratio: {err}")
         return out
 
 

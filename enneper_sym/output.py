@@ -73,7 +73,9 @@ def plot_run(run, path: Path):
         axes[1, 0].plot(run.t, orient - orient[0], lw=1, color="C1")
         axes[1, 0].set_ylabel("orientation - initial (rad)")
     axes[-1, 0].set_xlabel("t (s)")
-    fig.suptitle(f"{run.scene.name}: {run.summary()['regime']}")
+    summary = run.summary()
+    fig.suptitle(f"{run.scene.name}: " + (summary["regime"] or (
+        "FAILED" if summary["status"] < 0 else "no regime")))
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)

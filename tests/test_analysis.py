@@ -39,6 +39,21 @@ def test_regime_criterion():
     assert analysis.regime(t, -spinning, transient=2.0) == "spinning"
 
 
+def test_coarse_samples_count_every_turn_and_too_few_are_refused():
+    """Sampled every 0.9 s, a rotation at 0.7 turns/s passes over the top between most
+    samples, sometimes twice: every multiple of pi passed counts. One sample (or fewer than
+    MIN_SAMPLES) after the transient is no measurement: refused, not classified."""
+    t = np.arange(0, 10.01, 0.9)
+    theta = 2 * np.pi * 0.7 * t
+    exact = int(np.floor((theta[-1] + np.pi) / (2 * np.pi)))
+    assert analysis.over_the_top_crossings(theta) == exact == 7
+    with pytest.raises(analysis.TooFewSamples, match="got 1: shorten time.output_step"):
+        analysis.regime(t, theta, transient=9.5)
+    with pytest.raises(analysis.TooFewSamples, match="the locking ratio needs at least 10"):
+        analysis.locking_ratio(t, theta, 4.0, transient=9.5)
+    assert analysis.regime(t, theta, transient=0.0) == "spinning"  # 12 samples
+
+
 def test_locking_ratio_of_the_paper_formula():
     f = 4.0
     t = np.linspace(0, 5, 5001)

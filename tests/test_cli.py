@@ -95,3 +95,28 @@ def test_quantities_reports_the_principal_tongue_and_labels_the_others():
     assert spinning["tongue_hz"] == [None, None]
     assert any("outside the method's validity" in n for n in spinning["notes"])
     assert spinning["floquet_tongue_hz"][0] > 0
+
+
+def test_failed_run_reports_its_failure_and_no_regime(tmp_path):
+    """max_steps exhausted (status -1): no "bounded", no regime; the message, the status
+    and where it stopped; exit 1."""
+    out = tmp_path / "failed"
+    done = cli("run", "paper-spinning", "--set", "solver.max_steps=10", "--out", str(out))
+    assert done.returncode == 1 and "Traceback" not in done.stderr, done.stderr
+    assert done.stdout.startswith("paper-spinning: FAILED: Too many steps")
+    assert "bounded" not in done.stdout and "spinning: spinning" not in done.stdout
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["status"] == -1 and summary["regime"] is None
+    assert summary["locking_ratio"] is None and summary["t_final"] < 1.0
+    assert any("the run failed (status -1" in n for n in summary["notes"])
+
+
+def test_one_sample_after_the_transient_gives_no_regime(tmp_path):
+    """output_step 5 s with transient 9.5 s: one sample (t = 10 s) after the transient. It
+    used to say "bounded" for a spinning run; now null and the reason."""
+    done = cli("run", "paper-spinning", "--set", "time.output_step=5", "--set",
+               "time.transient=9.5", "--out", str(tmp_path / "o"), "--json")
+    assert done.returncode == 0, done.stderr
+    summary = json.loads(done.stdout)
+    assert summary["regime"] is None and summary["locking_ratio"] is None
+    assert any("got 1: shorten time.output_step" in n for n in summary["notes"])
