@@ -3,6 +3,7 @@ orientation angle the experiment measured."""
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 from fractions import Fraction
@@ -111,6 +112,18 @@ def _silhouette_grid(r_edge, n_r=32, n_phi=96):
     return r[:, None], phi[None, :], wr[:, None] * (2 * np.pi / n_phi)
 
 
+class CameraBelowPlate(ValueError):
+    """The pinhole is not above every point of the plate."""
+
+
+class FoldedSilhouette(ValueError):
+    """The top view of the plate folds over itself: no simple projection."""
+
+
+class IsotropicSilhouette(ValueError):
+    """The silhouette's second-moment ellipse is a circle: it has no axis."""
+
+
 # Bonnet angles per block in the silhouette quadrature: the arrays of one block are
 # (block, n_r, n_phi, 2, 3) floats (~2.4 MB per angle at the default grid, so ~40 MB), and
 # nothing larger is ever held, whatever the number of angles.
@@ -147,7 +160,7 @@ def _moments_block(theta, grid, c, R, camera_height, order):
         ds = np.zeros(z.shape + (2,))
     else:
         if np.any(z >= camera_height):
-            raise ValueError(f"the camera ({camera_height:g} m) is not above the plate "
+            raise CameraBelowPlate(f"the camera ({camera_height:g} m) is not above the plate "
                              f"(which reaches z = {z.max():.3g} m)")
         s = camera_height / (camera_height - z)
         ds = (s**2 / camera_height)[..., None] * T[..., :, 2]  # d s / d(r, phi)
@@ -156,7 +169,8 @@ def _moments_block(theta, grid, c, R, camera_height, order):
     jy = s[..., None] * T[..., :, 1] + y[..., None] * ds
     det = jx[..., 0] * jy[..., 1] - jx[..., 1] * jy[..., 0]
     if np.any(det > 0) and np.any(det < 0):
-        raise ValueError("the top view folds over: its silhouette is not a simple projection")
+        raise FoldedSilhouette("the top view folds over: its silhouette is not a simple "
+                               "projection")
     weight = np.abs(det) * w
     xp, yp = s * x, s * y
     area = weight.sum(axis=(1, 2))
@@ -190,7 +204,7 @@ class Orientation:
             spread = np.hypot(cov[:, 0] - cov[:, 1], 2 * cov[:, 2])
             if np.any(spread <= 1e-9 * (cov[:, 0] + cov[:, 1])):
                 where = grid[int(np.argmin(spread))]
-                raise ValueError(f"the silhouette is isotropic (at a Bonnet angle "
+                raise IsotropicSilhouette(f"the silhouette is isotropic (at a Bonnet angle "
                                  f"{where:.3g} rad): its orientation angle is undefined")
             phase = np.unwrap(np.arctan2(2 * cov[:, 2], cov[:, 0] - cov[:, 1]))
             closing = np.arctan2(2 * cov[0, 2], cov[0, 0] - cov[0, 1])
@@ -234,6 +248,14 @@ class Orientation:
         return angle.reshape(theta.shape), ecc.reshape(theta.shape)
 
 
+@functools.lru_cache(maxsize=8)
+def orientation_of(c, R, r_edge, camera_height=None, order=1) -> Orientation:
+    """The :class:`Orientation` of one plate and camera (built once: checking a scene
+    before it runs and computing its observable share it). Raises CameraBelowPlate,
+    FoldedSilhouette or IsotropicSilhouette over any Bonnet angle."""
+    return Orientation(c, R, r_edge, camera_height, order)
+
+
 def orientation_angle(theta, c, R, r_edge, camera_height=None, order=1):
     """The experiment's orientation angle (rad): the major axis of the second-moment ellipse
     of the top-view silhouette, continuous in ``theta`` (see :class:`Orientation`: it does
@@ -241,4 +263,6 @@ def orientation_angle(theta, c, R, r_edge, camera_height=None, order=1):
     Returns (angle, eccentricity 1 - minor/major axis); eccentricity zero means the
     orientation is undefined, as it is for the orthographic view (ledger:
     observables.orthographic_isotropic)."""
-    return Orientation(c, R, r_edge, camera_height, order)(theta)
+    return orientation_of(float(c), float(R), float(r_edge),
+                          None if camera_height is None else float(camera_height),
+                          int(order))(theta)

@@ -11,6 +11,9 @@ import sys
 from pathlib import Path
 
 
+FIGURE_NAME = "plate.png"
+
+
 def _generated_dir() -> Path:
     import enneper_sym.generated
 
@@ -48,14 +51,17 @@ def _refused(err) -> int:
 def run(args) -> int:
     import json
 
-    from enneper_sym import engine, output, scene
+    from enneper_sym import engine, output, preflight, scene
 
     try:
         sc = scene.load(args.scene, args.set)
+        out = output.check_folder(Path(args.out or f"out/{sc.name}"))
+        estimates = preflight.check(sc)
     except scene.SceneError as err:
         return _refused(err)
+    for note in estimates:
+        print(f"enneper-sym: {note}", file=sys.stderr, flush=True)
     result = engine.simulate(sc)
-    out = Path(args.out or f"out/{sc.name}")
     written = output.write_run(result, out)
     summary = result.summary()
     if args.json:
@@ -103,11 +109,11 @@ def sweep(args) -> int:
             raise scene.SceneError(args.scene, "--over", "nothing to sweep: give --over "
                                    "KEY=START:STOP:N (the scene has no sweep.over)")
         keys, points, built = sweeps.grid(args.scene, over, args.set)
+        out = output.check_folder(Path(args.out or f"out/{built[0].name}-sweep"))
     except scene.SceneError as err:
         return _refused(err)
     rows = sweeps.run(keys, points, built, workers=args.workers, scheduler=args.scheduler,
                       progress=not args.quiet)
-    out = Path(args.out or f"out/{built[0].name}-sweep")
     written = output.write_sweep(rows, keys, out, f"{built[0].name}: regimes")
     counts = {}
     for row in rows:
@@ -128,6 +134,7 @@ def modes(args) -> int:
     overrides += [f"modes.count={args.count}"] if args.count is not None else []
     try:
         sc = scene.load(args.scene, overrides)
+        out = output.check_folder(Path(args.out or f"out/{sc.name}-modes"))
     except scene.SceneError as err:
         return _refused(err)
     m = sc.modes
@@ -143,7 +150,6 @@ def modes(args) -> int:
         "equilibrium_energy_j": result.statics.energy,
         "equilibrium_residual_n": result.statics.residual,
     }
-    out = Path(args.out or f"out/{sc.name}-modes")
     written = output.write_modes(result, summary, out)
     if args.json:
         print(json.dumps({**summary, "modes": result.table()}, indent=2))
@@ -165,9 +171,26 @@ def modes(args) -> int:
 
 
 def figure(args) -> int:
-    from enneper_sym import plots
+    import math
 
-    path = plots.plate_at_angles(Path(args.out), args.angles, order=args.order)
+    from enneper_sym import output, plots
+    from enneper_sym.scene import SceneError
+    from enneper_sym.sheet import ORDERS
+
+    path = Path(args.out)
+    if path.is_dir():  # a folder: the figure goes in it under its default name
+        path = path / FIGURE_NAME
+    try:
+        bad = [a for a in args.angles if not math.isfinite(a)]
+        if bad:
+            raise SceneError("--angles", str(bad[0]), "Bonnet angles must be finite")
+        if args.order not in ORDERS:
+            raise SceneError("--order", str(args.order), f"kernels are generated for orders "
+                             f"{ORDERS} only")
+        output.check_figure(path)
+    except SceneError as err:
+        return _refused(err)
+    path = plots.plate_at_angles(path, args.angles, order=args.order)
     print(f"wrote {path}")
     return 0
 
@@ -182,7 +205,14 @@ def bench(args) -> int:
         return 0
     from enneper_sym.bench import report
 
-    out = Path(args.out or ("out/bench-quick" if args.quick else "out/bench"))
+    from enneper_sym import output
+    from enneper_sym.scene import SceneError
+
+    try:
+        out = output.check_folder(Path(args.out or ("out/bench-quick" if args.quick
+                                                    else "out/bench")))
+    except SceneError as err:
+        return _refused(err)
     command = "enneper-sym bench" + (" --quick" if args.quick else "") + f" --out {out}"
     report.run(out, quick=args.quick, command=command, parts=args.only)
     return 0
@@ -230,7 +260,7 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--only", nargs="+", metavar="NAME", help="only these derivations")
     p.set_defaults(func=regenerate)
     p = sub.add_parser("figure", help="the plate at several Bonnet angles, as a PNG")
-    p.add_argument("--out", default="plate.png")
+    p.add_argument("--out", default=FIGURE_NAME, help="the PNG (a folder: FOLDER/plate.png)")
     p.add_argument("--angles", type=float, nargs="+", default=[0.0, 0.25, 0.5, 0.75],
                    help="Bonnet angles in units of pi")
     p.add_argument("--order", type=int, default=1)

@@ -124,6 +124,12 @@ def drive_parameters(scene: Scene):
     return dict(zip(equation.TORQUE_PARAMETERS, values))
 
 
+def output_count(scene: Scene) -> int:
+    """How many output times the scene asks for (at most: snapshots may coincide)."""
+    duration, step = scene.time["duration"], scene.time["output_step"]
+    return int(math.floor(duration / step * (1 + 1e-12))) + 2 + len(scene.observables["snapshots"])
+
+
 def output_times(scene: Scene) -> np.ndarray:
     duration, step = scene.time["duration"], scene.time["output_step"]
     n = int(math.floor(duration / step * (1 + 1e-12)))
@@ -254,7 +260,13 @@ def quantities(scene: Scene) -> dict:
         "critical_aging": sheet.critical_aging,
     }
     if "magnet" in scene.effects:
-        out["mathieu"] = mathieu(scene)
+        if sheet.stiffness > 0:
+            out["mathieu"] = mathieu(scene)
+        else:  # the Mathieu form is normalised by omega0
+            out["mathieu"] = None
+            out["notes"] = [f"no Mathieu form: the stiffness k is 0 (aging {sheet.aging:g}: "
+                            "no preferred Bonnet angle, f0 = 0), so there is no natural "
+                            "frequency to drive at twice"]
     return {k: (None if isinstance(v, float) and not math.isfinite(v) else v)
             for k, v in out.items()}
 

@@ -1,9 +1,11 @@
-"""Writing results: every file goes to a temporary folder first, so that an interrupted or
-failed run leaves nothing half-written in the output folder."""
+"""Writing results: every set of files is written to a temporary folder beside its
+destination and then swapped in whole, so that an interrupted or failed run leaves nothing
+half-written and no file of an older set behind."""
 
 from __future__ import annotations
 
 import csv
+import ctypes
 import json
 import os
 import shutil
@@ -13,19 +15,117 @@ from pathlib import Path
 
 import numpy as np
 
+from .scene import SceneError
+
+# Rows of timeseries.csv converted to text at a time (the memory of the conversion).
+CSV_BLOCK = 16384
+
+
+def _nearest_existing(path: Path) -> Path:
+    while not path.exists() and path != path.parent:
+        path = path.parent
+    return path
+
+
+def _probe(folder: Path) -> str | None:
+    """Why nothing can be written in ``folder``, or None (made and removed, not assumed
+    from permission bits: they say nothing for root, a read-only mount says no to all)."""
+    try:
+        os.rmdir(tempfile.mkdtemp(dir=folder, prefix=".enneper-sym-probe-"))
+        return None
+    except OSError as err:
+        return err.strerror or str(err)
+
+
+def check_folder(directory: Path, flag: str = "--out") -> Path:
+    """Refuse (SceneError naming the flag) an output folder that cannot be written, before
+    anything is computed: an existing file, a folder that is not writable, or a parent
+    where the staging folder cannot go (it is made beside the destination)."""
+    directory = Path(directory)
+    if directory.exists() and not directory.is_dir():
+        raise SceneError(flag, str(directory), "is a file, not a folder")
+    if directory.is_dir() and (why := _probe(directory)):
+        raise SceneError(flag, str(directory), f"the folder is not writable ({why})")
+    parent = _nearest_existing(directory.absolute().parent)
+    if not parent.is_dir():
+        raise SceneError(flag, str(directory), f"{parent} is a file, not a folder")
+    if why := _probe(parent):
+        raise SceneError(flag, str(directory), f"cannot write in {parent}, where the output "
+                         f"is staged before it is moved in ({why})")
+    return directory
+
+
+def check_figure(path: Path, flag: str = "--out") -> Path:
+    """A figure's path: refused if it is a folder, its format is not one matplotlib writes,
+    or its folder cannot be written."""
+    from matplotlib.figure import Figure
+
+    path = Path(path)
+    if path.is_dir():
+        raise SceneError(flag, str(path), "is a folder: give the file's path")
+    formats = Figure().canvas.get_supported_filetypes()
+    if path.suffix.lstrip(".").lower() not in formats:
+        raise SceneError(flag, str(path), f"the suffix {path.suffix or '(none)'!r} is not a "
+                         f"figure format matplotlib writes ({', '.join(sorted(formats))})")
+    folder = _nearest_existing(path.absolute().parent)
+    if not folder.is_dir():
+        raise SceneError(flag, str(path), f"{folder} is a file, not a folder")
+    if why := _probe(folder):
+        raise SceneError(flag, str(path), f"cannot write in {folder} ({why})")
+    return path
+
+
+@contextmanager
+def staged_file(path: Path):
+    """Yield a temporary path beside ``path`` (same suffix, so writers infer the same
+    format); on success it replaces ``path`` in one step."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    handle, name = tempfile.mkstemp(dir=path.parent, prefix=f".{path.stem}.", suffix=path.suffix)
+    os.close(handle)
+    try:
+        yield Path(name)
+        os.chmod(name, 0o666 & ~_umask())  # as an ordinary new file, not mkstemp's 0600
+        os.replace(name, path)
+    finally:
+        Path(name).unlink(missing_ok=True)
+
+
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
+def _exchange(a: Path, b: Path) -> bool:
+    """Swap two paths in one step (Linux renameat2 RENAME_EXCHANGE); False if unsupported."""
+    renameat2 = getattr(ctypes.CDLL(None, use_errno=True), "renameat2", None)
+    if renameat2 is None:
+        return False
+    at_fdcwd, rename_exchange = -100, 2
+    return renameat2(at_fdcwd, os.fsencode(a), at_fdcwd, os.fsencode(b), rename_exchange) == 0
+
 
 @contextmanager
 def staged(directory: Path):
-    """Yield a temporary folder; on success move its files into ``directory``."""
+    """Yield a temporary folder beside ``directory``; on success it becomes ``directory``,
+    replacing an older set as a whole (an atomic exchange where the system has one; else
+    the old set is moved aside first, so a process that dies in between leaves it as
+    ``.NAME.old-*`` beside the destination, never a mixture)."""
     directory = Path(directory)
-    parent = directory.resolve().parent
+    parent = directory.absolute().parent
     parent.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(dir=parent, prefix=f".{directory.name}."))
     try:
         yield tmp
-        directory.mkdir(exist_ok=True)
-        for path in sorted(tmp.iterdir()):
-            os.replace(path, directory / path.name)
+        os.chmod(tmp, 0o777 & ~_umask())  # as an ordinary new folder, not mkdtemp's 0700
+        if not directory.exists():
+            os.rename(tmp, directory)
+        elif not _exchange(tmp, directory):
+            old = Path(tempfile.mkdtemp(dir=parent, prefix=f".{directory.name}.old-"))
+            os.rename(directory, old / directory.name)
+            os.rename(tmp, directory)
+            tmp = old
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
 
@@ -54,7 +154,9 @@ def write_run(run, directory: Path) -> list[str]:
         with open(tmp / "timeseries.csv", "w", newline="") as handle:
             writer = csv.writer(handle)
             writer.writerow(columns)
-            writer.writerows(zip(*(np.asarray(v).tolist() for v in columns.values())))
+            for i in range(0, run.t.size, CSV_BLOCK):  # Python floats for a block at a time
+                writer.writerows(zip(*(np.asarray(v[i:i + CSV_BLOCK]).tolist()
+                                       for v in columns.values())))
         np.savez_compressed(tmp / "timeseries.npz", **arrays)
         (tmp / "summary.json").write_text(json.dumps(run.summary(), indent=2) + "\n")
         plot_run(run, tmp / "theta.png")

@@ -37,9 +37,11 @@ def plate_at_angles(path: Path, angles_over_pi, *, c=PAPER_C, R=PAPER_R, r_edge=
         ax.set_box_aspect((1, 1, 0.5))
         ax.set_axis_off()
     fig.suptitle("Enneper plate under the constrained Bonnet motion (red: an edge point's path)")
+    from .output import staged_file
+
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=110, bbox_inches="tight")
+    with staged_file(path) as tmp:
+        fig.savefig(tmp, dpi=110, bbox_inches="tight")
     plt.close(fig)
     return path
 

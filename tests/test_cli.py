@@ -27,6 +27,15 @@ BAD_SETS = [
     (["--set", "observables.camera_height=0"], "observables.camera_height: 0 is out of range"),
     (["--set", "sheet.aging"], "--set: sheet.aging: expected KEY=VALUE"),
     (["no-such-scene"], "no-such-scene: (scene): no such file and no shipped scene"),
+    (["--set", "observables.camera_height=1 cm"],
+     "observables.camera_height: the camera (0.01 m) is not above the plate"),
+    (["--set", "sheet.r_edge=12 cm"], "sheet.r_edge: 0.12 m: at some Bonnet angle the top "
+     "view of the plate folds over itself"),
+    (["--set", "time.duration=1e12"], "time.output_step: 1e+12 s every 0.001 s is 1e+15 "
+     "output samples"),
+    (["--set", "time.output_step=1e-9"], "(half the memory available now)"),
+    (["--set", "sheet.aging=57 deg"], "sheet.aging: '57 deg' is an angle"),
+    (["--set", "solver.dt=1e-300"], "solver.dt: 1e-300 s is below the resolution"),
 ]
 
 
@@ -120,3 +129,74 @@ def test_one_sample_after_the_transient_gives_no_regime(tmp_path):
     summary = json.loads(done.stdout)
     assert summary["regime"] is None and summary["locking_ratio"] is None
     assert any("got 1: shorten time.output_step" in n for n in summary["notes"])
+
+
+UNWRITABLE = [  # (--out relative to tmp_path or absolute, reason)
+    ("afile", "is a file, not a folder"),
+    ("/proc", "the folder is not writable"),  # even root cannot write in /proc
+    ("/proc/enneper-out", "cannot write in /proc"),  # the staging folder goes in the parent
+    ("afile/sub", "is a file, not a folder"),
+]
+
+
+@pytest.mark.parametrize("command,cases", [
+    (["run"], UNWRITABLE),
+    (["sweep", "paper-phase-diagram", "--over", "effects.magnet.f=1:2:2"], UNWRITABLE[:1]),
+    (["modes", "--mesh", "20"], UNWRITABLE[2:3]),
+    (["bench", "--only", "import"], UNWRITABLE[1:2]),
+], ids=["run", "sweep", "modes", "bench"])
+def test_unwritable_out_is_refused_before_computing(tmp_path, command, cases):
+    """--out an existing file, a folder nothing can be written in, a new folder whose
+    parent is such a folder: exit 2, one line naming --out, nothing written (every command
+    checks with output.check_folder)."""
+    afile = tmp_path / "afile"
+    afile.write_text("keep")
+    for out, reason in cases:
+        out = tmp_path / out
+        done = cli(*command, "--out", str(out))
+        assert done.returncode == 2, done.stderr
+        assert done.stderr.startswith(f"enneper-sym: --out: {out}: ") and reason in done.stderr
+        assert len(done.stderr.strip().splitlines()) == 1
+    assert afile.read_text() == "keep" and sorted(p.name for p in tmp_path.iterdir()) == ["afile"]
+
+
+def test_run_replaces_the_whole_output_set(tmp_path):
+    """A folder holding an older, different set (here mode-03.png left by `modes --count 8`
+    before `--count 2`): after the run only the run's own files are there."""
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "mode-03.png").write_text("stale")
+    done = cli("run", "--out", str(out), "--set", "time.duration=0.1")
+    assert done.returncode == 0, done.stderr
+    assert sorted(p.name for p in out.iterdir()) == [
+        "summary.json", "theta.png", "timeseries.csv", "timeseries.npz"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["out"]  # no staging left behind
+
+
+@pytest.mark.parametrize("args,flag,reason", [
+    (["--order", "3"], "--order", "orders (1, 2) only"),
+    (["--angles", "0", "nan"], "--angles", "must be finite"),
+    (["--out", "plate.txt"], "--out", "not a figure format"),
+])
+def test_figure_refuses_bad_arguments(tmp_path, args, flag, reason):
+    done = subprocess.run(CLI + ["figure", *args], capture_output=True, text=True,
+                          cwd=tmp_path, timeout=300)
+    assert done.returncode == 2 and done.stderr.startswith(f"enneper-sym: {flag}: ")
+    assert reason in done.stderr and list(tmp_path.iterdir()) == []
+
+
+def test_figure_into_a_folder_writes_plate_png_in_it(tmp_path):
+    done = cli("figure", "--out", str(tmp_path), "--angles", "0", "0.5")
+    assert done.returncode == 0, done.stderr
+    assert [p.name for p in tmp_path.iterdir()] == ["plate.png"]
+    assert (tmp_path / "plate.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_quantities_without_stiffness_has_no_mathieu_form():
+    """aging 0: k = 0, f0 = 0: the Mathieu form (normalised by omega0) does not exist;
+    quantities says so instead of a traceback."""
+    done = cli("quantities", "paper-spinning", "--set", "sheet.aging=0", "--json")
+    assert done.returncode == 0, done.stderr
+    values = json.loads(done.stdout)
+    assert values["stiffness"] == 0 and values["mathieu"] is None
+    assert "no Mathieu form" in values["notes"][0]

@@ -184,3 +184,23 @@ def test_a_local_folder_named_like_a_shipped_scene_does_not_shadow_it(tmp_path, 
     with pytest.raises(SceneError, match=r"give a path \(\./mine\)"):
         scene.load("mine")
     assert scene.load("./mine").name == "mine"
+
+
+def test_staged_set_replaces_the_old_one_whole_or_not_at_all(tmp_path):
+    """output.staged: the new set replaces the old as a whole (stale files gone); if the
+    writer dies midway the old set is untouched and no staging folder is left."""
+    from enneper_sym import output
+
+    out = tmp_path / "set"
+    out.mkdir()
+    for name in ("mode-01.png", "mode-02.png", "mode-03.png"):
+        (out / name).write_text("old")
+    with pytest.raises(RuntimeError):
+        with output.staged(out) as tmp:
+            (tmp / "mode-01.png").write_text("new")
+            raise RuntimeError("killed midway")
+    assert sorted(p.read_text() for p in out.iterdir()) == ["old"] * 3
+    with output.staged(out) as tmp:
+        (tmp / "mode-01.png").write_text("new")
+    assert [(p.name, p.read_text()) for p in out.iterdir()] == [("mode-01.png", "new")]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["set"]
