@@ -33,7 +33,19 @@ def parse_over(spec: str, source: str = "--over") -> tuple[str, np.ndarray]:
         n = 0
     if n < 1:
         raise SceneError(source, key, f"N must be a positive integer, got {parts[2]!r}")
-    return key, np.linspace(start, stop, n)
+    return key, _decimal_grid(start, stop, n)
+
+
+def _decimal_grid(start: float, stop: float, n: int) -> np.ndarray:
+    """N points from START to STOP, each the float nearest the decimal grid point asked for
+    (computed in decimal from the endpoints' shortest representations: 4 cm:7 cm:7 gives
+    0.055, where float arithmetic gives 0.05500000000000001)."""
+    from decimal import Decimal
+
+    a, b = Decimal(repr(start)), Decimal(repr(stop))
+    if n == 1:
+        return np.array([start])
+    return np.array([float(a + (b - a) * i / (n - 1)) for i in range(n)])
 
 
 def _field(key: str, source: str):

@@ -47,3 +47,18 @@ def test_local_processes_and_a_dask_cluster_give_the_same_table():
     assert local == serial == remote
     assert [(r["effects.magnet.d"], r["effects.magnet.f"]) for r in local] == [
         (0.04, 1.0), (0.04, 6.0), (0.07, 1.0), (0.07, 6.0)]
+
+
+def test_swept_values_are_the_decimal_grid_asked_for():
+    """4 cm:7 cm:7 is 0.04, 0.045, ..., 0.07 as written (float arithmetic gives
+    0.05500000000000001 for the fourth, which then stood in sweep.csv); a grid without a
+    finite decimal step gets the nearest floats (4/3)."""
+    import numpy as np
+
+    key, values = sweep.parse_over("effects.magnet.d=4 cm:7 cm:7")
+    assert [repr(v) for v in values] == ["0.04", "0.045", "0.05", "0.055", "0.06", "0.065",
+                                         "0.07"]
+    assert repr(float(np.linspace(0.04, 0.07, 7)[3])) == "0.05500000000000001"
+    _, values = sweep.parse_over("effects.magnet.f=1:2:4")
+    assert values.tolist() == [1.0, 4 / 3, 5 / 3, 2.0]
+    assert sweep.parse_over("effects.magnet.f=3 Hz:9 Hz:1")[1].tolist() == [3.0]
