@@ -56,7 +56,7 @@ def test_swept_values_are_the_decimal_grid_asked_for():
     import numpy as np
 
     key, values = sweep.parse_over("effects.magnet.d=4 cm:7 cm:7")
-    assert [repr(v) for v in values] == ["0.04", "0.045", "0.05", "0.055", "0.06", "0.065",
+    assert [repr(float(v)) for v in values] == ["0.04", "0.045", "0.05", "0.055", "0.06", "0.065",
                                          "0.07"]
     assert repr(float(np.linspace(0.04, 0.07, 7)[3])) == "0.05500000000000001"
     _, values = sweep.parse_over("effects.magnet.f=1:2:4")
