@@ -130,13 +130,12 @@ def staged(directory: Path):
         shutil.rmtree(tmp, ignore_errors=True)
 
 
-def _matplotlib():
-    import matplotlib
+def figure(**options):
+    """A matplotlib Figure outside pyplot: no backend is switched (a notebook that writes
+    outputs keeps showing its own figures inline) and nothing needs closing."""
+    from matplotlib.figure import Figure
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
+    return Figure(**options)
 
 
 def write_run(run, directory: Path) -> list[str]:
@@ -165,9 +164,9 @@ def write_run(run, directory: Path) -> list[str]:
 
 
 def plot_run(run, path: Path):
-    plt = _matplotlib()
     rows = 2 if "orientation" in run.observables else 1
-    fig, axes = plt.subplots(rows, 1, figsize=(7, 2.6 * rows), sharex=True, squeeze=False)
+    fig = figure(figsize=(7, 2.6 * rows))
+    axes = fig.subplots(rows, 1, sharex=True, squeeze=False)
     axes[0, 0].plot(run.t, run.theta, lw=1)
     axes[0, 0].set_ylabel("Bonnet angle theta (rad)")
     if rows == 2:
@@ -180,7 +179,6 @@ def plot_run(run, path: Path):
         "FAILED" if summary["status"] < 0 else "no regime")))
     fig.tight_layout()
     fig.savefig(path, dpi=110)
-    plt.close(fig)
 
 
 def write_sweep(rows: list[dict], keys: list[str], directory: Path, title: str) -> list[str]:
@@ -196,8 +194,8 @@ def write_sweep(rows: list[dict], keys: list[str], directory: Path, title: str) 
 
 
 def plot_phase_diagram(rows, keys, path, title):
-    plt = _matplotlib()
-    fig, ax = plt.subplots(figsize=(5.5, 4.2))
+    fig = figure(figsize=(5.5, 4.2))
+    ax = fig.subplots()
     x_key = keys[0]
     y_key = keys[1] if len(keys) > 1 else None
     styles = {"spinning": dict(marker="o", color="tab:blue", label="spinning"),
@@ -216,7 +214,6 @@ def plot_phase_diagram(rows, keys, path, title):
     ax.legend(fontsize=8, loc="best")
     fig.tight_layout()
     fig.savefig(path, dpi=110)
-    plt.close(fig)
 
 
 def write_modes(spectrum, summary: dict, directory: Path) -> list[str]:

@@ -15,15 +15,12 @@ PAPER_C, PAPER_R = 0.7, 0.12
 def plate_at_angles(path: Path, angles_over_pi, *, c=PAPER_C, R=PAPER_R, r_edge=PAPER_R,
                     order=1, edge_phi=0.0) -> Path:
     """The constrained plate at several Bonnet angles, with one edge point's path."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    from .output import figure, staged_file
 
     r, phi = np.meshgrid(np.linspace(0, r_edge, 25), np.linspace(0, 2 * np.pi, 73))
     cycle = np.linspace(0, 2 * np.pi, 361)
     path_points = geometry.surface(r_edge, edge_phi, cycle, c, R, order=order)
-    fig = plt.figure(figsize=(3.2 * len(angles_over_pi), 3.4))
+    fig = figure(figsize=(3.2 * len(angles_over_pi), 3.4))
     for i, a in enumerate(angles_over_pi):
         theta = a * np.pi
         xyz = geometry.surface(r, phi, theta, c, R, order=order)
@@ -37,22 +34,16 @@ def plate_at_angles(path: Path, angles_over_pi, *, c=PAPER_C, R=PAPER_R, r_edge=
         ax.set_box_aspect((1, 1, 0.5))
         ax.set_axis_off()
     fig.suptitle("Enneper plate under the constrained Bonnet motion (red: an edge point's path)")
-    from .output import staged_file
-
     path = Path(path)
     with staged_file(path) as tmp:
         fig.savefig(tmp, dpi=110, bbox_inches="tight")
-    plt.close(fig)
     return path
 
 
 def mode_shape(spectrum, index: int, path: Path, *, amplitude: float = 0.15) -> Path:
     """One normal mode: the equilibrium displaced along the mode (largest displacement
     ``amplitude`` r_edge), coloured by the normal displacement, and its top view."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    from .output import figure
 
     shell, mode = spectrum.shell, spectrum.modes[index]
     s = shell.sheet
@@ -62,7 +53,7 @@ def mode_shape(spectrum, index: int, path: Path, *, amplitude: float = 0.15) -> 
     scale = amplitude * shell.mesh.r_edge / np.abs(mode.shape).max()
     moved = 100 * (x + scale * mode.shape)
     w = (mode.shape * normal).sum(1)
-    fig = plt.figure(figsize=(8.4, 3.8))
+    fig = figure(figsize=(8.4, 3.8))
     ax = fig.add_subplot(1, 2, 1, projection="3d")
     ax.plot_trisurf(moved[:, 0], moved[:, 1], moved[:, 2], triangles=shell.mesh.faces,
                     cmap="coolwarm", linewidth=0, antialiased=True, alpha=0.95)
@@ -80,5 +71,4 @@ def mode_shape(spectrum, index: int, path: Path, *, amplitude: float = 0.15) -> 
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=100, bbox_inches="tight")
-    plt.close(fig)
     return path

@@ -50,14 +50,12 @@ def write_csv(path: Path, rows, fields=None):
 
 
 def plot_workprecision(rows, out: Path) -> list[str]:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    from enneper_sym.output import figure
 
     files = []
     for case in dict.fromkeys(r["case"] for r in rows):
-        fig, axes = plt.subplots(1, 2, figsize=(11, 4.5), sharey=False)
+        fig = figure(figsize=(11, 4.5))
+        axes = fig.subplots(1, 2, sharey=False)
         mine = [r for r in rows if r["case"] == case]
         for solver in dict.fromkeys(r["solver"] for r in mine):
             ok = [r for r in mine if r["solver"] == solver and r["status"] == "ok"
@@ -81,18 +79,15 @@ def plot_workprecision(rows, out: Path) -> list[str]:
         fig.tight_layout()
         name = f"workprecision-{case}.png"
         fig.savefig(out / name, dpi=110)
-        plt.close(fig)
         files.append(name)
     return files
 
 
 def plot_hierarchy(rows, out: Path) -> str:
-    import matplotlib
+    from enneper_sym.output import figure
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    fig, ax = plt.subplots(figsize=(6, 4.5))
+    fig = figure(figsize=(6, 4.5))
+    ax = fig.subplots()
     for model in dict.fromkeys(r["model"] for r in rows):
         if model.startswith("full"):
             continue
@@ -106,7 +101,6 @@ def plot_hierarchy(rows, out: Path) -> str:
     ax.set_title("model hierarchy against the full nonlinear pendulum")
     fig.tight_layout()
     fig.savefig(out / "hierarchy.png", dpi=110)
-    plt.close(fig)
     return "hierarchy.png"
 
 
