@@ -14,9 +14,10 @@ DERIVATIONS = {
     "dynamics": ("dynamics", {}),
     "observables": ("observables", {}),
     "shell": ("shell", {}),
+    "figures": ("figures", {}),
 }
 
 # The order regenerate starts them in, heaviest first (measured), so that two processes
 # finish together; it does not change the output, which follows DERIVATIONS.
 SCHEDULE = ("dynamics", "magnet", "shell", "mathieu", "energy", "magnet_radial", "geometry_n1",
-            "geometry_n2", "observables")
+            "geometry_n2", "observables", "figures")

@@ -1,0 +1,97 @@
+"""Figure-level claims: what the paper reads off its Figs. 3b and 4, against the model's runs.
+
+Paper: "The spinning modes exhibited rational phase-locking ... well described by
+theta(t) = 2 pi (f/2)(n/m) t with n/m ~ 1/2" (Fig. 4, d = 5 cm); "a boundary at
+d ~ 5-6 cm in the d-f parameter space" (Fig. 3b); "Spinning modes are confined to this
+region" (the 2:1 tongue f = 2 f0 + eps sigma_pm / (2 pi)); "the orientation angle measured in
+our experiments is twice the Bonnet angle".
+
+A derivation does not run the model, so the model's numbers are stated here as data: from
+the shipped scenes paper-spinning (d = 5 cm, 10 s, transient 3 s) and paper-phase-diagram
+(its 13 x 11 sweep, d = 4-7 cm, f = 1-6 Hz), classified by enneper_sym.analysis, and the
+damped Floquet regions of enneper_sym.floquet. tests/test_figure_claims.py recomputes every
+number with the runtime and fails when the model no longer says what is written here.
+"""
+
+from __future__ import annotations
+
+import sympy as sp
+
+from .record import Derivation, paper_claim
+
+SECTION = "figures"
+Q = sp.Rational
+
+# Fig. 4: |n/m| after the transient at d = 5 cm, nearest fraction with denominator <= 8
+# (analysis.locking_ratio), of the Bonnet angle and of the camera's orientation angle.
+LOCKING_F_HZ = (3, 4, 5, 6)
+LOCKING_THETA = (Q(1), Q(11, 7), Q(1, 2), Q(1, 2))
+LOCKING_THETA_VALUES = (0.973, 1.554, 0.486, 0.491)
+LOCKING_ORIENTATION = (Q(1, 2), Q(4, 5), Q(1, 4), Q(1, 4))
+LOCKING_ORIENTATION_VALUES = (0.487, 0.777, 0.243, 0.246)
+# Fig. 3b: the d (cm) where the share of spinning frequencies falls through 1/2
+# (interpolated between 5.5 cm, 6/11, and 5.75 cm, 3/11), to the half centimetre; the last
+# d with a spinning point and the first from which every point is bounded.
+BOUNDARY_HALF_CM = Q(133, 24)
+BOUNDARY_CM = Q(round(2 * BOUNDARY_HALF_CM), 2)
+LAST_SPINNING_CM = Q(6)
+FIRST_BOUNDED_CM = Q(25, 4)
+# The spinning and bounded points against the damped Floquet instability regions.
+SPINNING_POINTS = 57
+BOUNDED_POINTS = 86
+BOUNDED_UNSTABLE = 81
+SPINNING_ORDERS = (2, 13)
+PRINCIPAL_LOWEST_HZ = Q(7603, 1000)  # the principal tongue's lowest edge over d = 4-7 cm
+
+
+def derive() -> Derivation:
+    d = Derivation("figures", "Figure-level claims against the model's runs")
+    claims = d.claims
+    half = sp.Matrix([Q(1, 2)] * len(LOCKING_F_HZ))
+    claims.append(paper_claim(
+        "figures.locking.bonnet", SECTION,
+        "Fig. 4: spinning at d = 5 cm locks as theta(t) = 2 pi (f/2)(n/m) t with n/m ~ 1/2; "
+        "the model's |n/m| of the Bonnet angle at f = 3, 4, 5, 6 Hz",
+        half, sp.Matrix(LOCKING_THETA), expect="differs",
+        because="n/m = 1/2 only at 5 and 6 Hz (0.486, 0.491); 3 Hz locks at 1 (0.973) and "
+        "4 Hz, the paper's own Fig. 3c case, at 11/7 (1.554): in the model spinning at "
+        "d = 5 cm is not one 1/2 lock across 3-6 Hz",
+        paper_text="n/m ~ 1/2 at every f"))
+    claims.append(paper_claim(
+        "figures.locking.orientation", SECTION,
+        "Fig. 4 read off the angle the camera measures: the model's |n/m| of the silhouette's "
+        "orientation angle (psi = theta/2, ledger observables.orientation_vs_bonnet) at "
+        "f = 3, 4, 5, 6 Hz",
+        half, sp.Matrix(LOCKING_ORIENTATION), expect="differs",
+        because="read off the orientation angle the model's n/m halve (0.487, 0.777, 0.243, "
+        "0.246): n/m ~ 1/2 at 3 Hz only. Had the orientation angle been turned into a Bonnet "
+        "angle with the paper's 'orientation = twice the Bonnet angle' (theta = psi/2), n/m "
+        "would be a quarter of the model's (1/4, 0.39, 1/8, 1/8). Fig. 4 does not say which "
+        "angle it plots; in either reading the model has n/m ~ 1/2 in one band of f only",
+        paper_text="n/m ~ 1/2 at every f"))
+    claims.append(paper_claim(
+        "figures.boundary", SECTION,
+        "Fig. 3b: the boundary between spinning and bounded oscillation lies at d ~ 5-6 cm "
+        "(5.5 cm to the half centimetre); the model's: the d at which half the frequencies "
+        "1-6 Hz of the paper-phase-diagram sweep spin, to the half centimetre (cm)",
+        Q(11, 2), BOUNDARY_CM,
+        because="the share of spinning frequencies falls from 6/11 at 5.5 cm to 3/11 at "
+        "5.75 cm (half at 5.54 cm); the last spinning point is at 6 cm (4.5 Hz), and from "
+        "6.25 cm every point is bounded",
+        paper_text="d ~ 5-6 cm"))
+    claims.append(paper_claim(
+        "figures.spinning_in_tongue", SECTION,
+        "spinning modes are confined to the principal (2:1) instability region: the share of "
+        "the model's spinning points of Fig. 3b's plane (d = 4-7 cm, f = 1-6 Hz) inside the "
+        "principal damped Floquet tongue of the same eps mu, eps gamma",
+        1, sp.Integer(0), expect="differs",
+        because=f"the principal tongue starts at {float(PRINCIPAL_LOWEST_HZ):.3g} Hz or higher "
+        "for d = 4-7 cm, above the 1-6 Hz of Fig. 3b, so none of the model's "
+        f"{SPINNING_POINTS} spinning points is in it. Every one of them is linearly unstable, "
+        f"in a higher-order region (orders {SPINNING_ORDERS[0]} to {SPINNING_ORDERS[1]}: "
+        f"1:1 ... 2:13), but so are {BOUNDED_UNSTABLE} of the {BOUNDED_POINTS} bounded "
+        "points: with the paper's magnets (eps gamma ~ 1-30) the plane is tiled by "
+        "instability regions and the linearized motion does not tell spinning from bounded "
+        "oscillation; the nonlinear dynamics does",
+        paper_text="spinning inside f = 2 f0 + eps sigma_pm/(2 pi)"))
+    return d

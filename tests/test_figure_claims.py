@@ -1,0 +1,96 @@
+"""The figure-level claims of the ledger (derive/figures.py states the model's numbers as
+data, since a derivation may not run the model) recomputed with the runtime: if the model
+no longer says what the ledger says, this fails. ~15 s (143 runs of 10 s, Floquet
+classification of the spinning points)."""
+
+from __future__ import annotations
+
+import functools
+from dataclasses import replace
+from fractions import Fraction
+
+import numpy as np
+import pytest
+
+from enneper_sym import analysis, drive, engine, floquet, scene, sweep
+from enneper_sym.derive import figures
+
+
+def locking(f, angle="theta"):
+    """(ratio, fraction) of paper-spinning at f, read off theta or the camera's angle."""
+    run = engine.simulate(scene.load("paper-spinning", [f"effects.magnet.f={f!r}"]))
+    transient = run.scene.time["transient"]
+    series = run.theta if angle == "theta" else run.observables["orientation"]
+    ratio, frac = analysis.locking_ratio(run.t, series, f, transient)
+    return abs(ratio), abs(frac)
+
+
+@functools.cache
+def phase_diagram():
+    """The shipped paper-phase-diagram sweep (13 x 11 points), one process."""
+    keys, points, built = sweep.grid("paper-phase-diagram", list(
+        scene.load("paper-phase-diagram").sweep["over"]))
+    rows = sweep.run(keys, points, built, workers=1, progress=False)
+    return keys, rows, built[0]
+
+
+def test_locking_ratio_of_the_bonnet_angle():
+    for f, frac, value in zip(figures.LOCKING_F_HZ, figures.LOCKING_THETA,
+                              figures.LOCKING_THETA_VALUES):
+        ratio, found = locking(float(f))
+        assert found == Fraction(str(frac)) and ratio == pytest.approx(value, abs=5e-3), f
+
+
+def test_locking_ratio_of_the_orientation_angle():
+    for f, frac, value in zip(figures.LOCKING_F_HZ, figures.LOCKING_ORIENTATION,
+                              figures.LOCKING_ORIENTATION_VALUES):
+        ratio, found = locking(float(f), "orientation")
+        assert found == Fraction(str(frac)) and ratio == pytest.approx(value, abs=5e-3), f
+
+
+def test_boundary_distance():
+    (d_key, f_key), rows, _ = phase_diagram()
+    ds = sorted({r[d_key] for r in rows})
+    share = np.array([np.mean([r["regime"] == "spinning" for r in rows if r[d_key] == d])
+                      for d in ds])
+    i = int(np.flatnonzero(share < 0.5)[0])  # spinning at fewer than half the frequencies
+    crossing = 100 * (ds[i - 1] + (ds[i] - ds[i - 1]) * (share[i - 1] - 0.5)
+                      / (share[i - 1] - share[i]))
+    assert crossing == pytest.approx(float(figures.BOUNDARY_HALF_CM), abs=5e-3)
+    assert round(2 * crossing) / 2 == float(figures.BOUNDARY_CM)
+    spinning = [r for r in rows if r["regime"] == "spinning"]
+    assert 100 * max(r[d_key] for r in spinning) == pytest.approx(float(figures.LAST_SPINNING_CM))
+    assert 100 * min(d for d, s in zip(ds, share) if s == 0 and d > ds[i - 1]) == \
+        pytest.approx(float(figures.FIRST_BOUNDED_CM))
+
+
+def test_spinning_points_and_the_principal_tongue():
+    (d_key, f_key), rows, base = phase_diagram()
+    sheet, placement = base.sheet, engine.placement(base)
+    counts = dict.fromkeys(("spinning", "in principal", "unstable", "bounded",
+                            "bounded unstable"), 0)
+    orders, lowest = set(), np.inf
+    for d in sorted({r[d_key] for r in rows}):
+        coef = drive.coefficients(replace(placement, d=d), I=sheet.inertia, beta=sheet.damping,
+                                  k=sheet.stiffness)
+        w_minus, w_plus = floquet.tongue_edges(coef.eps_mu, coef.eps_gamma)
+        lowest = min(lowest, w_minus * coef.f0)
+        for r in rows:
+            if r[d_key] != d:
+                continue
+            w = r[f_key] / coef.f0
+            unstable = floquet.indicator(coef.eps_mu, coef.eps_gamma, w) > 0
+            if r["regime"] == "bounded":
+                counts["bounded"] += 1
+                counts["bounded unstable"] += unstable
+                continue
+            counts["spinning"] += 1
+            counts["in principal"] += w_minus <= w <= w_plus
+            if unstable:
+                counts["unstable"] += 1
+                orders.add(floquet.tongue_order(coef.eps_mu, coef.eps_gamma, w))
+    assert counts == {"spinning": figures.SPINNING_POINTS, "in principal": 0,
+                      "unstable": figures.SPINNING_POINTS, "bounded": figures.BOUNDED_POINTS,
+                      "bounded unstable": figures.BOUNDED_UNSTABLE}
+    assert (min(orders), max(orders)) == figures.SPINNING_ORDERS
+    assert lowest == pytest.approx(float(figures.PRINCIPAL_LOWEST_HZ), abs=5e-3)
