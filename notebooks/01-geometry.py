@@ -27,9 +27,6 @@
 # `theta` here is the *total* Bonnet angle (the paper's theta + theta_bar).
 
 # %%
-import matplotlib
-
-matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
@@ -151,9 +148,10 @@ for k in range(6):
 # %% [markdown]
 # ## H and K
 #
-# The mean curvature vanishes for every member of the family (the kernel returns it to
-# round-off), the Gaussian curvature is negative and axisymmetric:
-# K = -4 / (c^2 R^2 (1 + r^2/R^2)^4).
+# The mean curvature vanishes for every member of the family: the derivation proves H = 0
+# (ledger `geometry.H_zero`) and the emitted kernel returns exactly 0.0, so there is nothing
+# to map (printed below). The Gaussian curvature is negative and axisymmetric; left its map,
+# right the kernel along a radius against the closed form K = -4 / (c^2 R^2 (1 + r^2/R^2)^4).
 
 # %%
 rg, pg = np.meshgrid(np.linspace(0, r_edge, 60), np.linspace(0, 2 * np.pi, 121), indexing="ij")
@@ -161,9 +159,14 @@ curv = geometry.curvatures(rg, pg, 0.0, c, R)
 H, K = curv[..., 0], curv[..., 1]
 Xg = 100 * geometry.surface(rg, pg, 0.0, c, R)
 fig, axes = plt.subplots(1, 2, figsize=(11, 4.5))
-for ax, data, title in ((axes[0], H**2, "H^2 (1/m^2)"), (axes[1], K, "K (1/m^2)")):
-    m = ax.pcolormesh(Xg[..., 0], Xg[..., 1], data, shading="gouraud", cmap="viridis")
-    fig.colorbar(m, ax=ax)
-    ax.set(title=title, aspect="equal", xlabel="x (cm)", ylabel="y (cm)")
+m = axes[0].pcolormesh(Xg[..., 0], Xg[..., 1], K, shading="gouraud", cmap="viridis")
+fig.colorbar(m, ax=axes[0], label="K (1/m^2)")
+axes[0].set(title="Gaussian curvature K", aspect="equal", xlabel="x (cm)", ylabel="y (cm)")
+radius = rg[:, 0]
+axes[1].plot(100 * radius, K[:, 0], lw=3, alpha=0.5, label="kernel")
+axes[1].plot(100 * radius, -4 / (c**2 * R**2 * (1 + radius**2 / R**2) ** 4), "k--",
+             label="-4 / (c^2 R^2 (1 + r^2/R^2)^4)")
+axes[1].set(xlabel="r on the reference disk (cm)", ylabel="K (1/m^2)", title="K along a radius")
+axes[1].legend()
 fig.savefig("01-curvature-maps.png", dpi=90, bbox_inches="tight")
 print(f"max |H| = {np.max(np.abs(H)):.2e} 1/m, K in [{K.min():.1f}, {K.max():.1f}] 1/m^2")

@@ -36,9 +36,6 @@ import re
 from collections import Counter
 from importlib import resources
 
-import matplotlib
-
-matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 from IPython.display import Markdown, display

@@ -21,9 +21,6 @@
 # (`enneper_sym.scene`, `enneper_sym.engine`, `enneper_sym.analysis`).
 
 # %%
-import matplotlib
-
-matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 

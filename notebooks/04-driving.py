@@ -22,9 +22,6 @@
 # `enneper_sym.sweep`, `enneper_sym.analysis`); the notebook calls them and plots.
 
 # %%
-import matplotlib
-
-matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
@@ -34,8 +31,17 @@ spinning_scene = scene.load("paper-spinning")
 sheet = spinning_scene.sheet
 print(f"f0 = {sheet.natural_frequency:.3f} Hz, eps mu = 1/(omega0 t_relax) = "
       f"{1 / sheet.quality:.4f}")
-print("paper-spinning in Mathieu form:", {k: v for k, v in engine.mathieu(spinning_scene).items()
-                                          if k in ("epsilon", "mu", "gamma", "w", "note")})
+for name in ("paper-spinning", "paper-bounded"):
+    form = engine.mathieu(scene.load(name))
+    print(f"{name}: eps mu = {form['eps_mu']:.3f}, eps gamma = {form['eps_gamma']:.3f}, "
+          f"w = f/f0 = {form['w']:.3f}")
+    print(f"  principal 2:1 tongue (Floquet): {form['floquet_tongue_hz'][0]:.2f} - "
+          f"{form['floquet_tongue_hz'][1]:.2f} Hz; the drive's f lies in the "
+          f"{form['drive_region'] or 'no'} region")
+    for region in form["instability_regions"]:
+        print(f"  {region['label']:>4} region: {region['hz'][0]:.2f} - {region['hz'][1]:.2f} Hz")
+    for note in form["notes"]:
+        print(f"  note: {note}")
 
 # %% [markdown]
 # ## The 2:1 tongue: multiple scales against Floquet
@@ -70,8 +76,8 @@ for ax, eps_mu in zip(axes, (0.02, 1 / sheet.quality)):
     ax.plot([], [], "o", color="C3", label="Floquet edges (brentq)")
     ax.plot([], [], color="C0", label="Floquet indicator = 0")
     ax.set(xlabel="w = f / f0", title=f"eps mu = {eps_mu:.3g}")
-    ax.legend(fontsize=8, loc="upper left")
-axes[0].set_ylabel("eps gamma")
+    ax.legend(fontsize=8, loc="lower right")
+axes[0].set_ylabel("eps gamma (drive strength, dimensionless)")
 fig.savefig("04-mathieu-tongue.png", dpi=90, bbox_inches="tight")
 
 # %% [markdown]
@@ -79,14 +85,21 @@ fig.savefig("04-mathieu-tongue.png", dpi=90, bbox_inches="tight")
 #
 # The scene `paper-phase-diagram` swept on a coarse 7 x 6 grid with a 6 s run (transient
 # 3 s), each point classified by `analysis.regime` (spinning: over the top at least twice
-# after the transient). The shading is where the linearized motion is unstable (Floquet,
-# `drive.instability_map_fd`). The paper says spinning is confined to the linear
-# instability region; with the shipped magnets the drive is strong (eps gamma of order 1
-# to 10, not the weak-drive limit), so the linearized motion is unstable over most of the
-# plane and the boundary the simulations show (spinning for d <~ 5.5 cm, as the paper sees
-# at d ~ 5-6 cm) is set by the nonlinear dynamics, not by the tongue.
+# after the transient), on top of the linear instability regions of the same Mathieu
+# coefficients (damped Floquet, `floquet.instability_regions`): each region is drawn
+# between its refined edges, labelled by the resonance it is born from (2:n at w = 2/n)
+# and shaded by order. The paper says spinning is confined to the principal 2:1 tongue
+# around f = 2 f0. With the shipped magnets the drive is strong (eps gamma from about 1 at
+# d = 7 cm to 30 at 3.5 cm): the principal tongue lies above 7.6 Hz (right of the dotted
+# line, outside the paper's 1-6 Hz), and the paper's plane is tiled by higher-order regions
+# separated by thin stable bands (white). The boundary the simulations show (spinning up to
+# d ~ 5.5-6 cm, as the paper sees at d ~ 5-6 cm) is set by the nonlinear dynamics: points
+# inside unstable regions oscillate boundedly as well (ledger rows `figures.boundary`,
+# `figures.spinning_in_tongue`).
 
 # %%
+from dataclasses import replace
+
 keys, points, built = sweep.grid("paper-phase-diagram",
                                  ["effects.magnet.d=4 cm:7 cm:7", "effects.magnet.f=1 Hz:6 Hz:6"],
                                  ["time.duration=6.0"])
@@ -94,22 +107,42 @@ rows = sweep.run(keys, points, built, workers=1, progress=False)
 d_key, f_key = keys
 diagram_scene = built[0]
 placement = engine.placement(diagram_scene)
-fs, ds = np.linspace(0.5, 6.5, 61), np.linspace(0.035, 0.075, 41)
-unstable = drive.instability_map_fd(fs, ds, placement, I=sheet.inertia, beta=sheet.damping,
-                                    k=sheet.stiffness, steps=512)
-fig, ax = plt.subplots(figsize=(6.5, 5))
-ax.contourf(fs, 100 * ds, unstable > 0, levels=[0.5, 1.5], colors=["0.8"])
-ax.contour(fs, 100 * ds, unstable, levels=[0.0], colors="0.5", linewidths=0.8)
+orders = range(1, 11)
+ds = np.linspace(0.035, 0.075, 17)
+edges = np.full((len(orders), ds.size, 2), np.nan)  # Hz
+for j, d in enumerate(ds):
+    coef = drive.coefficients(replace(placement, d=float(d)), I=sheet.inertia,
+                              beta=sheet.damping, k=sheet.stiffness)
+    for region in floquet.instability_regions(coef.eps_mu, coef.eps_gamma, orders, scan=41,
+                                              steps=512):
+        edges[region.order - 1, j] = region.w_minus * coef.f0, region.w_plus * coef.f0
+fig, ax = plt.subplots(figsize=(8.5, 5))
+shades = ["0.62", "0.8"]  # alternate by order, so that neighbouring regions stay apart
+x_max = 9.5
+for k, order in enumerate(orders):
+    lo, hi = edges[k, :, 0], edges[k, :, 1]
+    present = np.isfinite(lo)
+    if not present.any():
+        continue
+    ax.fill_betweenx(100 * ds, lo, hi, where=present, color=shades[k % 2], lw=0)
+    if order <= 5:  # the higher orders crowd towards f -> 0
+        j = int(np.flatnonzero(present)[-1])  # where it reaches the largest d
+        x = 0.5 * (lo[j] + min(hi[j], x_max))
+        ax.text(x, 100 * ds[j] + 0.05, floquet.Region(order, 0.0, 0.0, 0.0).label,
+                ha="center", va="bottom", fontsize=8)
+ax.axvline(np.nanmin(edges[0, :, 0]), color="k", ls=":", lw=0.8)
 for regime, style in (("spinning", dict(marker="o", color="C0")),
                       ("bounded", dict(marker="s", color="C2")),
                       ("failed", dict(marker="x", color="C3"))):
     sel = [r for r in rows if r["regime"] == regime]
     if sel:
         ax.scatter([r[f_key] for r in sel], [100 * r[d_key] for r in sel], label=regime,
-                   s=50, **style)
-ax.set(xlabel="f (Hz)", ylabel="d (cm)",
-       title="simulated modes (grey: linear instability, Floquet)")
-ax.legend(loc="upper right")
+                   s=50, edgecolor="k", linewidth=0.5, zorder=3, **style)
+ax.fill_between([], [], color=shades[0], label="linearly unstable (Floquet), by order 2:n")
+ax.plot([], [], "k:", lw=0.8, label="lowest edge of the principal 2:1 tongue")
+ax.set(xlim=(0.5, x_max), ylim=(100 * ds[0], 100 * ds[-1] + 0.3), xlabel="rotor frequency f (Hz)",
+       ylabel="rotor distance d (cm)", title="simulated modes on the linear instability regions")
+ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), fontsize=8)
 fig.savefig("04-phase-diagram.png", dpi=90, bbox_inches="tight")
 print(sum(r["regime"] == "spinning" for r in rows), "of", len(rows), "points spin")
 
@@ -120,26 +153,22 @@ print(sum(r["regime"] == "spinning" for r in rows), "of", len(rows), "points spi
 # ellipse (`analysis.orientation_angle`, pinhole camera 40 cm above the mount). The paper
 # says the orientation angle is twice the Bonnet angle; the derivation finds the silhouette's
 # axis turns at *half* the Bonnet angle (ledger row `observables.orientation_vs_bonnet`,
-# `differs`), which the dashed curve shows. Spinning at f = 4 Hz, d = 5 cm; bounded oscillation at f = 1 Hz,
-# d = 7 cm. The silhouette quadrature is evaluated every 10 ms.
+# `differs`), which the dashed curve shows. Spinning at f = 4 Hz, d = 5 cm; bounded
+# oscillation at f = 1 Hz, d = 7 cm. The observable is the scenes' own (every 1 ms sample;
+# it is a function of the Bonnet angle alone, so the output grid does not change it).
 
 # %%
 fig, axes = plt.subplots(1, 2, figsize=(12, 4))
 for ax, name in zip(axes, ("paper-spinning", "paper-bounded")):
-    run = engine.simulate(scene.load(name, ["observables.orientation=false"]))
-    s = run.scene
-    every = 10  # samples of 1 ms
-    t = run.t[::every]
-    total = run.theta[::every] + s.sheet.preferred_angle  # the geometry takes the total angle
-    angle, _ = analysis.orientation_angle(total, s.sheet.c, s.sheet.R, s.sheet.r_edge,
-                                          s.observables["camera_height"])
+    run = engine.simulate(scene.load(name))
+    s, angle = run.scene, run.observables["orientation"]
     m = s.effects["magnet"]
-    ax.plot(t, angle - angle[0], label="orientation angle")
-    ax.plot(t, 0.5 * (run.theta[::every] - run.theta[0]), "--", lw=0.8,
+    ax.plot(run.t, angle - angle[0], label="orientation angle")
+    ax.plot(run.t, 0.5 * (run.theta - run.theta[0]), "--", lw=0.8,
             label="Bonnet angle / 2 (derived)")
-    ax.set(xlabel="t (s)", ylabel="rad",
+    ax.set(xlabel="t (s)", ylabel="change since t = 0 (rad)",
            title=f"{name}: f = {m['f']:g} Hz, d = {100 * m['d']:g} cm "
-                 f"({analysis.regime(run.t, run.theta, s.time['transient'])})")
+                 f"({run.summary()['regime']})")
     ax.legend(fontsize=8)
 fig.savefig("04-orientation-traces.png", dpi=90, bbox_inches="tight")
 
@@ -150,14 +179,27 @@ fig.savefig("04-orientation-traces.png", dpi=90, bbox_inches="tight")
 # lines theta(t) = 2 pi (f/2)(n/m) t, with n/m from `analysis.locking_ratio` (the mean
 # angular velocity after the transient over pi f, as a fraction with small denominator)
 # and, dotted, the paper's n/m = 1/2 (the direction of rotation taken from the run).
+#
+# In the model n/m = 1/2 holds at 5 and 6 Hz only: 3 Hz locks at 1 and 4 Hz, the paper's
+# own Fig. 3c case, at 11/7. Which angle does the paper's Fig. 4 plot? The experiment
+# measures the silhouette's orientation angle, and the paper converts with "the orientation
+# angle is twice the Bonnet angle"; the derivation finds the reverse, psi = theta/2 (ledger
+# `observables.orientation_vs_bonnet`). The second table reads n/m off the camera's
+# orientation angle of the same runs: every ratio halves, so n/m ~ 1/2 appears at 3 Hz
+# instead (4/5 at 4 Hz, 1/4 at 5-6 Hz); a Bonnet angle obtained from it with the paper's
+# factor 2 would quarter them. In no reading is n/m ~ 1/2 across 3-6 Hz (ledger rows
+# `figures.locking.bonnet`, `figures.locking.orientation`).
 
 # %%
 fig, ax = plt.subplots(figsize=(8, 5))
+table = []
 for i, f in enumerate((3.0, 4.0, 5.0, 6.0)):
-    run = engine.simulate(scene.load("paper-spinning", [f"effects.magnet.f={f!r}",
-                                                        "observables.orientation=false"]))
+    run = engine.simulate(scene.load("paper-spinning", [f"effects.magnet.f={f!r}"]))
     transient = run.scene.time["transient"]
     ratio, frac = analysis.locking_ratio(run.t, run.theta, f, transient)
+    psi_ratio, psi_frac = analysis.locking_ratio(run.t, run.observables["orientation"], f,
+                                                 transient)
+    table.append((f, ratio, frac, psi_ratio, psi_frac))
     color = f"C{i}"
     ax.plot(run.t, run.theta, color=color, label=f"f = {f:g} Hz: n/m = {frac} ({ratio:.3f})")
     keep = run.t >= transient
@@ -166,7 +208,10 @@ for i, f in enumerate((3.0, 4.0, 5.0, 6.0)):
     ax.plot(run.t[keep], line(float(frac)), "--", color=color, lw=1)
     ax.plot(run.t[keep], line(0.5 * np.sign(ratio)), ":", color="k", lw=0.8)
 ax.axvline(run.scene.time["transient"], color="0.5", lw=0.6)
-ax.set(xlabel="t (s)", ylabel="theta (rad)",
+ax.set(xlabel="t (s)", ylabel="Bonnet angle theta (rad)",
        title="spinning at d = 5 cm: dashed n/m fits, dotted n/m = 1/2")
 ax.legend(fontsize=8)
 fig.savefig("04-phase-locking.png", dpi=90, bbox_inches="tight")
+print(f"{'f (Hz)':>7} {'n/m of theta':>16} {'n/m of the orientation angle':>30}")
+for f, ratio, frac, psi_ratio, psi_frac in table:
+    print(f"{f:>7g} {str(frac):>8} ({ratio:+.3f}) {str(psi_frac):>20} ({psi_ratio:+.3f})")

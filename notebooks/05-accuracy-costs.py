@@ -29,13 +29,12 @@
 # Timings here are small runs on a shared machine: read them as orders of magnitude.
 
 # %%
-import matplotlib
-
-matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
 from pathlib import Path
+
+from IPython.display import Image, display
 
 from enneper_sym.bench import effects, hierarchy, kernels, report, workprecision
 
@@ -44,14 +43,16 @@ from enneper_sym.bench import effects, hierarchy, kernels, report, workprecision
 #
 # Adaptive methods at tolerances, fixed-step ones at step sizes; the symplectic ones refuse
 # damping and are measured on the undamped variant. Failed or refused solvers are listed in
-# the figure's title, not hidden.
+# the figure's title, not hidden. Each time is the minimum of 5 repeats: a single timing on
+# a shared machine carries noise of tens of percent, which makes the curves zig-zag.
 
 # %%
-wp_rows, refs = workprecision.run(quick=True, repeats=1,
+wp_rows, refs = workprecision.run(quick=True, repeats=5,
                                   selected=["paper-free-aged", "paper-free-aged-undamped"],
                                   log=print)
 for name in report.plot_workprecision(wp_rows, Path(".")):
     Path(name).rename(f"05-{name}")
+    display(Image(f"05-{name}"))
 print(sorted({(r["solver"], r["status"]) for r in wp_rows}))
 
 # %% [markdown]
@@ -61,8 +62,9 @@ print(sorted({(r["solver"], r["status"]) for r in wp_rows}))
 # equation keeps the drive's parametric term but linearizes the restoring force.
 
 # %%
-h_rows = hierarchy.run(quick=True, repeats=1)
+h_rows = hierarchy.run(quick=True, repeats=3)
 Path(report.plot_hierarchy(h_rows, Path("."))).rename("05-hierarchy.png")
+display(Image("05-hierarchy.png"))
 for r in h_rows:
     print(f"{r['model']:<22} {r['parameter']:<14} rel. error {r['err_rel']:.2e}")
 

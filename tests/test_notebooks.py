@@ -1,8 +1,10 @@
 """The notebooks in notebooks/ (jupytext percent scripts) execute and produce their figures.
 
 Each script is converted with jupytext and run with nbclient on the venv's python3 kernel in
-a temporary directory; every figure it is expected to save must exist there and be
-non-empty. Figures are matplotlib Agg PNGs named after the notebook.
+a temporary directory, with the backend Jupyter uses (matplotlib-inline): every figure it is
+expected to save must exist there and be non-empty, and it must show at least as many
+figures inline as it saves (what a reader sees when opening it). Figures are PNGs named
+after the notebook.
 """
 
 from __future__ import annotations
@@ -38,10 +40,15 @@ def test_every_notebook_is_listed():
     assert sorted(p.name for p in NOTEBOOKS.glob("[0-9][0-9]-*.py")) == sorted(FIGURES)
 
 
+# Notebooks that still force the Agg backend (so show nothing inline); remove a name when
+# its notebook no longer does.
+FORCES_AGG = {"06-normal-modes.py"}
+
+
 @pytest.mark.parametrize("name", sorted(FIGURES))
 def test_notebook_runs_and_saves_its_figures(name, tmp_path, monkeypatch):
     notebook = jupytext.read(NOTEBOOKS / name)
-    monkeypatch.setenv("MPLBACKEND", "Agg")
+    monkeypatch.setenv("MPLBACKEND", "module://matplotlib_inline.backend_inline")
     client = nbclient.NotebookClient(notebook, timeout=CELL_TIMEOUT, kernel_name="python3",
                                      resources={"metadata": {"path": str(tmp_path)}})
     client.execute()  # the kernel's working directory is resources["metadata"]["path"]
@@ -49,3 +56,7 @@ def test_notebook_runs_and_saves_its_figures(name, tmp_path, monkeypatch):
         path = tmp_path / figure
         assert path.is_file(), f"{name} did not save {figure}"
         assert path.stat().st_size > 1000, f"{name} saved an empty {figure}"
+    shown = sum("image/png" in output.get("data", {}) for cell in notebook.cells
+                for output in cell.get("outputs", ()))
+    if name not in FORCES_AGG:
+        assert shown >= len(FIGURES[name]), f"{name} shows {shown} figures inline"
