@@ -274,6 +274,7 @@ def quantities(scene: Scene) -> dict:
 # The instability regions `quantities` lists besides the principal 2:1 tongue: the next
 # resonances (1:1, 2:3, 1:2), and the one the scene's own drive frequency lies in.
 REPORTED_ORDERS = (1, 2, 3, 4)
+MAX_DRIVE_ORDER = 40
 
 
 def mathieu(scene: Scene) -> dict:
@@ -286,11 +287,24 @@ def mathieu(scene: Scene) -> dict:
                               k=sheet.stiffness, f=f)
     ms = drive.tongue_multiple_scales(coef)
     notes = [f"multiple scales: {ms.note}"] if ms.note else []
-    order = floquet.tongue_order(coef.eps_mu, coef.eps_gamma, coef.w)
-    regions = drive.regions_floquet(coef, sorted({*REPORTED_ORDERS, order} - {0}))
+    try:
+        order = 0
+        if coef.w >= 2.0 / MAX_DRIVE_ORDER:
+            order = floquet.tongue_order(coef.eps_mu, coef.eps_gamma, coef.w)
+        else:
+            notes.append(f"the drive's w = {coef.w:.3g} lies below the resonances examined "
+                         f"(orders up to {MAX_DRIVE_ORDER}, w >= {2 / MAX_DRIVE_ORDER:.3g})")
+        if order > MAX_DRIVE_ORDER:
+            notes.append(f"the drive's w = {coef.w:.3g} lies in the tongue of order {order}, "
+                         f"beyond the {MAX_DRIVE_ORDER} examined")
+            order = 0
+        regions = drive.regions_floquet(coef, sorted({*REPORTED_ORDERS, order} - {0}))
+    except ValueError as err:  # a drive too strong to resolve its tongues
+        regions = []
+        notes.append(f"Floquet: {err}")
     principal = [r for r in regions if r.order == 1]
     fl = max(principal, key=lambda r: r.peak) if principal else None
-    if fl is None:
+    if fl is None and not any(n.startswith("Floquet: ") for n in notes):
         notes.append("Floquet: no principal tongue (below threshold)")
     inside = [r for r in regions if r.w_minus <= coef.w <= r.w_plus]
     for r in regions:

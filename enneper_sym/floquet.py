@@ -141,6 +141,9 @@ def instability_map(w, eps_gamma, eps_mu, steps=DEFAULT_STEPS) -> np.ndarray:
 # w = 2/n (drive : response = 2 : n), and a strong drive bends it away from there.
 
 
+MAX_HILL_MODES = 20_000
+
+
 def _hill_count(eps_mu: float, eps_gamma: float, w: float) -> int:
     """How many periodic and antiperiodic eigenvalues of -d^2/dt^2 - eps_gamma cos(w t)
     lie below 1 - eps_mu^2 (Fourier bases exp(i k w t), k integer or half-integer: a
@@ -150,6 +153,10 @@ def _hill_count(eps_mu: float, eps_gamma: float, w: float) -> int:
 
     lam = 1.0 - eps_mu**2
     modes = int(math.ceil(math.sqrt(abs(lam) + 2.0 * abs(eps_gamma) + 1.0) / w)) + 24
+    if modes > MAX_HILL_MODES:
+        raise ValueError(f"cannot count the tongues at w = {w:.3g} with eps gamma = "
+                         f"{eps_gamma:.3g}: it needs {modes} Fourier modes (at most "
+                         f"{MAX_HILL_MODES})")
     count = 0
     for shift in (0.0, 0.5):
         k = np.arange(-modes, modes + (1 if shift == 0.0 else 0)) + shift
@@ -200,6 +207,12 @@ def undamped_tongue(order: int, eps_mu: float, eps_gamma: float) -> tuple[float,
     return lo, hi
 
 
+def resonance_label(order: int) -> str:
+    """drive : response frequency at the resonance the n-th tongue is born from, 2 : n."""
+    ratio = Fraction(2, order)
+    return f"{ratio.numerator}:{ratio.denominator}"
+
+
 @dataclass(frozen=True)
 class Region:
     """An interval of w = f/f0 where the damped motion grows, inside the ``order``-th tongue
@@ -213,9 +226,7 @@ class Region:
 
     @property
     def label(self) -> str:
-        """drive : response frequency at the resonance the region is born from, 2 : n."""
-        ratio = Fraction(2, self.order)
-        return f"{ratio.numerator}:{ratio.denominator}"
+        return resonance_label(self.order)
 
 
 def _regions_in(eps_mu, eps_gamma, order, lo, hi, scan, steps, xtol):

@@ -128,7 +128,7 @@ for k, order in enumerate(orders):
     if order <= 5:  # the higher orders crowd towards f -> 0
         j = int(np.flatnonzero(present)[-1])  # where it reaches the largest d
         x = 0.5 * (lo[j] + min(hi[j], x_max))
-        ax.text(x, 100 * ds[j] + 0.05, floquet.Region(order, 0.0, 0.0, 0.0).label,
+        ax.text(x, 100 * ds[j] + 0.05, floquet.resonance_label(order),
                 ha="center", va="bottom", fontsize=8)
 ax.axvline(np.nanmin(edges[0, :, 0]), color="k", ls=":", lw=0.8)
 for regime, style in (("spinning", dict(marker="o", color="C0")),

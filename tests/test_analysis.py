@@ -124,19 +124,24 @@ def test_orientation_does_not_depend_on_the_output_grid():
 
 def test_orientation_memory_does_not_grow_with_the_samples():
     """Peak traced allocation (NumPy reports to tracemalloc) of orientation_angle for 2 000
-    and 40 000 angles: bounded by the quadrature blocks, not by the number of samples (the
-    old full (samples, n_r, n_phi, 2, 3) arrays took ~0.55 MB per sample: 1.1 GB and 22 GB).
-    Measured 48 MB and 14 MB; asserted < 100 MB and a difference < 10 MB."""
+    and 200 000 angles, each building its moments afresh (after a warm-up call, so that
+    one-time allocations are not counted): what grows with the samples is the output and a
+    few arrays like it, not the quadrature (the old full (samples, n_r, n_phi, 2, 3) arrays
+    took ~0.55 MB per sample). Measured 8.6 and 18.6 MB: 53 bytes per sample; asserted
+    < 1 kB per sample and < 100 MB."""
     import tracemalloc
 
+    analysis.orientation_angle([0.1], C, R, R_EDGE, camera_height=0.4)
     peaks = []
-    for n in (2_000, 40_000):
+    for n in (2_000, 200_000):
         theta = np.linspace(-50, 50, n)
+        analysis.orientation_of.cache_clear()
         tracemalloc.start()
         analysis.orientation_angle(theta, C, R, R_EDGE, camera_height=0.4)
-        peaks.append(tracemalloc.get_traced_memory()[1] / 2**20)
+        peaks.append(tracemalloc.get_traced_memory()[1])
         tracemalloc.stop()
-    assert max(peaks) < 100 and peaks[1] - peaks[0] < 10, peaks
+    per_sample = (peaks[1] - peaks[0]) / 198_000
+    assert 0 < per_sample < 1024 and max(peaks) < 100 * 2**20, (peaks, per_sample)
 
 
 def test_isotropic_silhouette_is_refused():
