@@ -74,7 +74,7 @@ def test_alternatives_and_markdown(tiny, tmp_path):
 def test_shipped_driven_scene_runs_well_under_a_gigabyte():
     """`enneper-sym run paper-spinning` (10 s, 10 001 samples, orientation on) measured in a
     subprocess by the bench's memory part: it peaked at 5.7 GB before the orientation was
-    computed from moments per Bonnet angle; measured ~235 MB (of which ~200 MB the imports,
+    computed from moments per Bonnet angle; measured ~234 MB (of which ~130 MB the imports,
     the baseline row). Asserted < 512 MB."""
     from enneper_sym.bench import memory
 

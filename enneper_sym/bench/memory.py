@@ -1,6 +1,10 @@
 """Peak memory of every shipped scene: ``enneper-sym run SCENE`` (simulate, observables,
-write the outputs) in a fresh interpreter each, its peak resident set size from
-``getrusage`` (the interpreter and the loaded kernels included, measured as they are)."""
+write the outputs) in a fresh interpreter each, its peak resident set size (the interpreter
+and the loaded kernels included, measured as they are).
+
+The peak is the process's own high-water mark, VmHWM of /proc/self/status: getrusage's
+ru_maxrss is not, on Linux it carries over the parent's size through fork and exec (a child
+of a 800 MB process reports at least 800 MB)."""
 
 from __future__ import annotations
 
@@ -10,12 +14,23 @@ import sys
 import tempfile
 import time
 
-SNIPPET = """
-import json, resource, sys
+PEAK = """
+def peak_mb():
+    try:
+        with open("/proc/self/status") as status:
+            for line in status:
+                if line.startswith("VmHWM:"):
+                    return int(line.split()[1]) / 1024
+    except OSError:
+        pass
+    import resource
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+"""
+SNIPPET = PEAK + """
+import json, sys
 from enneper_sym import cli
 code = cli.main(sys.argv[1:])
-print(json.dumps({"exit": code,
-                  "peak_rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024}))
+print(json.dumps({"exit": code, "peak_rss_mb": peak_mb()}))
 """
 
 
@@ -41,11 +56,10 @@ def scene_peak(name: str, overrides=(), timeout=1800) -> dict:
                 error=proc.stderr.strip()[-300:] if proc.returncode else "")
 
 
-BASELINE = """
-import json, resource
+BASELINE = PEAK + """
+import json
 import matplotlib.pyplot, enneper_sym.engine, enneper_sym.output
-print(json.dumps({"exit": 0,
-                  "peak_rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024}))
+print(json.dumps({"exit": 0, "peak_rss_mb": peak_mb()}))
 """
 
 

@@ -341,7 +341,7 @@ def markdown(res) -> str:
     if res.get("memory"):
         parts += ["## Memory of the shipped scenes", "",
                   "`enneper-sym run SCENE` (simulate, observables, write the outputs) in a "
-                  "fresh interpreter each: peak resident set size (`getrusage`), the "
+                  "fresh interpreter each: peak resident set size (VmHWM), the "
                   "interpreter, NumPy, SciPy, Numba and the loaded kernels included.", "",
                   _table(res["memory"], ["scene", "samples", "orientation", "peak_rss_mb",
                                          "seconds", "exit"],
