@@ -235,7 +235,8 @@ def to_si(value, unit: str, where: str, source: str) -> float:
     try:
         value = float(value)
     except OverflowError:
-        raise SceneError(source, where, f"{value} is too large for a float") from None
+        raise SceneError(source, where, f"an integer of {len(str(abs(value)))} digits is too "
+                         "large for a float") from None
     if not math.isfinite(value):
         raise SceneError(source, where, "must be finite")
     return value
