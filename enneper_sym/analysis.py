@@ -3,6 +3,7 @@ orientation angle the experiment measured."""
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 from fractions import Fraction
@@ -15,29 +16,47 @@ from . import camera, geometry
 # (crosses an odd multiple of pi) at least this many times. One crossing is an escape
 # into the next well, not a rotation.
 SPINNING_CROSSINGS = 2
+# The regime and the locking ratio are read off the samples after the transient: fewer
+# than this many is not a measurement (one sample has no motion; a handful aliases).
+MIN_SAMPLES = 10
+
+
+class TooFewSamples(ValueError):
+    """Not enough samples after the transient to classify the motion."""
+
+
+def _after_transient(t, theta, transient, what):
+    t, theta = np.asarray(t, float), np.asarray(theta, float)
+    keep = t >= transient
+    n = int(np.count_nonzero(keep))
+    if n < MIN_SAMPLES:
+        raise TooFewSamples(f"{what} needs at least {MIN_SAMPLES} samples after the transient "
+                            f"(t >= {transient:g} s), got {n}: shorten time.output_step or "
+                            "time.transient")
+    return t[keep], theta[keep]
 
 
 def over_the_top_crossings(theta) -> int:
-    """How many times theta crosses an odd multiple of pi."""
+    """How many times theta crosses an odd multiple of pi (every multiple passed between
+    two samples counts: a spinning trajectory sampled coarsely is not undercounted)."""
     sector = np.floor((np.asarray(theta) + np.pi) / (2 * np.pi))
-    return int(np.count_nonzero(np.diff(sector)))
+    return int(np.abs(np.diff(sector)).sum())
 
 
 def regime(t, theta, transient=0.0) -> str:
     """'spinning' if theta goes over the top at least SPINNING_CROSSINGS times after the
-    transient, else 'bounded'."""
-    keep = np.asarray(t) >= transient
-    return "spinning" if over_the_top_crossings(np.asarray(theta)[keep]) >= SPINNING_CROSSINGS \
-        else "bounded"
+    transient, else 'bounded'. Raises TooFewSamples below MIN_SAMPLES samples after it."""
+    _, theta = _after_transient(t, theta, transient, "the regime")
+    return "spinning" if over_the_top_crossings(theta) >= SPINNING_CROSSINGS else "bounded"
 
 
 def locking_ratio(t, theta, drive_frequency, transient=0.0, max_denominator=8):
     """The paper's n/m in theta(t) = 2 pi (f/2) (n/m) t: the mean angular velocity of the
     Bonnet angle after the transient over pi f, and its nearest fraction with a small
-    denominator. Returns (ratio, Fraction)."""
-    t, theta = np.asarray(t), np.asarray(theta)
-    keep = t >= transient
-    slope = np.polyfit(t[keep], theta[keep], 1)[0]
+    denominator. Returns (ratio, Fraction). Raises TooFewSamples below MIN_SAMPLES samples
+    after the transient."""
+    t, theta = _after_transient(t, theta, transient, "the locking ratio")
+    slope = np.polyfit(t, theta, 1)[0]
     ratio = slope / (math.pi * drive_frequency)
     return ratio, Fraction(abs(ratio)).limit_denominator(max_denominator) * (1 if ratio >= 0 else -1)
 
@@ -93,6 +112,24 @@ def _silhouette_grid(r_edge, n_r=32, n_phi=96):
     return r[:, None], phi[None, :], wr[:, None] * (2 * np.pi / n_phi)
 
 
+class CameraBelowPlate(ValueError):
+    """The pinhole is not above every point of the plate."""
+
+
+class FoldedSilhouette(ValueError):
+    """The top view of the plate folds over itself: no simple projection."""
+
+
+class IsotropicSilhouette(ValueError):
+    """The silhouette's second-moment ellipse is a circle: it has no axis."""
+
+
+# Bonnet angles per block in the silhouette quadrature: the arrays of one block are
+# (block, n_r, n_phi, 2, 3) floats (~2.4 MB per angle at the default grid, so ~40 MB), and
+# nothing larger is ever held, whatever the number of angles.
+MOMENT_BLOCK = 16
+
+
 def silhouette_moments(theta, c, R, r_edge, camera_height=None, order=1, n_r=32, n_phi=96):
     """Area, centroid (x, y) and covariance (xx, yy, xy) of the plate's top-view silhouette
     for each Bonnet angle in ``theta``.
@@ -101,18 +138,31 @@ def silhouette_moments(theta, c, R, r_edge, camera_height=None, order=1, n_r=32,
     through a pinhole camera at ``camera_height`` above the mount (:mod:`camera`); its
     moments are quadratures of the projected area element |det d(x', y')/d(r, phi)|
     (Gauss–Legendre in r, periodic in phi), valid while the projection does not fold
-    (checked).
+    (checked). Evaluated in blocks of MOMENT_BLOCK angles.
     """
     theta = np.atleast_1d(np.asarray(theta, float))
-    r, phi, w = _silhouette_grid(r_edge, n_r, n_phi)
+    grid = _silhouette_grid(r_edge, n_r, n_phi)
+    parts = [_moments_block(theta[i:i + MOMENT_BLOCK], grid, c, R, camera_height, order)
+             for i in range(0, theta.size, MOMENT_BLOCK)]
+    area, centroid, cov = (np.concatenate(p) for p in zip(*parts)) if parts else \
+        (np.empty(0), np.empty((0, 2)), np.empty((0, 3)))
+    return area, centroid, cov
+
+
+def _moments_block(theta, grid, c, R, camera_height, order):
+    r, phi, w = grid
     th = theta[:, None, None]
     X = geometry.surface(r, phi, th, c, R, order=order)
     T = geometry.tangents(r, phi, th, c, R, order=order)
+    if camera_height is not None and np.any(X[..., 2] >= camera_height):
+        raise CameraBelowPlate(f"the camera ({camera_height:g} m) is not above the plate "
+                               f"(which reaches z = {X[..., 2].max():.3g} m)")
     # Jacobian of the image (s x, s y) with respect to (r, phi).
     jx, jy = camera.projected_tangents(X, T, camera_height)
     det = jx[..., 0] * jy[..., 1] - jx[..., 1] * jy[..., 0]
     if np.any(det > 0) and np.any(det < 0):
-        raise ValueError("the top view folds over: its silhouette is not a simple projection")
+        raise FoldedSilhouette("the top view folds over: its silhouette is not a simple "
+                               "projection")
     weight = np.abs(det) * w
     image = camera.project(X, camera_height)
     xp, yp = image[..., 0], image[..., 1]
@@ -123,14 +173,89 @@ def silhouette_moments(theta, c, R, r_edge, camera_height=None, order=1, n_r=32,
     return area, np.stack([mx, my], -1), np.stack(cov, -1)
 
 
+# The orientation on a periodic grid of one turn of the Bonnet angle: start with this many
+# angles, double until the trigonometric interpolant's highest harmonics are below
+# ORIENTATION_TOL of the moments' scale (and ORIENTATION_TOL rad for the phase) (the moments are analytic in theta), at most 4096.
+ORIENTATION_GRID = 64
+ORIENTATION_TOL = 1e-12
+ORIENTATION_SAMPLES_BLOCK = 8192
+
+
+class Orientation:
+    """The silhouette's second moments and its orientation as functions of the Bonnet
+    angle alone, from one period (2 pi) of them: the moments are 2 pi periodic in theta,
+    the axis angle psi = atan2(2 cxy, cxx - cyy) / 2 winds by k pi per period, so
+    psi - k theta / 2 and the moments are smooth periodic functions, interpolated
+    trigonometrically (spectrally accurate); psi is unwrapped on the fine grid, never on
+    the samples, so it does not depend on how a trajectory is sampled."""
+
+    def __init__(self, c, R, r_edge, camera_height=None, order=1):
+        n = ORIENTATION_GRID
+        while True:
+            grid = 2 * np.pi * np.arange(n) / n
+            _, _, cov = silhouette_moments(grid, c, R, r_edge, camera_height, order)
+            spread = np.hypot(cov[:, 0] - cov[:, 1], 2 * cov[:, 2])
+            if np.any(spread <= 1e-9 * (cov[:, 0] + cov[:, 1])):
+                where = grid[int(np.argmin(spread))]
+                raise IsotropicSilhouette(f"the silhouette is isotropic (at a Bonnet angle "
+                                 f"{where:.3g} rad): its orientation angle is undefined")
+            phase = np.unwrap(np.arctan2(2 * cov[:, 2], cov[:, 0] - cov[:, 1]))
+            closing = np.arctan2(2 * cov[0, 2], cov[0, 0] - cov[0, 1])
+            step = phase[-1] + np.angle(np.exp(1j * (closing - phase[-1])))  # phase at 2 pi
+            self.winding = int(round((step - phase[0]) / (2 * np.pi)))
+            periodic = np.column_stack([cov, phase - self.winding * grid])
+            self.coefficients = np.fft.rfft(periodic, axis=0) / n
+            tail = np.abs(self.coefficients[-max(2, n // 16):]).max(axis=0)
+            scale = np.array([*[np.abs(cov).max()] * 3, 1.0])  # moments; the phase in rad
+            if np.all(tail <= ORIENTATION_TOL * scale):
+                break
+            if n >= 4096:
+                raise ValueError("the silhouette's moments are not resolved by 4096 Bonnet "
+                                 "angles per turn")
+            n *= 2
+        self.n = n
+
+    def _periodic(self, theta):
+        """The four periodic parts (cxx, cyy, cxy, phase - k theta) at the angles theta."""
+        k = np.arange(self.coefficients.shape[0])
+        weights = np.full(k.size, 2.0)
+        weights[0] = 1.0
+        if self.n % 2 == 0:
+            weights[-1] = 1.0  # the Nyquist harmonic counts once
+        out = np.empty((theta.size, 4))
+        for i in range(0, theta.size, ORIENTATION_SAMPLES_BLOCK):
+            block = theta[i:i + ORIENTATION_SAMPLES_BLOCK]
+            modes = np.exp(1j * np.outer(block, k)) * weights
+            out[i:i + block.size] = (modes @ self.coefficients).real
+        return out
+
+    def __call__(self, theta):
+        """(orientation angle psi (rad), eccentricity 1 - minor/major axis) at theta."""
+        theta = np.asarray(theta, float)
+        parts = self._periodic(theta.ravel())
+        cxx, cyy, cxy, periodic_phase = parts.T
+        angle = 0.5 * (periodic_phase + self.winding * theta.ravel())
+        spread = np.hypot(cxx - cyy, 2 * cxy)
+        major, minor = 0.5 * (cxx + cyy + spread), 0.5 * (cxx + cyy - spread)
+        ecc = 1 - np.sqrt(np.maximum(minor, 0) / major)
+        return angle.reshape(theta.shape), ecc.reshape(theta.shape)
+
+
+@functools.lru_cache(maxsize=8)
+def orientation_of(c, R, r_edge, camera_height=None, order=1) -> Orientation:
+    """The :class:`Orientation` of one plate and camera (built once: checking a scene
+    before it runs and computing its observable share it). Raises CameraBelowPlate,
+    FoldedSilhouette or IsotropicSilhouette over any Bonnet angle."""
+    return Orientation(c, R, r_edge, camera_height, order)
+
+
 def orientation_angle(theta, c, R, r_edge, camera_height=None, order=1):
     """The experiment's orientation angle (rad): the major axis of the second-moment ellipse
-    of the top-view silhouette, unwrapped along ``theta``. Returns (angle, eccentricity
-    1 - minor/major axis); eccentricity zero means the orientation is undefined, as it is
-    for the orthographic view (ledger: observables.orthographic_isotropic)."""
-    _, _, cov = silhouette_moments(theta, c, R, r_edge, camera_height, order)
-    cxx, cyy, cxy = cov[:, 0], cov[:, 1], cov[:, 2]
-    angle = 0.5 * np.unwrap(np.arctan2(2 * cxy, cxx - cyy))
-    spread = np.hypot(cxx - cyy, 2 * cxy)
-    major, minor = 0.5 * (cxx + cyy + spread), 0.5 * (cxx + cyy - spread)
-    return angle, 1 - np.sqrt(np.maximum(minor, 0) / major)
+    of the top-view silhouette, continuous in ``theta`` (see :class:`Orientation`: it does
+    not depend on the sampling of ``theta``, and memory stays a few arrays of its size).
+    Returns (angle, eccentricity 1 - minor/major axis); eccentricity zero means the
+    orientation is undefined, as it is for the orthographic view (ledger:
+    observables.orthographic_isotropic)."""
+    return orientation_of(float(c), float(R), float(r_edge),
+                          None if camera_height is None else float(camera_height),
+                          int(order))(theta)

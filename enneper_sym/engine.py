@@ -51,26 +51,41 @@ class Run:
         return self.solution.y[0]
 
     def summary(self) -> dict:
-        s, t, theta = self.scene, self.t, self.theta
+        """What the run found. A failed run (negative status) reports its failure and no
+        regime or locking ratio; too few samples after the transient give null with the
+        reason in the notes."""
+        s, t, theta, sol = self.scene, self.t, self.theta, self.solution
         magnet = s.effects.get("magnet")
         transient = s.time["transient"]
+        notes = list(self.notes)
         out = {
             "scene": s.name,
-            "status": self.solution.status,
-            "message": self.solution.message,
+            "source": s.source,
+            "status": sol.status,
+            "message": sol.message,
             "method": self.method,
-            "nfev": self.solution.nfev,
+            "nfev": sol.nfev,
             "effects": sorted(s.effects),
-            "regime": analysis.regime(t, theta, transient),
-            "final_theta": float(theta[-1]),
-            "max_abs_theta": float(np.max(np.abs(theta))),
+            "t_final": float(sol.t_final),
+            "regime": None,
+            "final_theta": float(theta[-1]) if theta.size else None,
+            "max_abs_theta": float(np.max(np.abs(theta))) if theta.size else None,
             "locking_ratio": None,
-            "notes": self.notes,
+            "notes": notes,
         }
-        if magnet is not None:
-            ratio, frac = analysis.locking_ratio(t, theta, magnet["f"], transient)
-            out["locking_ratio"] = float(ratio)
-            out["locking_fraction"] = str(frac)
+        if not sol.success:
+            notes.append(f"the run failed (status {sol.status}: {sol.message}) at t = "
+                         f"{sol.t_final:g} s of {s.time['duration']:g} s: no regime or "
+                         "locking ratio")
+            return out
+        try:
+            out["regime"] = analysis.regime(t, theta, transient)
+            if magnet is not None:
+                ratio, frac = analysis.locking_ratio(t, theta, magnet["f"], transient)
+                out["locking_ratio"] = float(ratio)
+                out["locking_fraction"] = str(frac)
+        except analysis.TooFewSamples as err:
+            notes.append(f"no regime or locking ratio: {err}")
         return out
 
 
@@ -99,6 +114,12 @@ def drive_parameters(scene: Scene):
     """The magnet's parameters in the order of the generated torque kernel: (f, placement)."""
     values = (scene.effects["magnet"]["f"],) + placement(scene).args()
     return dict(zip(equation.TORQUE_PARAMETERS, values))
+
+
+def output_count(scene: Scene) -> int:
+    """How many output times the scene asks for (at most: snapshots may coincide)."""
+    duration, step = scene.time["duration"], scene.time["output_step"]
+    return int(math.floor(duration / step * (1 + 1e-12))) + 2 + len(scene.observables["snapshots"])
 
 
 def output_times(scene: Scene) -> np.ndarray:
@@ -205,35 +226,72 @@ def quantities(scene: Scene) -> dict:
         "critical_aging": sheet.critical_aging,
     }
     if "magnet" in scene.effects:
-        out["mathieu"] = mathieu(scene)
+        if sheet.stiffness > 0:
+            out["mathieu"] = mathieu(scene)
+        else:  # the Mathieu form is normalised by omega0
+            out["mathieu"] = None
+            out["notes"] = [f"no Mathieu form: the stiffness k is 0 (aging {sheet.aging:g}: "
+                            "no preferred Bonnet angle, f0 = 0), so there is no natural "
+                            "frequency to drive at twice"]
     return {k: (None if isinstance(v, float) and not math.isfinite(v) else v)
             for k, v in out.items()}
 
 
+# The instability regions `quantities` lists besides the principal 2:1 tongue: the next
+# resonances (1:1, 2:3, 1:2), and the one the scene's own drive frequency lies in.
+REPORTED_ORDERS = (1, 2, 3, 4)
+MAX_DRIVE_ORDER = 40
+
+
 def mathieu(scene: Scene) -> dict:
-    """The small-angle forced Mathieu form of a driven scene and its 2:1 tongue (Hz)."""
-    from . import drive
+    """The small-angle forced Mathieu form of a driven scene, its principal 2:1 tongue (by
+    multiple scales and by Floquet numerics) and its other instability regions (Hz)."""
+    from . import drive, floquet
 
     sheet, f = scene.sheet, scene.effects["magnet"]["f"]
     coef = drive.coefficients(placement(scene), I=sheet.inertia, beta=sheet.damping,
                               k=sheet.stiffness, f=f)
     ms = drive.tongue_multiple_scales(coef)
-    note = None
+    notes = [f"multiple scales: {ms.note}"] if ms.note else []
     try:
-        fl = drive.tongue_floquet(coef)
-    except ValueError as err:  # the drive is too strong for an isolated 2:1 tongue
-        fl = drive.Tongue(math.nan, math.nan, coef.f0, "Floquet")
-        note = (f"no isolated 2:1 tongue: eps gamma = {coef.eps_gamma:.3g} is not small "
-                f"({err})")
+        order = 0
+        if coef.w >= 2.0 / MAX_DRIVE_ORDER:
+            order = floquet.tongue_order(coef.eps_mu, coef.eps_gamma, coef.w)
+        else:
+            notes.append(f"the drive's w = {coef.w:.3g} lies below the resonances examined "
+                         f"(orders up to {MAX_DRIVE_ORDER}, w >= {2 / MAX_DRIVE_ORDER:.3g})")
+        if order > MAX_DRIVE_ORDER:
+            notes.append(f"the drive's w = {coef.w:.3g} lies in the tongue of order {order}, "
+                         f"beyond the {MAX_DRIVE_ORDER} examined")
+            order = 0
+        regions = drive.regions_floquet(coef, sorted({*REPORTED_ORDERS, order} - {0}))
+    except ValueError as err:  # a drive too strong to resolve its tongues
+        regions = []
+        notes.append(f"Floquet: {err}")
+    principal = [r for r in regions if r.order == 1]
+    fl = max(principal, key=lambda r: r.peak) if principal else None
+    if fl is None and not any(n.startswith("Floquet: ") for n in notes):
+        notes.append("Floquet: no principal tongue (below threshold)")
+    inside = [r for r in regions if r.w_minus <= coef.w <= r.w_plus]
+    for r in regions:
+        if r.note:
+            notes.append(f"Floquet {r.label}: {r.note}")
 
     def finite(v):
         return float(v) if math.isfinite(v) else None
 
     return {
-        "note": note,
+        "notes": notes,
         "epsilon": coef.eps, "mu": coef.mu, "gamma": coef.gamma, "F": coef.F,
+        "eps_mu": coef.eps_mu, "eps_gamma": coef.eps_gamma,
         "phase_gamma": coef.phase_g, "phase_F": coef.phase_F, "w": finite(coef.w),
         "f0_hz": coef.f0, "gamma_threshold": ms.gamma_c,
         "tongue_hz": [finite(ms.f_minus), finite(ms.f_plus)],
-        "floquet_tongue_hz": [finite(fl.f_minus), finite(fl.f_plus)],
+        "floquet_tongue_hz": ([fl.w_minus * coef.f0, fl.w_plus * coef.f0] if fl
+                              else [None, None]),
+        "instability_regions": [
+            {"label": r.label, "order": r.order, "w": [r.w_minus, r.w_plus],
+             "hz": [r.w_minus * coef.f0, r.w_plus * coef.f0]}
+            for r in regions if r is not fl],
+        "drive_region": inside[0].label if inside else None,
     }

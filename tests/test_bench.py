@@ -109,3 +109,17 @@ def test_hierarchy_mathieu_unchanged_by_the_integrator_library():
             j += 1
         x, v, tb, d0 = x1, v1, t1, d1
     assert np.max(np.abs(got - out)) <= 1e-12 * np.max(np.abs(out))
+
+
+def test_shipped_driven_scene_runs_well_under_a_gigabyte():
+    """`enneper-sym run paper-spinning` (10 s, 10 001 samples, orientation on) measured in a
+    subprocess by the bench's memory part: it peaked at 5.7 GB before the orientation was
+    computed from moments per Bonnet angle; measured ~234 MB (of which ~130 MB the imports,
+    the baseline row). Asserted < 512 MB."""
+    from enneper_sym.bench import memory
+
+    row = memory.scene_peak("paper-spinning")
+    assert row["exit"] == 0 and row["samples"] == 10001, row
+    assert row["peak_rss_mb"] < 512, row
+    floor = memory.baseline()["peak_rss_mb"]
+    assert 50 < floor < row["peak_rss_mb"]

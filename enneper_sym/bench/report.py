@@ -11,6 +11,8 @@ import sys
 import time
 from pathlib import Path
 
+PARTS = ("workprecision", "alternatives", "hierarchy", "codegen", "kernels", "sweep",
+         "regenerate", "import", "memory")
 WP_FIELDS = ("case", "solver", "method", "setting", "value", "status", "message", "nfev",
              "first_s", "time_s", "compile_s", "err_final", "err_dense")
 
@@ -48,14 +50,12 @@ def write_csv(path: Path, rows, fields=None):
 
 
 def plot_workprecision(rows, out: Path) -> list[str]:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    from enneper_sym.output import figure
 
     files = []
     for case in dict.fromkeys(r["case"] for r in rows):
-        fig, axes = plt.subplots(1, 2, figsize=(11, 4.5), sharey=False)
+        fig = figure(figsize=(11, 4.5))
+        axes = fig.subplots(1, 2, sharey=False)
         mine = [r for r in rows if r["case"] == case]
         for solver in dict.fromkeys(r["solver"] for r in mine):
             ok = [r for r in mine if r["solver"] == solver and r["status"] == "ok"
@@ -79,18 +79,15 @@ def plot_workprecision(rows, out: Path) -> list[str]:
         fig.tight_layout()
         name = f"workprecision-{case}.png"
         fig.savefig(out / name, dpi=110)
-        plt.close(fig)
         files.append(name)
     return files
 
 
 def plot_hierarchy(rows, out: Path) -> str:
-    import matplotlib
+    from enneper_sym.output import figure
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    fig, ax = plt.subplots(figsize=(6, 4.5))
+    fig = figure(figsize=(6, 4.5))
+    ax = fig.subplots()
     for model in dict.fromkeys(r["model"] for r in rows):
         if model.startswith("full"):
             continue
@@ -104,7 +101,6 @@ def plot_hierarchy(rows, out: Path) -> str:
     ax.set_title("model hierarchy against the full nonlinear pendulum")
     fig.tight_layout()
     fig.savefig(out / "hierarchy.png", dpi=110)
-    plt.close(fig)
     return "hierarchy.png"
 
 
@@ -127,11 +123,10 @@ def _table(rows, cols, headers=None):
 
 def run(out: Path, quick=False, log=print, command=None, parts=None) -> dict:
     """Run the measurements; write DIR/*.csv, DIR/*.png, DIR/BENCHMARKS.md. Returns results."""
-    from enneper_sym.bench import (alternatives, codegen_options, hierarchy, kernels,
+    from enneper_sym.bench import (alternatives, codegen_options, hierarchy, kernels, memory,
                                    performance, workprecision)
 
-    parts = set(parts or ("workprecision", "alternatives", "hierarchy", "codegen", "kernels",
-                          "sweep", "regenerate", "import"))
+    parts = set(parts or PARTS)
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     started = time.perf_counter()
@@ -186,6 +181,10 @@ def run(out: Path, quick=False, log=print, command=None, parts=None) -> dict:
     if "import" in parts:
         log("import + first call ...")
         res["import"] = performance.import_first_call(2 if quick else 3)
+    if "memory" in parts:
+        log("peak memory of the shipped scenes ...")
+        res["memory"] = memory.run(log=log)
+        write_csv(out / "memory.csv", res["memory"])
     res["seconds"] = time.perf_counter() - started
     res["load_after"] = os.getloadavg()
     (out / "BENCHMARKS.md").write_text(markdown(res))
@@ -339,6 +338,15 @@ def markdown(res) -> str:
                   _table(res["hierarchy"], ["model", "scene", "parameter", "amplitude",
                                             "err_max", "err_rel", "time_s", "full_time_s"]),
                   ""]
+    if res.get("memory"):
+        parts += ["## Memory of the shipped scenes", "",
+                  "`enneper-sym run SCENE` (simulate, observables, write the outputs) in a "
+                  "fresh interpreter each: peak resident set size (VmHWM), the "
+                  "interpreter, NumPy, SciPy, Numba and the loaded kernels included.", "",
+                  _table(res["memory"], ["scene", "samples", "orientation", "peak_rss_mb",
+                                         "seconds", "exit"],
+                         ["scene", "output samples", "orientation", "peak RSS (MB)",
+                          "wall (s)", "exit"]), ""]
     if res.get("codegen"):
         parts += ["## Code generator options", "",
                   "The geometry derivation (order 1) emitted with "
