@@ -180,8 +180,28 @@ def simulate(scene: Scene, progress: bool = False) -> Run:
         effects_of(scene), save=integrators.SaveAt(output_times(scene)), control=control,
         dt=solver["dt"], max_steps=solver["max_steps"], progress=progress)
     run = Run(scene, solution, method, notes)
+    drift = energy_drift(run)
+    if drift is not None and drift > ENERGY_DRIFT:
+        notes.append(f"solver: the energy of this conservative run drifts by {drift:.3g} "
+                     f"(relative, largest over the run, > {ENERGY_DRIFT:g}): "
+                     f"{method} at dt = {solver['dt']:g} s does not conserve it; shorten dt")
     run.observables = observables(run)
     return run
+
+
+# A conservative run's energy should stay within this of its start (relative).
+ENERGY_DRIFT = 1e-3
+
+
+def energy_drift(run: Run):
+    """max |E(t) - E(0)| / E(0) of a conservative (undamped, undriven) run; None otherwise."""
+    scene = run.scene
+    if "damping" in scene.effects or "magnet" in scene.effects or not run.t.size:
+        return None
+    sheet = scene.sheet
+    total = equation.energy(run.solution.y, np.array([sheet.inertia, sheet.stiffness])).sum(0)
+    scale = abs(total[0]) if total[0] != 0 else np.max(np.abs(total))
+    return float(np.max(np.abs(total - total[0])) / scale) if scale > 0 else 0.0
 
 
 def observables(run: Run) -> dict:
@@ -243,14 +263,21 @@ REPORTED_ORDERS = (1, 2, 3, 4)
 MAX_DRIVE_ORDER = 40
 
 
+def mathieu_coefficients(scene: Scene):
+    """The driven scene's forced Mathieu coefficients (enneper_sym.drive)."""
+    from . import drive
+
+    sheet = scene.sheet
+    return drive.coefficients(placement(scene), I=sheet.inertia, beta=sheet.damping,
+                              k=sheet.stiffness, f=scene.effects["magnet"]["f"])
+
+
 def mathieu(scene: Scene) -> dict:
     """The small-angle forced Mathieu form of a driven scene, its principal 2:1 tongue (by
     multiple scales and by Floquet numerics) and its other instability regions (Hz)."""
     from . import drive, floquet
 
-    sheet, f = scene.sheet, scene.effects["magnet"]["f"]
-    coef = drive.coefficients(placement(scene), I=sheet.inertia, beta=sheet.damping,
-                              k=sheet.stiffness, f=f)
+    coef = mathieu_coefficients(scene)
     ms = drive.tongue_multiple_scales(coef)
     notes = [f"multiple scales: {ms.note}"] if ms.note else []
     try:

@@ -8,11 +8,13 @@ them), so a bad camera or a folding top view is refused before the integration, 
 
 from __future__ import annotations
 
+import cmath
 import dataclasses
 import math
 import time
 
-from . import analysis, machine
+from . import analysis, integrators, machine
+from .integrators import stability
 from .scene import Scene, SceneError
 
 # Bytes held per output sample at the peak of a run, in float64 words: t, theta, omega and
@@ -48,9 +50,19 @@ def _fastest_frequency(scene: Scene) -> float:
     for effect in ("magnet", "shaking"):
         if effect in scene.effects:
             clocks.append(scene.effects[effect]["f"])
-    if "damping" in scene.effects and scene.sheet.damping > 0:
+    if "damping" in scene.effects and scene.sheet.damping > 0 and not _implicit(scene):
+        # an explicit method resolves the damping's decay; an implicit one steps over it
         clocks.append(1.0 / (2 * math.pi * scene.sheet.relaxation_time))
     return max(c for c in clocks if math.isfinite(c))
+
+
+def _implicit(scene: Scene) -> bool:
+    from . import engine
+
+    method = scene.solver["method"]
+    if method == "auto":
+        return engine.is_stiff(scene)
+    return integrators.canonical(method) in integrators.IMPLICIT
 
 
 def _calibrate(scene: Scene):
@@ -86,7 +98,7 @@ def check(scene: Scene) -> list[str]:
                          f"{machine.gigabytes(limit)} (half the memory available now): "
                          "lengthen time.output_step or shorten time.duration")
     _check_orientation(scene)
-    notes = []
+    notes = _check_fixed_step(scene)
     seconds = samples * SECONDS_PER_SAMPLE
     if duration * _fastest_frequency(scene) > CALIBRATE_CYCLES:
         per_second, steps_per_second = _calibrate(scene)
@@ -101,6 +113,58 @@ def check(scene: Scene) -> list[str]:
         notes.insert(0, f"estimated {_duration(seconds)} ({samples:.3g} output samples, "
                         f"~{machine.gigabytes(need)})")
     return notes
+
+
+# A fixed step that takes fewer steps than this per period of the fastest linear motion
+# is stable but coarse: the run says so (RK4's phase error is ~(omega h)^4/120 per step).
+STEPS_PER_PERIOD = 20
+
+
+def linear_rates(scene: Scene):
+    """The eigenvalues lambda of the scene's motion linearized about theta = 0, with the
+    drive's parametric stiffness at its largest (k (1 + eps gamma)): the rates a fixed
+    step has to resolve."""
+    sheet = scene.sheet
+    k, inertia = sheet.stiffness, sheet.inertia
+    beta = sheet.damping if "damping" in scene.effects else 0.0
+    if "magnet" in scene.effects and k > 0:
+        from . import engine
+
+        k *= 1.0 + abs(engine.mathieu_coefficients(scene).eps_gamma)
+    disc = cmath.sqrt(beta * beta - k * inertia)  # exactly imaginary when undamped
+    return [(-beta + disc) / inertia, (-beta - disc) / inertia]
+
+
+def _check_fixed_step(scene: Scene) -> list[str]:
+    """Refuse a fixed step beyond the method's linear stability limit at the scene's rates
+    (the run would grow without bound and report success); note a coarse one."""
+    method = scene.solver["method"]
+    if method == "auto" or integrators.canonical(method) not in integrators.FIXED:
+        return []
+    name = integrators.canonical(method)
+    record, dt = integrators.TABLEAUS[name], scene.solver["dt"]
+    rates = [z for z in linear_rates(scene) if z != 0]
+    if not rates:
+        return []
+    if all(stability.stable(record, dt * z) for z in rates):
+        fastest = max(abs(z) for z in rates)
+        per_period = 2 * math.pi / (fastest * dt)
+        if per_period < STEPS_PER_PERIOD:
+            return [f"solver.dt: {dt:g} s is stable for {name} but resolves the fastest "
+                    f"linear motion (|lambda| = {fastest:.3g} /s) with {per_period:.3g} steps "
+                    f"a period only: expect a large phase error"]
+        return []
+    hi = dt
+    lo = 0.0
+    for _ in range(60):  # the largest stable step, by bisection on the step
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if all(stability.stable(record, mid * z) for z in rates) else             (lo, mid)
+    fastest = max(abs(z) for z in rates)
+    raise SceneError(scene.source, "solver.dt", f"{dt:g} s is beyond {name}'s linear stability "
+                     f"limit at this scene's fastest rate |lambda| = {fastest:.3g} /s "
+                     f"(h |lambda| = {dt * fastest:.3g}; {name} is stable to "
+                     f"{stability.imaginary_limit(record):.3g} on the imaginary axis): the run "
+                     f"would grow without bound; take dt < {lo:.3g} s")
 
 
 def _duration(seconds: float) -> str:

@@ -354,5 +354,5 @@ def test_render_refusals(tmp_path, capsys):
     empty.mkdir()
     refused(["render", str(empty), "--out", str(out)], capsys, "not a run folder")
     refused(["render", "--set", "observables.camera_height=0.01", "--set", "time.duration=0.1",
-             "--out", str(out)], capsys, "camera is not above the plate")
+             "--out", str(out)], capsys, "observables.camera_height", "is not above the plate")
     assert not out.exists()

@@ -229,13 +229,12 @@ def test_read_only_install_without_a_writable_home_falls_back_to_a_private_cache
     env.update(PYTHONPATH=str(install.parent), HOME=str(tmp_path / "home" / "user"),
                XDG_CACHE_HOME=str(tmp_path / "home" / "cache"), TMPDIR=str(temp),
                PYTHONDONTWRITEBYTECODE="1")
-    script = ("import enneper_sym.generated.mathieu as m, sys; assert m.__file__.startswith("
-              f"{str(install)!r}); print(m.mathieu_rhs(0.0, 1.0, 0.0, 0.1, 0.2, 2.0, 0.0, 0.0, "
-              "0.0))")
+    script = ("import math, enneper_sym.generated.energy as m; assert m.__file__.startswith("
+              f"{str(install)!r}); print(m.elastic_energy(math.pi, 1.0))")
     done = subprocess.run([sys.executable, "-c", script], env=env, capture_output=True,
                           text=True, timeout=300, cwd=tmp_path)
     assert done.returncode == 0, done.stderr
-    assert "(0.0, -1.2)" in done.stdout
+    assert done.stdout.strip() == "2.0"  # 2 k sin^2(theta/2) at theta = pi
     assert "note: the install and the user cache" in done.stderr and "Traceback" not in done.stderr
     cached = [p.name for p in temp.rglob("*.nbi")]
-    assert any(n.startswith("mathieu.mathieu_rhs") for n in cached), cached
+    assert any(n.startswith("energy.elastic_energy") for n in cached), cached
