@@ -30,6 +30,9 @@ def cancellation_free(expr):
 
     def rewrite(add):
         terms = list(add.args)
+        if not any(t.func is sp.cos or (t.is_Mul and any(f.func is sp.cos for f in t.args))
+                   for t in terms):  # no term with a factor cos(x): nothing to rewrite
+            return add
         for i, term in enumerate(terms):
             coeff, factor = term.as_independent(sp.cos, as_Add=False)
             if not isinstance(factor, sp.cos):

@@ -3,27 +3,48 @@
 Paper: the plate energy the reduction starts from (see :mod:`energy`) on a triangulated
 reference disk, for the normal-mode analysis the paper leaves to future work.
 
-Discretization: discrete fundamental forms (Chen, Panetta, Schneider, Zorin 2018; libshell's
-mid-edge-average formulation). On a face (v0, v1, v2), counter-clockwise on the reference
-disk, with edge i opposite vertex i and v(3 + i) the vertex across edge i:
+Discretization: discrete fundamental forms with mid-edge directors (Chen, Panetta,
+Schneider, Zorin 2018; libshell's mid-edge-angle formulations, here with a unit director,
+the DCS energy of Weischedel 2012). On a face (v0, v1, v2), counter-clockwise on the
+reference disk, edge i is opposite vertex i, runs v(i+1) -> v(i+2), and v(3 + i) is the
+vertex across it:
 
 * first form ``a = [e1.e1, e1.e2, e2.e2]``, ``e1 = v1 - v0``, ``e2 = v2 - v0``;
-* mid-edge normal ``m_i = unit(n + n_i)`` (face normal n, neighbour normal n_i); on a
-  boundary edge there is no neighbour and ``m_i = n``;
-* second form ``II = 2 [(m1 - m0).e1, (m1 - m0).e2, (m2 - m0).e2]``: the gradient of the
-  mid-edge (Crouzeix–Raviart) interpolant of the normal, ``II = -dn . dX`` (``= n . X_ij``,
-  the sign of :mod:`geometry`'s b for the orientation of its normal);
+* the director of edge i, a unit vector orthogonal to the edge:
+  ``d_i = cos(phi_i) m_i + sin(phi_i) t_i x m_i`` with ``m_i = unit(n + n_i)`` the mid-edge
+  average of the face normal and its neighbour's (``phi = 0`` is libshell's
+  MidedgeAverage formulation), ``t_i`` the unit edge and ``phi_i`` the edge's own angle, a
+  degree of freedom of the shell without mass. On a boundary edge ``m = n``; a free edge
+  turns with its angle, a clamped edge's director is the clamp's (``d = free * (...) +
+  (1 - free) * d_clamp`` with the parameter ``free`` 1 or 0);
+* second form ``II = 2 [(d1 - d0).e1, (d1 - d0).e2, (d2 - d0).e2]``: the gradient of the
+  mid-edge (Crouzeix–Raviart) interpolant of the director field, ``II = -dn . dX``;
 * energy ``E = Abar [(h/8) A(a - abar, a - abar) + (h^3/24) A(II - bbar, II - bbar)]`` with
   ``Abar = sqrt(det abar)/2`` and the plate tensor of :mod:`energy` on ``abar``: the ESK
   density of the reduction, face by face, in the face's edge basis.
 
-The reference forms ``abar`` (from the reference metric's edge lengths) and ``bbar``
-(``delta`` times the discrete II of the preferred surface) are the runtime's inputs.
+Why a director per edge: with the mid-edge average alone a boundary edge has no neighbour
+(``m = n``, first order in the spacing: the free edge) and a clamp can hold positions but not
+slopes. Linearized about a flat plate, this element is Morley's (vertex deflections and the
+slope across each edge midpoint; II is the constant Hessian of the face's quadratic), whose
+eigenvalues converge at second order in the spacing (Rannacher, Numer. Math. 33, 1979); the
+free edge is a natural boundary condition, the clamp holds position and slope.
 
-Gradient and Hessian: a symbolic second-order chain rule. Each step (cross product, unit
-vector, sum, energy of the forms) is differentiated locally by SymPy and composed with the
-jets of its inputs; the steps are emitted as stages of one kernel (derivatives of the
+The reference forms ``abar`` (from the reference metric's edge lengths) and ``bbar``
+(``delta`` times the discrete II of the preferred surface with its normals as directors)
+are the runtime's inputs.
+
+Gradient and Hessian: a symbolic second-order chain rule. The element energy is a short
+dataflow of small steps (:func:`formulation`: cross product, unit vector, director, forms,
+energy of the forms); each step is differentiated locally by SymPy and composed with the
+jets of its inputs, and the steps are emitted as stages of one kernel (derivatives of the
 composite are never expanded, which SymPy cannot do in reasonable time).
+
+The mesh must resolve the bending of the curved plate: flat facets store membrane strain in
+an isometric bending motion. :func:`locking_ratio` derives the ratio of that membrane energy
+to the bending energy, ``s^4 kappa^2 / (12 h^2)`` for spacing s, curvature kappa, thickness
+h: the facets are locking-free where ``s`` is small against ``(12 h^2/kappa^2)^(1/4)``,
+the geometric mean of the thickness and the radius of curvature.
 """
 
 from __future__ import annotations
@@ -34,22 +55,24 @@ import sympy as sp
 
 from . import dimensions as dim
 from . import energy
-from .energy import Y, h, nu, plate_form
+from .energy import Y, delta, h, nu, plate_form
 from .record import Derivation, Kernel, identity
 
 SECTION = "shell"
 SLOTS = 6  # the face's three vertices, then the three across its edges
 COORDS = tuple(tuple(sp.Symbol(f"{axis}{v}", real=True) for axis in "xyz") for v in range(SLOTS))
+ANGLES = sp.symbols("phi0 phi1 phi2", real=True)  # the edges' director angles (face's sense)
 ABAR = sp.symbols("abar_11 abar_12 abar_22", real=True)
 BBAR = sp.symbols("bbar_11 bbar_12 bbar_22", real=True)
+CLAMP = sp.symbols("dx dy dz", real=True)  # a clamped boundary edge's director
+FREE = sp.Symbol("free", real=True)  # 1: boundary edge 0 is free, 0: clamped
 L0, L1, L2 = sp.symbols("l0 l1 l2", positive=True)  # reference lengths of the edges
 PARAMETERS = ABAR + BBAR + (h, Y, nu)
 # Element kinds: which slots exist. "boundary": edge 0 (v1 v2) lies on the plate's edge.
 KINDS = {"interior": (0, 1, 2, 3, 4, 5), "boundary": (0, 1, 2, 4, 5)}
-
-
-def vec(slot):
-    return sp.Matrix(COORDS[slot])
+# The neighbour across edge i, counter-clockwise: (v(i+2), v(i+1), v(3+i)), its edge reversed.
+NEIGHBOURS = tuple(((i + 2) % 3, (i + 1) % 3, 3 + i) for i in range(3))
+FORMS = sp.symbols("a_11 a_12 a_22 II_11 II_12 II_22", real=True)
 
 
 def unit(v):
@@ -61,38 +84,85 @@ def sym2(components):
     return sp.Matrix([[a11, a12], [a12, a22]])
 
 
-FORMS = sp.symbols("a_11 a_12 a_22 II_11 II_12 II_22", real=True)
+def normal_of(a, b, c):
+    """Unnormalized normal of the counter-clockwise triangle (a, b, c)."""
+    return (b - a).cross(c - a)
 
 
-def fundamental_forms(m, v):
-    """(a, II) components (11, 12, 22) from the mid-edge normals and the face's vertices."""
-    e1, e2 = v[1] - v[0], v[2] - v[0]
-    return (e1.dot(e1), e1.dot(e2), e2.dot(e2),
-            2 * (m[1] - m[0]).dot(e1), 2 * (m[1] - m[0]).dot(e2), 2 * (m[2] - m[0]).dot(e2))
+def director(angle, average, tangent):
+    """The edge's director: its mid-edge average turned by ``angle`` about the edge."""
+    return sp.cos(angle) * average + sp.sin(angle) * tangent.cross(average)
 
 
-def energy_of_forms(forms=FORMS):
+def boundary_director(angle, normal, tangent):
+    """A boundary edge's director: the face normal turned about the edge (free), or the
+    clamp's."""
+    return FREE * director(angle, normal, tangent) + (1 - FREE) * sp.Matrix(CLAMP)
+
+
+def fundamental_forms(d0, d1, d2, v0, v1, v2):
+    """(a, II) components (11, 12, 22) from the edge directors and the face's vertices."""
+    e1, e2 = v1 - v0, v2 - v0
+    return sp.Matrix([e1.dot(e1), e1.dot(e2), e2.dot(e2),
+                      2 * (d1 - d0).dot(e1), 2 * (d1 - d0).dot(e2), 2 * (d2 - d0).dot(e2)])
+
+
+def energy_of_forms(forms):
     """E = Abar [(h/8) A(a - abar) + (h^3/24) A(II - bbar)] of one face."""
     abar = sym2(ABAR)
     inverse = abar.adjugate() / abar.det()
     area = sp.sqrt(abar.det()) / 2
     stretching = h / 8 * plate_form(sym2(forms[:3]) - abar, inverse)
     bending = h**3 / 24 * plate_form(sym2(forms[3:]) - sym2(BBAR), inverse)
-    return area * (stretching + bending)
+    return sp.Matrix([area * (stretching + bending)])
 
 
-def face_normals(kind):
-    """Unit normals of the face and of its neighbours (None across a boundary edge)."""
-    neighbours = ((2, 1, 3), (0, 2, 4), (1, 0, 5))  # counter-clockwise, sharing edge i
-    face = unit((vec(1) - vec(0)).cross(vec(2) - vec(0)))
-    others = [unit((vec(b) - vec(a)).cross(vec(c) - vec(a))) if c in KINDS[kind] else None
-              for a, b, c in neighbours]
-    return face, others
+def formulation(kind, leaf, step):
+    """The element's (forms, energy) as a dataflow of small steps.
+
+    ``leaf(symbols)`` makes an input vector, ``step(name, function, inputs)`` applies a
+    function of column vectors to input nodes: plain expressions, or jets (:class:`Chain`).
+    """
+    x = [leaf(COORDS[s]) if s in KINDS[kind] else None for s in range(SLOTS)]
+    phi = [leaf((angle,)) for angle in ANGLES]
+
+    def normal(tag, a, b, c):
+        return step(f"{tag}n", unit, [step(f"{tag}u", normal_of, [x[a], x[b], x[c]])])
+
+    face = normal("f", 0, 1, 2)
+    directors = []
+    for i, (a, b, c) in enumerate(NEIGHBOURS):
+        tangent = step(f"t{i}", lambda p, q: unit(q - p), [x[b], x[a]])
+        if x[c] is None:
+            directors.append(step(f"d{i}", boundary_director, [phi[i], face, tangent]))
+            continue
+        average = step(f"m{i}", lambda p, q: unit(p + q), [face, normal(f"o{i}", a, b, c)])
+        directors.append(step(f"d{i}", director, [phi[i], average, tangent]))
+    forms = step("F", fundamental_forms, directors + x[:3])
+    return forms, step("E", energy_of_forms, [forms])
 
 
-def midedge_normals(kind):
-    face, others = face_normals(kind)
-    return [face if n is None else unit(face + n) for n in others]
+def _vectors(inputs):
+    return [v[0] if len(v) == 1 else sp.Matrix(v) for v in inputs]
+
+
+def expressions(kind):
+    """(forms, energy) of an element kind as plain SymPy expressions."""
+    def step(_name, function, inputs):
+        return list(function(*_vectors(inputs)))
+
+    return formulation(kind, list, step)
+
+
+def staged(kind):
+    """(chain, forms, energy) of an element kind, every step's values named: small stages."""
+    chain = Chain()
+
+    def step(name, function, inputs):
+        return chain.name(f"{name}v", list(function(*_vectors(inputs))))
+
+    forms, energy_ = formulation(kind, list, step)
+    return chain, forms, energy_
 
 
 @dataclass
@@ -167,119 +237,171 @@ class Chain:
                             dict(zip(hess_keys, hess_values))))
         return jets
 
-
-def _placeholders(prefix, count):
-    return sp.symbols(f"{prefix}0:{count}", real=True)
-
-
-def _unit_jets(chain, prefix, inner):
-    y = sp.Matrix(_placeholders("y", 3))
-    return chain.compose(prefix, list(unit(y)), list(y), inner)
+    def step(self, name, function, inputs):
+        """Jets of ``function`` (of column vectors) at input nodes (lists of jets)."""
+        sizes = [len(v) for v in inputs]
+        y = sp.symbols(f"y0:{sum(sizes)}", real=True)
+        vectors, start = [], 0
+        for size in sizes:
+            vectors.append(y[start] if size == 1 else sp.Matrix(y[start:start + size]))
+            start += size
+        outer = list(function(*vectors))
+        return self.compose(name, outer, list(y), [j for v in inputs for j in v])
 
 
 def element_jets(kind):
-    """(chain, energy jet, dof order) of one element kind."""
-    slots = KINDS[kind]
-    dofs = [(s, axis) for s in slots for axis in range(3)]
-    index = {dof: i for i, dof in enumerate(dofs)}
-    coordinate = {dof: Jet(COORDS[dof[0]][dof[1]], {index[dof]: sp.Integer(1)}, {})
-                  for dof in dofs}
+    """(chain, energy jet, number of dofs) of one element kind. Dofs: the vertices' (x, y, z)
+    in slot order, then the three director angles."""
     chain = Chain()
-    y = _placeholders("y", 9)
-    a, b, c = sp.Matrix(y[0:3]), sp.Matrix(y[3:6]), sp.Matrix(y[6:9])
-    cross = list((b - a).cross(c - a))
+    symbols = [s for slot in KINDS[kind] for s in COORDS[slot]] + list(ANGLES)
+    index = {s: i for i, s in enumerate(symbols)}
 
-    def normal(prefix, triple):
-        inner = [coordinate[(s, axis)] for s in triple for axis in range(3)]
-        return _unit_jets(chain, f"{prefix}n", chain.compose(f"{prefix}u", cross, list(y), inner))
+    def leaf(components):
+        return [Jet(s, {index[s]: sp.Integer(1)}, {}) for s in components]
 
-    face = normal("f", (0, 1, 2))
-    neighbours = ((2, 1, 3), (0, 2, 4), (1, 0, 5))
-    mids = []
-    for i, triple in enumerate(neighbours):
-        if triple[2] not in slots:
-            mids.append(face)
-            continue
-        other = normal(f"o{i}", triple)
-        s = sp.Matrix(_placeholders("y", 6))
-        summed = chain.compose(f"s{i}", list(s[:3, 0] + s[3:, 0]), list(s), face + other)
-        mids.append(_unit_jets(chain, f"m{i}", summed))
-    y18 = _placeholders("y", 18)
-    m = [sp.Matrix(y18[3 * i:3 * i + 3]) for i in range(3)]
-    v = [sp.Matrix(y18[9 + 3 * i:12 + 3 * i]) for i in range(3)]
-    inner = [j for jets in mids for j in jets] + [coordinate[(s, axis)] for s in (0, 1, 2)
-                                                  for axis in range(3)]
-    forms = chain.compose("F", list(fundamental_forms(m, v)), list(y18), inner)
-    y6 = _placeholders("y", 6)
-    (jet,) = chain.compose("E", [energy_of_forms(y6)], list(y6), forms)
-    return chain, jet, len(dofs)
+    _, (jet,) = formulation(kind, leaf, chain.step)
+    return chain, jet, len(symbols)
+
+
+def element_args(kind):
+    extra = CLAMP + (FREE,) if kind == "boundary" else ()
+    return (tuple(s for slot in KINDS[kind] for s in COORDS[slot]) + ANGLES, PARAMETERS + extra)
 
 
 def _element_kernels(kind):
-    slots = KINDS[kind]
-    coords = tuple(s for slot in slots for s in COORDS[slot])
-    args = coords + PARAMETERS
+    dofs, parameters = element_args(kind)
     chain, jet, n = element_jets(kind)
     pairs = [(i, j) for i in range(n) for j in range(i, n)]
     outputs = ([jet.value] + [jet.grad.get(i, sp.Integer(0)) for i in range(n)]
                + [jet.hess.get(p, sp.Integer(0)) for p in pairs])
     names = (("energy",) + tuple(f"g{i}" for i in range(n))
              + tuple(f"H{i}_{j}" for i, j in pairs))
-    forms = fundamental_forms(midedge_normals(kind), [vec(s) for s in (0, 1, 2)])
-    energy = energy_of_forms(forms)
-    what = ("an interior face (six vertices: the face, then the three across its edges)"
+    values, forms, (element_energy,) = staged(kind)
+    what = ("an interior face (six vertices: the face, then the three across its edges; "
+            "the three edges' director angles)"
             if kind == "interior" else
-            "a face whose edge 0 (v1 v2) is on the plate's edge (five vertices: no v3)")
+            "a face whose edge 0 (v1 v2) is on the plate's edge (five vertices: no v3; the "
+            "three edges' director angles; edge 0 free (free = 1) or clamped to the director "
+            "(dx, dy, dz) (free = 0))")
+    form_args = dofs + (CLAMP + (FREE,) if kind == "boundary" else ())
     return [
-        Kernel(f"energy_{kind}", args, (energy,),
-               f"Elastic energy (J) of {what}.", ("energy",)),
-        Kernel(f"element_{kind}", args, tuple(outputs),
+        Kernel(f"energy_{kind}", dofs + parameters, (element_energy,),
+               f"Elastic energy (J) of {what}.", ("energy",), tuple(values.groups)),
+        Kernel(f"element_{kind}", dofs + parameters, tuple(outputs),
                f"Energy (J), gradient ({n}) and row-major upper-triangle Hessian "
-               f"({len(pairs)}) of {what}; dofs are the vertices' (x, y, z) in slot order.",
-               names, tuple(chain.groups)),
-        Kernel(f"forms_{kind}", coords, forms,
+               f"({len(pairs)}) of {what}; dofs are the vertices' (x, y, z) in slot order, "
+               "then phi0, phi1, phi2.", names, tuple(chain.groups)),
+        Kernel(f"forms_{kind}", form_args, tuple(forms),
                f"Discrete first and second fundamental forms (11, 12, 22) of {what}.",
-               ("a11", "a12", "a22", "II11", "II12", "II22")),
+               ("a11", "a12", "a22", "II11", "II12", "II22"), tuple(values.groups[:-1])),
     ]
 
 
-def derive() -> Derivation:
-    d = Derivation(name="shell", title="Discrete non-Euclidean shell: element energies, "
-                   "gradients and Hessians")
+def _director_angle_kernels():
+    """The angle that turns an edge's mid-edge average (interior) or face normal (boundary)
+    into a given direction N, projected orthogonal to the edge: the directors of a smooth
+    surface sampled at the edge midpoints."""
+    v = [sp.Matrix(COORDS[s]) for s in range(4)]
+    target = sp.Matrix(sp.symbols("Nx Ny Nz", real=True))
+    tangent = unit(v[2] - v[1])
+    face = unit(normal_of(v[0], v[1], v[2]))
+    kernels = []
+    for kind, average in (("interior", unit(face + unit(normal_of(v[2], v[1], v[3])))),
+                          ("boundary", face)):
+        angle = sp.atan2(target.dot(tangent.cross(average)), target.dot(average))
+        args = tuple(s for slot in range(4 if kind == "interior" else 3) for s in COORDS[slot])
+        kernels.append(Kernel(
+            f"director_angle_{kind}", args + tuple(target), (angle,),
+            f"Director angle phi of edge 0 (v1 -> v2) of the face (v0, v1, v2)"
+            f"{' with v3 across it' if kind == 'interior' else ' (a boundary edge)'} that "
+            "points its director along N projected orthogonal to the edge.", ("phi",)))
+    return kernels
+
+
+def _membrane_kernel():
+    """Stretching part of a mode's stiffness: Abar (h/4) A(a', a'), a' = da/dt along u."""
+    v = [sp.Matrix(COORDS[s]) for s in range(3)]
+    u = [sp.Matrix(sp.symbols(f"u{s} v{s} w{s}", real=True)) for s in range(3)]
+    t = sp.Symbol("t", real=True)
+    moved = [vi + t * ui for vi, ui in zip(v, u)]
+    e1, e2 = moved[1] - moved[0], moved[2] - moved[0]
+    rate = [sp.expand(sp.diff(f, t).subs(t, 0)) for f in (e1.dot(e1), e1.dot(e2), e2.dot(e2))]
+    abar = sym2(ABAR)
+    value = sp.sqrt(abar.det()) / 2 * h / 4 * plate_form(sym2(rate), abar.adjugate() / abar.det())
+    args = tuple(s for slot in range(3) for s in COORDS[slot]) + tuple(
+        s for ui in u for s in ui) + ABAR + (h, Y, nu)
+    return Kernel("membrane_stiffness", args, (value,),
+                  "Stretching part of the stiffness u.K.u of a face displaced along u (the "
+                  "second derivative of its stretching energy without prestress, J per "
+                  "unit u squared): Abar (h/4) A(a', a'), a' = da/dt.", ("membrane",))
+
+
+def locking_ratio():
+    """Membrane over bending energy of a flat-faceted isometric bending motion.
+
+    An edge of length s follows the surface as a chord of an arc of curvature kappa; when an
+    isometric motion changes kappa by dk (arc length fixed), the chord's length changes by
+    the strain eps = s^2 kappa dk/12 + O(s^4) that flat facets have to take as stretching.
+    Against the bending energy of dk (same plate tensor, uniaxial), with the ESK weights
+    (h/8) A(a - abar) (a - abar = 2 eps) and (h^3/24) A(II - bbar).
+    """
+    s, kappa, dk = sp.symbols("s kappa dk", positive=True)
+    chord = 2 / kappa * sp.sin(s * kappa / 2)  # s is the arc length here
+    strain = sp.series(sp.diff(chord / s, kappa), s, 0, 3).removeO() * dk
+    one = sp.eye(2)
+    uniaxial = sp.Matrix([[1, 0], [0, 0]])
+    membrane = h / 8 * plate_form(2 * strain * uniaxial, one)
+    bending = h**3 / 24 * plate_form(dk * uniaxial, one)
+    return s, kappa, sp.simplify(membrane / bending), strain
+
+
+def _claims(d, forms):
     claims = d.claims
-    e1, e2 = vec(1) - vec(0), vec(2) - vec(0)
-    face = (e1).cross(e2)
-    for i, (a, b, c) in enumerate(((2, 1, 3), (0, 2, 4), (1, 0, 5))):
-        edge = vec(b) - vec(a)
-        other = (vec(b) - vec(a)).cross(vec(c) - vec(a))
+    v = [sp.Matrix(COORDS[s]) for s in range(SLOTS)]
+    face = normal_of(v[0], v[1], v[2])
+    for i, (a, b, c) in enumerate(NEIGHBOURS):
+        edge = v[a] - v[b]
+        other = normal_of(v[a], v[b], v[c])
         claims.append(identity(
-            f"shell.midedge_orthogonal.{i}", SECTION,
-            f"the face normal and its neighbour's across edge {i} are both orthogonal to "
-            "that edge, hence so is the mid-edge normal",
-            sp.Matrix([sp.expand(face.dot(edge)), sp.expand(other.dot(edge))]),
-            sp.zeros(2, 1)))
-    # With m_i orthogonal to edge i, 2 (m1 - m0).e2 = 2 (m2 - m0).e1: II is symmetric.
+            f"shell.director_orthogonal.{i}", SECTION,
+            f"the face normal, its neighbour's across edge {i} and the edge times their sum "
+            "are orthogonal to that edge, hence so is the director at any angle",
+            sp.Matrix([sp.expand(face.dot(edge)), sp.expand(other.dot(edge)),
+                       sp.expand(edge.cross(face + other).dot(edge))]),
+            sp.zeros(3, 1)))
+    # With d_i orthogonal to edge i, 2 (d1 - d0).e2 = 2 (d2 - d0).e1: II is symmetric.
+    e1, e2 = v[1] - v[0], v[2] - v[0]
     mv = [sp.Matrix(sp.symbols(f"m{i}x m{i}y m{i}z", real=True)) for i in range(3)]
     constraints = sp.solve([mv[0].dot(e2 - e1), mv[1].dot(e2), mv[2].dot(e1)],
                            [mv[0][0], mv[1][0], mv[2][0]], dict=True)[0]
     claims.append(identity(
         "shell.second_form_symmetric", SECTION,
-        "(m1 - m0).e2 = (m2 - m0).e1 for mid-edge normals orthogonal to their edges: the "
+        "(d1 - d0).e2 = (d2 - d0).e1 for directors orthogonal to their edges: the "
         "discrete second fundamental form is symmetric",
         sp.cancel(((mv[1] - mv[0]).dot(e2) - (mv[2] - mv[0]).dot(e1)).subs(constraints)), 0))
+    # The director angle kernel inverts the director: in a frame with average = z and
+    # edge = x (the formula uses only dot products), d(phi(N)) = N projected, normalized.
+    target = sp.Matrix(sp.symbols("Nx Ny Nz", real=True))
+    z, x_axis = sp.Matrix([0, 0, 1]), sp.Matrix([1, 0, 0])
+    angle = sp.atan2(target.dot(x_axis.cross(z)), target.dot(z))
+    projected = sp.Matrix([0, target[1], target[2]])
+    claims.append(identity(
+        "shell.director_angle_inverts", SECTION,
+        "the director at the angle atan2(N.(t x m), N.m) is N projected orthogonal to the "
+        "edge, normalized: a smooth surface's normals are directors of the discrete one",
+        director(angle, z, x_axis), projected / sp.sqrt(projected.dot(projected))))
     # A face of a flat plate at its reference shape has zero energy, and the reference face
     # from edge lengths is the law of cosines.
     abar_from_lengths = (L2**2, (L1**2 + L2**2 - L0**2) / 2, L1**2)
     flat = {COORDS[0][0]: 0, COORDS[0][1]: 0, COORDS[1][0]: L2, COORDS[1][1]: 0}
     cos0 = abar_from_lengths[1] / (L1 * L2)
     flat.update({COORDS[2][0]: L1 * cos0, COORDS[2][1]: L1 * sp.sqrt(1 - cos0**2)})
-    flat.update({COORDS[v][2]: 0 for v in range(3)})
+    flat.update({COORDS[s][2]: 0 for s in range(3)})
     claims.append(identity(
         "shell.reference_first_form", SECTION,
         "abar = [l2^2, (l1^2 + l2^2 - l0^2)/2, l1^2] is the first form of the flat triangle "
         "with edge lengths l0, l1, l2 (l_i opposite vertex i)",
-        sp.Matrix([sp.simplify(e1.dot(e1).subs(flat)), sp.simplify(e1.dot(e2).subs(flat)),
-                   sp.simplify(e2.dot(e2).subs(flat))]),
+        sp.Matrix([sp.simplify(forms[k].subs(flat)) for k in range(3)]),
         sp.Matrix(abar_from_lengths)))
     # Why the non-Euclidean plate's Bonnet mode is an exact zero mode at any thickness: a
     # member of the family is a reference rotation of another. With a = exp(i alpha) and J
@@ -301,22 +423,53 @@ def derive() -> Derivation:
             "of the family is congruent to a rotation of the reference disk (the delta = 0 "
             "plate is degenerate along the family at any thickness; the clamp breaks it)",
             second_form(q ** (order + 1)), rotated.applyfunc(sp.cancel)))
-    dims = {**dim.DIMENSIONS, **{str(s): dim.length for row in COORDS for s in row},
-            **{str(s): dim.length**2 for s in ABAR + FORMS[:3]},
-            **{str(s): dim.length for s in BBAR + FORMS[3:]}}
-    forms = fundamental_forms(midedge_normals("interior"), [vec(s) for s in (0, 1, 2)])
+    s, kappa, ratio, strain = locking_ratio()
+    dk = sp.Symbol("dk", positive=True)
+    claims.append(identity(
+        "shell.chord_strain", SECTION,
+        "a chord over an arc of length s and curvature kappa shortens by the strain "
+        "s^2 kappa dk/12 when kappa grows by dk (the stretching flat facets take in an "
+        "isometric bending motion)", strain, -s**2 * kappa * dk / 12))
+    claims.append(identity(
+        "shell.locking_ratio", SECTION,
+        "membrane over bending energy of that strain in the ESK energy: s^4 kappa^2/(12 h^2) "
+        "(the mesh resolves the bending where this is small; for the aged plate's Bonnet "
+        "motion, whose stiffness is delta times the shell's, divided by delta)",
+        ratio, s**4 * kappa**2 / (12 * h**2)))
+    dims = {**dim.DIMENSIONS, **{str(c): dim.length for row in COORDS for c in row},
+            **{str(c): dim.length**2 for c in ABAR + FORMS[:3]},
+            **{str(c): dim.length for c in BBAR + FORMS[3:]},
+            **{str(c): dim.DIMENSIONLESS for c in ANGLES + CLAMP + (FREE,)},
+            "s": dim.length, "kappa": 1 / dim.length}
     for i, name in enumerate(("a_11", "II_11")):
         claims.append(dim.check(f"shell.dimension.{name}", SECTION, f"discrete {name}",
                                 forms[3 * i], dims[name], dims))
     claims.append(dim.check("shell.dimension.element_energy", SECTION, "element energy E(a, II)",
-                            energy_of_forms(), dim.ENERGY, dims))
-    area = sp.sqrt(sym2(ABAR).det()) / 2
+                            energy_of_forms(FORMS)[0], dim.ENERGY, dims))
+    claims.append(dim.check("shell.dimension.locking_ratio", SECTION, "locking ratio",
+                            ratio, dim.DIMENSIONLESS, dims))
+    return ratio, s, kappa
+
+
+def derive() -> Derivation:
+    d = Derivation(name="shell", title="Discrete non-Euclidean shell: element energies, "
+                   "gradients and Hessians")
+    forms, _ = expressions("interior")
+    ratio, s, kappa = _claims(d, forms)
+    abar_from_lengths = (L2**2, (L1**2 + L2**2 - L0**2) / 2, L1**2)
+    area = sp.sqrt(sym2(abar_from_lengths).det()) / 2
     d.kernels.append(Kernel(
-        "reference_face", (L0, L1, L2), abar_from_lengths + (area.subs(dict(zip(
-            ABAR, abar_from_lengths))),),
+        "reference_face", (L0, L1, L2), abar_from_lengths + (area,),
         "Reference first form (11, 12, 22) and area of a face from its edge lengths "
         "(l_i opposite vertex i).", ("abar_11", "abar_12", "abar_22", "area")))
     for kind in KINDS:
         d.kernels += _element_kernels(kind)
-    d.expressions.update(element_energy=energy_of_forms(), fundamental_forms=sp.Matrix(forms))
+    d.kernels += _director_angle_kernels()
+    d.kernels.append(_membrane_kernel())
+    d.kernels.append(Kernel(
+        "locking_ratio", (s, h, kappa, delta), (ratio / delta,),
+        "Membrane over bending stiffness of the aged plate's Bonnet motion on flat facets of "
+        "spacing s (thickness h, curvature kappa, aging delta): the mesh resolves the bending "
+        "where it is small.", ("ratio",)))
+    d.expressions.update(element_energy=energy_of_forms(FORMS)[0], fundamental_forms=forms)
     return d

@@ -115,6 +115,8 @@ def sweep(args) -> int:
 def modes(args) -> int:
     import json
 
+    from tqdm import tqdm
+
     from enneper_sym import output, scene
     from enneper_sym import modes as normal_modes
 
@@ -125,36 +127,66 @@ def modes(args) -> int:
         sc = scene.load(args.scene, overrides)
     except scene.SceneError as err:
         return _refused(err)
-    m = sc.modes
-    result = normal_modes.of_sheet(sc.sheet, m["mesh"], m["count"],
-                                   clamp_radius=m["clamp_radius"])
-    sheet = sc.sheet
+    m, sheet = sc.modes, sc.sheet
+    flag = "--mesh" if args.mesh is not None else f"{sc.source}: modes.mesh"
+    need = normal_modes.resources(sheet.r_edge, m["mesh"], m["clamp_radius"], m["count"])
+    limit = normal_modes.available_memory()
+    if need["memory_bytes"] > limit:
+        return _refused(f"{flag}: {m['mesh']} rings: ~{need['dofs']:,} dofs need an estimated "
+                        f"{need['memory_bytes'] / 1e9:.3g} GB for the sparse factorization, more "
+                        f"than the {limit / 1e9:.3g} GB available")
+    if m["count"] >= need["dofs"] // 2:
+        return _refused(f"{'--count' if args.count is not None else 'modes.count'}: "
+                        f"{m['count']} modes of a mesh with ~{need['dofs']:,} dofs: ask for "
+                        "fewer than half of them")
+    out = Path(args.out or f"out/{sc.name}-modes")
+    if need["seconds"] > 30:
+        print(f"{sc.name}: {m['mesh']} rings, ~{need['dofs']:,} dofs: estimated "
+              f"{need['seconds']:.0f} s and {need['memory_bytes'] / 1e9:.2g} GB", file=sys.stderr)
+    with tqdm(total=None, desc="modes", unit="stage", disable=args.quiet,
+              file=sys.stderr) as bar:
+        def progress(stage):
+            bar.set_postfix_str(stage)
+            bar.update()
+
+        result = normal_modes.of_sheet(sheet, m["mesh"], m["count"],
+                                       clamp_radius=m["clamp_radius"], until="flapping",
+                                       progress=progress)
+    facts = normal_modes.resolution(result.shell)
+    warnings = normal_modes.warnings(result)
     summary = {
         "scene": sc.name, "mesh_rings": m["mesh"], "free_dofs": int(result.shell.free.sum()),
-        "clamp_radius_m": m["clamp_radius"], "held_radius_m": result.shell.held_radius,
-        "aging": sheet.aging,
+        "clamp_radius_m": m["clamp_radius"], "aging": sheet.aging,
         "reduced_f0_hz": sheet.natural_frequency,
         "newton_iterations": result.statics.iterations,
         "equilibrium_energy_j": result.statics.energy,
-        "equilibrium_residual_n": result.statics.residual,
+        "equilibrium_residual": result.statics.residual,
+        "count_asked": m["count"], "count_computed": len(result.modes),
+        "bending_length_m": facts["bending_length_m"], "locking_ratio": facts["locking_ratio"],
+        "warnings": warnings,
     }
-    out = Path(args.out or f"out/{sc.name}-modes")
     written = output.write_modes(result, summary, out)
+    for text in warnings:
+        print(f"enneper-sym modes: warning: {text}", file=sys.stderr)
     if args.json:
         print(json.dumps({**summary, "modes": result.table()}, indent=2))
     else:
-        print(f"{sc.name}: {m['mesh']} rings, {summary['free_dofs']} free dofs, clamp "
-              f"{1e3 * result.shell.held_radius:g} mm, aging {sheet.aging:g}; equilibrium in "
-              f"{result.statics.iterations} Newton steps (residual "
-              f"{result.statics.residual:.2g} N)")
-        print(f"reduced pendulum f0 = {sheet.natural_frequency:.4f} Hz")
+        extra = len(result.modes) - m["count"]
+        print(f"{sc.name}: {m['mesh']} rings, {summary['free_dofs']} free dofs, clamped at "
+              f"r = {1e3 * result.shell.clamp_radius:g} mm, aging {sheet.aging:g}; equilibrium "
+              f"in {result.statics.iterations} Newton steps (residual "
+              f"{result.statics.residual:.2g})")
+        print(f"reduced pendulum f0 = {sheet.natural_frequency:.4f} Hz"
+              + (f"; {len(result.modes)} modes computed to reach the flapping mode"
+                 if extra > 0 else ""))
         print(f"{'mode':>4} {'f (Hz)':>10}  {'label':<24} {'m':>2} {'Bonnet overlap':>14} "
-              f"{'axis turn':>9}")
+              f"{'axis turn':>9} {'stretching':>10}")
         for row in result.table():
             print(f"{row['rank']:>4} {row['frequency_hz']:>10.4f}  {row['label']:<24} "
-                  f"{row['harmonic']:>2} {row['bonnet_overlap']:>14.4f} {row['axis_rate']:>+9.4f}")
+                  f"{row['harmonic']:>2} {row['bonnet_overlap']:>14.4f} {row['axis_rate']:>+9.4f}"
+                  f" {row['membrane_share']:>10.3f}")
         print("axis turn: principal-direction rotation per unit mode scaled to |dX/dtheta| "
-              "(the Bonnet motion's is -1/(n+1))")
+              "(the Bonnet motion's is -1/(n+1)); stretching: share of the mode's stiffness")
         print(f"wrote {', '.join(written)} to {out}")
     return 0
 
@@ -212,12 +244,14 @@ def parser() -> argparse.ArgumentParser:
     p = sub.add_parser("modes", help="normal modes of the sheet as a discrete shell: "
                        "frequencies, labels, mode-shape PNGs")
     p.add_argument("scene", nargs="?", help=scene_help)
-    p.add_argument("--mesh", type=int, help="rings of the disk mesh (default: the scene's "
+    p.add_argument("--mesh", type=int, help="rings of the mesh (default: the scene's "
                    "modes.mesh, 40)")
-    p.add_argument("--count", type=int, help="number of modes (default: modes.count, 8)")
+    p.add_argument("--count", type=int, help="number of modes (default: modes.count, 8; more "
+                   "are computed until the flapping mode is among them)")
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help=set_help)
     p.add_argument("--out", help="output folder (default out/SCENE-modes)")
     p.add_argument("--json", action="store_true", help="print the table as JSON")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(func=modes)
     p = sub.add_parser("regenerate", help="run the derivations and rewrite generated/")
     p.add_argument("--check", action="store_true",

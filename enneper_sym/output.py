@@ -117,7 +117,8 @@ def plot_phase_diagram(rows, keys, path, title):
 
 def write_modes(spectrum, summary: dict, directory: Path) -> list[str]:
     """modes.csv (the frequency table), modes.json (table and run facts), modes.npz (the
-    equilibrium and the mode shapes), mode-K.png per mode."""
+    equilibrium, its state with the director angles, the mode shapes and their director
+    angles), mode-K.png per mode."""
     from .plots import mode_shape
 
     table = spectrum.table()
@@ -128,7 +129,10 @@ def write_modes(spectrum, summary: dict, directory: Path) -> list[str]:
             writer.writerows(table)
         (tmp / "modes.json").write_text(json.dumps({**summary, "modes": table}, indent=2) + "\n")
         np.savez_compressed(tmp / "modes.npz", equilibrium=spectrum.statics.x,
+                            state=spectrum.statics.q,
                             shapes=np.stack([m.shape for m in spectrum.modes]),
+                            directors=np.stack([m.directors for m in spectrum.modes]),
+                            edges=spectrum.shell.mesh.edges,
                             frequencies=np.array([m.frequency for m in spectrum.modes]),
                             r=spectrum.shell.mesh.r, phi=spectrum.shell.mesh.phi,
                             faces=spectrum.shell.mesh.faces)

@@ -44,23 +44,19 @@ def plate_at_angles(path: Path, angles_over_pi, *, c=PAPER_C, R=PAPER_R, r_edge=
     return path
 
 
-def mode_shape(spectrum, index: int, path: Path, *, amplitude: float = 0.15) -> Path:
+def mode_shape(spectrum, index: int, path: Path | None = None, *, amplitude: float = 0.15):
     """One normal mode: the equilibrium displaced along the mode (largest displacement
-    ``amplitude`` r_edge), coloured by the normal displacement, and its top view."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    ``amplitude`` r_edge), coloured by the normal displacement, and its top view. Saved to
+    ``path`` if given; returned as a figure (no pyplot: a notebook shows it inline, a headless
+    run needs no backend)."""
+    from matplotlib.figure import Figure
 
     shell, mode = spectrum.shell, spectrum.modes[index]
-    s = shell.sheet
     x = spectrum.statics.x
-    normal = geometry.unit_normal(shell.mesh.r, shell.mesh.phi, s.preferred_angle, s.c, s.R,
-                                  order=s.order)
     scale = amplitude * shell.mesh.r_edge / np.abs(mode.shape).max()
     moved = 100 * (x + scale * mode.shape)
-    w = (mode.shape * normal).sum(1)
-    fig = plt.figure(figsize=(8.4, 3.8))
+    w = (mode.shape * shell.rest_normals()).sum(1)
+    fig = Figure(figsize=(8.4, 3.8))
     ax = fig.add_subplot(1, 2, 1, projection="3d")
     ax.plot_trisurf(moved[:, 0], moved[:, 1], moved[:, 2], triangles=shell.mesh.faces,
                     cmap="coolwarm", linewidth=0, antialiased=True, alpha=0.95)
@@ -75,8 +71,8 @@ def mode_shape(spectrum, index: int, path: Path, *, amplitude: float = 0.15) -> 
     fig.colorbar(top, ax=ax2, label="normal displacement (mode units)")
     fig.suptitle(f"mode {index + 1}: {mode.frequency:.3f} Hz, {mode.label} (Bonnet overlap "
                  f"{mode.bonnet_overlap:.3f})")
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=100, bbox_inches="tight")
-    plt.close(fig)
-    return path
+    if path is not None:
+        path = Path(path)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fig.savefig(path, dpi=100, bbox_inches="tight")
+    return fig

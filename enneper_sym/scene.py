@@ -110,12 +110,13 @@ SCHEMA: dict[str, dict[str, Field]] = {
     },
     # Normal modes of the discrete shell of the scene's sheet (`enneper-sym modes`).
     "modes": {
-        "mesh": Q("int", "", 40, 2, None),  # rings of the disk mesh
-        "count": Q("int", "", 8, 1, None),
+        "mesh": Q("int", "", 40, 2, None),  # resolution: the disk's rings, spacing r_edge/mesh
+        "count": Q("int", "", 8, 1, None),  # at most MODES_MAX_COUNT
         "clamp_radius": Q("quantity", "m", 3e-3, 0, None, low_open=True),
     },
 }
 EFFECTS = ("damping", "magnet", "shaking", "gravity")
+MODES_MAX_COUNT = 200
 ALWAYS = ("sheet", "state", "solver", "time", "observables", "sweep", "modes")
 SCENE_DIR = "scenes"
 DEFAULT_SCENE = "paper-free-aged"
@@ -366,11 +367,11 @@ def _consistency(s: Scene):
     if modes["clamp_radius"] >= sheet.r_edge / 2:
         raise SceneError(src, "modes.clamp_radius", f"{modes['clamp_radius']:g} m: the clamp "
                          f"must be smaller than half the plate, r_edge/2 = {sheet.r_edge / 2:g} m")
-    if modes["mesh"] * modes["clamp_radius"] < sheet.r_edge * (1 - 1e-9):
-        raise SceneError(src, "modes.mesh", f"{modes['mesh']} rings (spacing "
-                         f"{sheet.r_edge / modes['mesh']:g} m) do not resolve the clamp of "
-                         f"radius {modes['clamp_radius']:g} m: need mesh >= "
-                         f"{math.ceil(sheet.r_edge / modes['clamp_radius'] - 1e-9)}")
+    if modes["count"] > MODES_MAX_COUNT:
+        raise SceneError(src, "modes.count", f"{modes['count']} modes: shift-invert Lanczos "
+                         f"keeps 2 count + 1 vectors of all the free dofs and its work grows as "
+                         f"count^2; at most {MODES_MAX_COUNT} (the lowest modes are what it is "
+                         "for)")
     if s.observables["orientation"] and s.observables["camera_height"] is None:
         raise SceneError(src, "observables.camera_height", "the orientation angle needs the "
                          "camera's height: seen orthographically the silhouette's second "

@@ -1,21 +1,30 @@
 """The discrete non-Euclidean shell of a sheet: energy, gradient, sparse Hessian, mass, statics.
 
 The plate energy of the reduction (ESK, see :mod:`enneper_sym.derive.energy`) on the
-triangulated reference disk of :mod:`enneper_sym.mesh`, with the element energies,
-gradients and Hessians of :mod:`enneper_sym.derive.shell`:
+triangulated reference disk or annulus of :mod:`enneper_sym.mesh`, with the element
+energies, gradients and Hessians of :mod:`enneper_sym.derive.shell`:
 
+* the state ``q`` is the vertices' positions (x, y, z per vertex, first) and one director
+  angle per edge (then): the edge directors carry the slope across each edge, they have no
+  mass;
 * reference first form of each face from its edge lengths in the reference metric
   ``Omega(r)^2 (du^2 + dv^2)`` (8-point Gauss–Legendre along the straight reference edge:
   every member of the associate family is sampled alike, none is stress-free by fiat);
 * reference second form ``bbar = delta * II(X(theta_bar))``, the discrete second form of
-  the preferred surface (so the shell, delta = 1, is exactly stress-free there);
+  the preferred surface with its unit normals at the edge midpoints as directors (so the
+  shell, delta = 1, is exactly stress-free there);
 * lumped mass ``rho h Abar / 3`` per face corner (Kirchhoff–Love, leading order in h);
-* the mount: every vertex within ``clamp_radius`` of the centre is held. The sample sits on
-  a post, held by a screw through a 2 mm hole (Methods); the clamped radius is not given,
-  :data:`CLAMP_RADIUS` = 3 mm (screw head and washer) is our estimate. A clamp of finite
+* the mount: the plate is clamped on the circle ``r = clamp_radius`` (the mesh's inner
+  circle, a ring of the mesh): its vertices are held at the preferred surface and the
+  directors of its edges at the surface's normals, so the clamp holds position and slope.
+  The sample sits on a post, held by a screw through a 2 mm hole (Methods); the clamped
+  radius is not given, :data:`CLAMP_RADIUS` = 3 mm (screw head and washer, on the reference
+  disk: a geodesic radius of 2.1 mm in the material) is our estimate. A clamp of finite
   radius is needed: the torsional and tilting stiffness of a clamp of radius a goes to zero
-  with a (membrane shear around it ~ Y h a^2), so a one-vertex pin leaves three rigid
-  rotations free and a one-ring clamp makes them mesh-dependent.
+  with a (membrane shear around it ~ Y h a^2).
+
+A :class:`FlatPlate` (flat reference metric, bbar = 0) is the classical Kirchhoff plate the
+tests compare with Bessel-function frequencies; ``clamp="edge"`` clamps the outer circle.
 """
 
 from __future__ import annotations
@@ -30,12 +39,71 @@ import scipy.sparse.linalg as spla
 
 from . import geometry
 from .generated import shell as kernels
-from .mesh import DiskMesh
+from .mesh import KINDS, DiskMesh
 from .sheet import Sheet
 
 _NODES, _WEIGHTS = np.polynomial.legendre.leggauss(8)
-KINDS = ("interior", "boundary")
 CLAMP_RADIUS = 3e-3  # m; our estimate, see the module docstring
+
+
+@dataclass(frozen=True)
+class FlatPlate:
+    """A flat, stress-free plate of radius r_edge on the reference disk (SI units)."""
+
+    r_edge: float = 0.06
+    thickness: float = 1e-3
+    density: float = 1.1e3
+    young: float = 1e6
+    poisson: float = 0.3
+    aging: float = 0.0
+    preferred_angle: float = 0.0
+
+    def conformal(self, r):
+        return np.ones_like(r)
+
+    def surface(self, r, phi, theta):
+        return np.stack([r * np.cos(phi), r * np.sin(phi), np.zeros_like(r)], -1)
+
+    def normal(self, r, phi, theta):
+        return np.broadcast_to([0.0, 0.0, 1.0], np.shape(r) + (3,)).copy()
+
+    def curvature(self, r):
+        return np.zeros_like(r)
+
+
+class _Enneper:
+    """The geometry kernels of an Enneper sheet, in the form the shell asks for."""
+
+    def __init__(self, sheet: Sheet):
+        self.sheet = sheet
+        self.args = (sheet.c, sheet.R)
+
+    def conformal(self, r):
+        s = self.sheet
+        return np.sqrt(geometry.metric(r, 0.0, 0.0, *self.args, order=s.order)[..., 0, 0])
+
+    def surface(self, r, phi, theta):
+        return geometry.surface(r, phi, theta, *self.args, order=self.sheet.order)
+
+    def normal(self, r, phi, theta):
+        return geometry.unit_normal(r, phi, theta, *self.args, order=self.sheet.order)
+
+    def curvature(self, r):
+        """Principal curvature (1/m) at radius r: sqrt(-K) (a minimal surface)."""
+        s = self.sheet
+        return np.sqrt(-geometry.gaussian_curvature(r, 0.0, s.preferred_angle, *self.args,
+                                                    order=s.order))
+
+
+def geometry_of(sheet):
+    return _Enneper(sheet) if isinstance(sheet, Sheet) else sheet
+
+
+def factorize(matrix):
+    """Sparse LU of a symmetric matrix (SuperLU with a symmetric ordering and diagonal pivots:
+    a third of the fill of its default on the shell's Hessians)."""
+    return spla.splu(sps.csc_matrix(matrix), diag_pivot_thresh=0.0,
+                     options={"SymmetricMode": True})
 
 
 @numba.njit(cache=True)
@@ -60,16 +128,17 @@ def _csr_positions(dofs, indptr, indices):
 
 
 @numba.njit(cache=True)
-def _scatter(values, dofs, positions, gradient, data):
-    """Add element gradients and upper-triangle Hessians into the global arrays."""
+def _scatter(values, dofs, signs, positions, gradient, data):
+    """Add element gradients and upper-triangle Hessians into the global arrays (a local
+    director angle is its edge's times the sign of the face's sense)."""
     n = dofs.shape[1]
     for e in range(values.shape[0]):
         for i in range(n):
-            gradient[dofs[e, i]] += values[e, 1 + i]
+            gradient[dofs[e, i]] += signs[e, i] * values[e, 1 + i]
         k = 1 + n
         for i in range(n):
             for j in range(i, n):
-                v = values[e, k]
+                v = signs[e, i] * signs[e, j] * values[e, k]
                 k += 1
                 data[positions[e, i * n + j]] += v
                 if j != i:
@@ -80,69 +149,153 @@ def _scatter(values, dofs, positions, gradient, data):
 class Statics:
     """An equilibrium from Newton's method."""
 
-    x: np.ndarray  # (n_vertices, 3)
+    q: np.ndarray  # the state: positions, then director angles
+    x: np.ndarray  # (n_vertices, 3) positions
     energy: float
     iterations: int
-    residual: float  # max |force| on free dofs, N
+    residual: float  # max |generalized force| on free dofs (N, N m)
     decrement: float  # last Newton decrement -g.d/2, J
     history: list = field(default_factory=list)
 
 
 class Shell:
-    """A sheet (:class:`Sheet`) discretized on a disk mesh (:class:`DiskMesh`)."""
+    """A sheet (:class:`Sheet` or :class:`FlatPlate`) discretized on a mesh (:class:`DiskMesh`),
+    clamped on its inner circle (``clamp="inner"``, the mount) or its outer one (``"edge"``)."""
 
-    def __init__(self, sheet: Sheet, mesh: DiskMesh, *, clamp_radius: float = CLAMP_RADIUS):
+    def __init__(self, sheet, mesh: DiskMesh, *, clamp: str = "inner"):
         if abs(mesh.r_edge - sheet.r_edge) > 1e-12 * sheet.r_edge:
             raise ValueError("the mesh's r_edge is not the sheet's")
-        clamp_rings = int(np.floor(clamp_radius / mesh.spacing * (1 + 1e-9)))
-        if not 1 <= clamp_rings < mesh.rings:
-            raise ValueError(
-                f"clamp_radius {clamp_radius:g} m on a mesh of spacing {mesh.spacing:g} m "
-                f"holds {clamp_rings} rings: need 1 <= rings held < {mesh.rings} (refine the "
-                f"mesh to rings >= {int(np.ceil(mesh.r_edge / clamp_radius))})")
-        self.sheet, self.mesh, self.clamp_radius = sheet, mesh, clamp_radius
-        self.held_radius = clamp_rings * mesh.spacing  # whole rings within clamp_radius
-        self.stencils = {"interior": mesh.interior, "boundary": mesh.boundary}
-        self.dofs = {k: (3 * s[:, :, None] + np.arange(3)).reshape(len(s), -1)
-                     for k, s in self.stencils.items()}
-        self.n_dofs = 3 * mesh.n_vertices
-        held = np.repeat(mesh.ring <= clamp_rings, 3)  # hexagon of the lattice
-        self.free = ~held
+        if clamp not in ("inner", "edge"):
+            raise ValueError(f"clamp must be 'inner' or 'edge', got {clamp!r}")
+        if clamp == "inner" and mesh.r_inner == 0:
+            raise ValueError("clamp='inner' needs an annulus (a mesh with r_inner > 0)")
+        self.sheet, self.mesh, self.clamp = sheet, mesh, clamp
+        self.geometry = geometry_of(sheet)
+        self.clamp_radius = mesh.r_inner if clamp == "inner" else mesh.r_edge
+        self.held_radius = self.clamp_radius  # a ring of the mesh lies on it
+        self.stencils = mesh.stencils
+        nv, self.n_edges = mesh.n_vertices, mesh.n_edges
+        self.n_dofs = 3 * nv + self.n_edges
+        self.dofs, self.signs = {}, {}
+        for kind, stencil in self.stencils.items():
+            coords = (3 * stencil[:, :, None] + np.arange(3)).reshape(len(stencil), -1)
+            self.dofs[kind] = np.concatenate([coords, 3 * nv + mesh.element_edges[kind]], 1)
+            self.signs[kind] = np.concatenate(
+                [np.ones(coords.shape), mesh.element_sense[kind]], 1).astype(np.float64)
+        clamped_ring = 0 if clamp == "inner" else mesh.rings
+        held_vertex = mesh.ring == clamped_ring
+        held_edge = held_vertex[mesh.edges].all(1)  # the edges on the clamped circle
+        self.free = ~np.concatenate([np.repeat(held_vertex, 3), held_edge])
+        self.clamped = (mesh.boundary_on_edge if clamp == "edge"
+                        else ~mesh.boundary_on_edge)  # boundary elements on the clamp
         self._reference()
+
+    # the dof split -----------------------------------------------------------------------
+    @property
+    def moving(self) -> np.ndarray:
+        """Free vertex coordinates (bool over the 3 n_vertices position dofs): they have mass."""
+        return self.free[:3 * self.mesh.n_vertices]
+
+    @property
+    def probe_ring(self) -> int:
+        """The ring whose displacement names a mode's harmonic: the free edge, else the
+        middle ring."""
+        return self.mesh.levels if self.clamp == "inner" else self.mesh.levels // 2
+
+    def state(self, x, phi) -> np.ndarray:
+        return np.concatenate([np.asarray(x, dtype=float).reshape(-1), phi])
+
+    def positions(self, q) -> np.ndarray:
+        return q[:3 * self.mesh.n_vertices].reshape(-1, 3)
 
     # reference state ------------------------------------------------------------------
     def reference_length(self, a, b):
         """Length of the straight reference segment a -> b in the reference metric."""
-        s = self.sheet
         uv = self.mesh.uv
         t = (_NODES + 1) / 2
         points = uv[a][:, None, :] * (1 - t)[None, :, None] + uv[b][:, None, :] * t[None, :, None]
-        r = np.hypot(points[..., 0], points[..., 1])
-        conformal = np.sqrt(geometry.metric(r, 0.0, 0.0, s.c, s.R, order=s.order)[..., 0, 0])
+        conformal = self.geometry.conformal(np.hypot(points[..., 0], points[..., 1]))
         return np.linalg.norm(uv[b] - uv[a], axis=1) * (conformal * _WEIGHTS / 2).sum(1)
 
     def rest(self, theta=None) -> np.ndarray:
         """Vertices on the constrained family member at total Bonnet angle ``theta``
         (default the preferred one)."""
-        s = self.sheet
-        theta = s.preferred_angle if theta is None else theta
-        return geometry.surface(self.mesh.r, self.mesh.phi, theta, s.c, s.R, order=s.order)
+        theta = self.sheet.preferred_angle if theta is None else theta
+        return self.geometry.surface(self.mesh.r, self.mesh.phi, theta)
 
-    def _columns(self, kind, x):
+    def rest_normals(self, theta=None) -> np.ndarray:
+        theta = self.sheet.preferred_angle if theta is None else theta
+        return self.geometry.normal(self.mesh.r, self.mesh.phi, theta)
+
+    def _edge_normals(self, x, theta):
+        """Unit normals of the smooth member at the reference midpoints of the edges, oriented
+        like the faces of ``x`` and projected orthogonal to its edges."""
+        middle = self.mesh.uv[self.mesh.edges].mean(1)
+        normal = self.geometry.normal(np.hypot(*middle.T), np.arctan2(middle[:, 1], middle[:, 0]),
+                                      theta)
+        facing = np.zeros(self.n_edges)
+        for kind, stencil in self.stencils.items():
+            face = np.cross(x[stencil[:, 1]] - x[stencil[:, 0]], x[stencil[:, 2]] - x[stencil[:, 0]])
+            for i in range(3):
+                edges = self.mesh.element_edges[kind][:, i]
+                facing[edges] = (normal[edges] * face).sum(1)
+        if (facing < 0).all():
+            normal = -normal
+        elif not (facing > 0).all():
+            raise ValueError("the surface's normal is not oriented alike over the mesh")
+        edge = x[self.mesh.edges[:, 1]] - x[self.mesh.edges[:, 0]]
+        edge /= np.linalg.norm(edge, axis=1)[:, None]
+        normal = normal - (normal * edge).sum(1)[:, None] * edge
+        return normal / np.linalg.norm(normal, axis=1)[:, None]
+
+    def rest_state(self, theta=None) -> np.ndarray:
+        """The state on the family member at ``theta``: its vertices, and director angles that
+        point every director along the member's normal at the edge's midpoint."""
+        theta = self.sheet.preferred_angle if theta is None else theta
+        x = self.rest(theta)
+        normals = self._edge_normals(x, theta)
+        phi = np.full(self.n_edges, np.nan)
+        for kind, stencil in self.stencils.items():
+            edges, sense = self.mesh.element_edges[kind], self.mesh.element_sense[kind]
+            for i in range(3):
+                if kind == "boundary" and i == 0:
+                    corners = [stencil[:, 0], stencil[:, 1], stencil[:, 2]]
+                    kernel = kernels.director_angle_boundary_array
+                else:
+                    slot = (i, (i + 1) % 3, (i + 2) % 3, {"interior": 3 + i, "boundary": 2 + i}[kind])
+                    corners = [stencil[:, s] for s in slot]
+                    kernel = kernels.director_angle_interior_array
+                columns = [np.ascontiguousarray(x[c][:, a]) for c in corners for a in range(3)]
+                n = normals[edges[:, i]]
+                out = np.empty(len(stencil))
+                kernel(*columns, *(np.ascontiguousarray(n[:, a]) for a in range(3)), out)
+                phi[edges[:, i]] = sense[:, i] * out
+        return self.state(x, phi)
+
+    def _columns(self, kind, q):
+        x, phi = self.positions(q), q[3 * self.mesh.n_vertices:]
         corners = x[self.stencils[kind]]  # (n_e, slots, 3)
+        angles = self.mesh.element_sense[kind] * phi[self.mesh.element_edges[kind]]
         return [np.ascontiguousarray(corners[:, v, a]) for v in range(corners.shape[1])
-                for a in range(3)]
+                for a in range(3)] + [np.ascontiguousarray(angles[:, i]) for i in range(3)]
 
-    def forms(self, x, kind):
+    def forms(self, q, kind):
         """Discrete (a, II) of each element of ``kind``: (n_e, 6)."""
-        columns = self._columns(kind, x)
         out = np.empty((len(self.stencils[kind]), 6))
-        getattr(kernels, f"forms_{kind}_array")(*columns, out)
+        getattr(kernels, f"forms_{kind}_array")(*self._columns(kind, q), *self._clamp[kind], out)
         return out
 
     def _reference(self):
         s = self.sheet
-        x_bar = self.rest()
+        q_bar = self.rest_state()
+        x_bar = self.positions(q_bar)
+        # Clamped boundary edges: director fixed at the preferred surface's normal, i.e. the
+        # director of the rest state (edge 0 of the boundary element).
+        normals = self._edge_normals(x_bar, s.preferred_angle)
+        b = self.mesh.element_edges["boundary"][:, 0]
+        self._clamp = {"interior": [], "boundary": [
+            np.ascontiguousarray(normals[b, a]) for a in range(3)] + [
+            np.where(self.clamped, 0.0, 1.0)]}
         self.parameters, area = {}, np.zeros(self.mesh.n_vertices)
         for kind, stencil in self.stencils.items():
             v0, v1, v2 = stencil[:, 0], stencil[:, 1], stencil[:, 2]
@@ -150,24 +303,26 @@ class Shell:
                        self.reference_length(v0, v1)]
             face = np.empty((len(stencil), 4))
             kernels.reference_face_array(*lengths, face)
-            bbar = s.aging * self.forms(x_bar, kind)[:, 3:]
+            bbar = s.aging * self.forms(q_bar, kind)[:, 3:]
             n = len(stencil)
             material = [np.full(n, v) for v in (s.thickness, s.young, s.poisson)]
             self.parameters[kind] = [np.ascontiguousarray(face[:, k]) for k in range(3)] + [
-                np.ascontiguousarray(bbar[:, k]) for k in range(3)] + material
+                np.ascontiguousarray(bbar[:, k]) for k in range(3)] + material + self._clamp[kind]
             for corner in range(3):
                 np.add.at(area, stencil[:, corner], face[:, 3] / 3)
         self.vertex_mass = s.density * s.thickness * area
+        self.q_rest = q_bar
 
     @cached_property
     def mass(self) -> sps.csr_matrix:
-        """Lumped mass matrix on the free dofs (kg)."""
-        return sps.diags(np.repeat(self.vertex_mass, 3)[self.free]).tocsr()
+        """Lumped mass matrix on the moving (free vertex) dofs (kg)."""
+        return sps.diags(np.repeat(self.vertex_mass, 3)[self.moving]).tocsr()
 
     @cached_property
     def _pattern(self):
-        rows = np.concatenate([np.repeat(d, d.shape[1], axis=1).ravel() for d in self.dofs.values()])
-        cols = np.concatenate([np.tile(d, (1, d.shape[1])).ravel() for d in self.dofs.values()])
+        dofs = self.dofs.values()
+        rows = np.concatenate([np.repeat(d, d.shape[1], axis=1).ravel() for d in dofs])
+        cols = np.concatenate([np.tile(d, (1, d.shape[1])).ravel() for d in dofs])
         pattern = sps.csr_matrix((np.ones(rows.size), (rows, cols)),
                                  shape=(self.n_dofs, self.n_dofs))
         pattern.sum_duplicates()
@@ -177,18 +332,18 @@ class Shell:
         return pattern.indptr, pattern.indices, positions
 
     # energy, gradient, Hessian ----------------------------------------------------------
-    def energy(self, x) -> float:
-        """Total elastic energy (J) of the vertex positions ``x`` (n_vertices, 3)."""
+    def energy(self, q) -> float:
+        """Total elastic energy (J) of the state ``q`` (positions, then director angles)."""
         total = 0.0
         for kind in KINDS:
             out = np.empty(len(self.stencils[kind]))
-            getattr(kernels, f"energy_{kind}_array")(*self._columns(kind, x),
+            getattr(kernels, f"energy_{kind}_array")(*self._columns(kind, q),
                                                     *self.parameters[kind], out)
             total += out.sum()
         return total
 
-    def assemble(self, x):
-        """(energy, gradient (n_dofs,), Hessian (CSR, n_dofs x n_dofs)) at ``x``."""
+    def assemble(self, q):
+        """(energy, gradient (n_dofs,), Hessian (CSR, n_dofs x n_dofs)) at the state ``q``."""
         indptr, indices, positions = self._pattern
         data = np.zeros(indices.size)
         gradient = np.zeros(self.n_dofs)
@@ -196,55 +351,80 @@ class Shell:
         for kind in KINDS:
             n = self.dofs[kind].shape[1]
             values = np.empty((len(self.stencils[kind]), 1 + n + n * (n + 1) // 2))
-            getattr(kernels, f"element_{kind}_array")(*self._columns(kind, x),
+            getattr(kernels, f"element_{kind}_array")(*self._columns(kind, q),
                                                      *self.parameters[kind], values)
             total += values[:, 0].sum()
-            _scatter(values, self.dofs[kind], positions[kind], gradient, data)
+            _scatter(values, self.dofs[kind], self.signs[kind], positions[kind], gradient, data)
         hessian = sps.csr_matrix((data, indices, indptr), shape=(self.n_dofs, self.n_dofs))
         return total, gradient, hessian
 
-    def stiffness(self, x) -> sps.csr_matrix:
-        """The Hessian on the free dofs (N/m)."""
-        _, _, hessian = self.assemble(x)
+    def stiffness(self, q) -> sps.csr_matrix:
+        """The Hessian on the free dofs (moving positions, then free director angles)."""
+        _, _, hessian = self.assemble(q)
         return hessian[self.free][:, self.free]
 
+    @cached_property
+    def _regularizer(self) -> sps.csr_matrix:
+        """Mass on the positions and a rotary weight (vertex mass x spacing^2) on the
+        director angles, on the free dofs: the metric of the Newton regularization."""
+        weight = np.concatenate([np.repeat(self.vertex_mass, 3),
+                                 np.full(self.n_edges, self.vertex_mass.mean()
+                                         * self.mesh.spacing**2)])
+        return sps.diags(weight[self.free]).tocsr()
+
     # statics ---------------------------------------------------------------------------
-    def equilibrium(self, x=None, *, max_iterations: int = 60) -> Statics:
-        """Newton's method with a backtracking (Armijo) line search, from ``x`` (default the
-        preferred surface). A direction that is not a descent direction (indefinite Hessian)
-        is regularized with a multiple of the mass matrix until it is."""
+    def equilibrium(self, q=None, *, max_iterations: int = 60, progress=None) -> Statics:
+        """Newton's method with a backtracking (Armijo) line search, from the state ``q``
+        (default the preferred surface, :meth:`rest_state`). A direction that is not a descent
+        direction (indefinite Hessian) is regularized with a multiple of the mass metric
+        until it is. It stops when the Newton decrement -g.d/2 is below 1e-15 Y h^3, tried
+        first with the last factorization (which saves the one that would only confirm it).
+        ``progress(iteration, residual)`` is called after every step."""
         s = self.sheet
-        x = (self.rest() if x is None else np.array(x, dtype=float)).copy()
+        q = (self.rest_state() if q is None else np.array(q, dtype=float)).copy()
         scale = s.young * s.thickness**3  # energy unit of the bending problem
-        mass = self.mass
+        metric = self._regularizer
         history = []
         decrement = np.inf
+        lu = None
         for iteration in range(1, max_iterations + 1):
-            energy, gradient, hessian = self.assemble(x)
+            energy, gradient, hessian = self.assemble(q)
             g = gradient[self.free]
+            if lu is not None:  # converged? the last factorization tells, without a new one
+                chord = -g @ lu.solve(-g) / 2
+                if 0 <= chord <= 1e-15 * scale:
+                    decrement = chord
+                    history.append((energy, float(np.abs(g).max()), decrement, 0.0))
+                    break
             k = hessian[self.free][:, self.free]
             shift = 0.0
             while True:
-                step = spla.spsolve((k + shift * mass).tocsc(), -g)
-                slope = g @ step
+                try:
+                    lu = factorize(k + shift * metric)
+                    step = lu.solve(-g)
+                    slope = g @ step
+                except RuntimeError:  # an exactly singular pivot: not a descent direction
+                    slope = np.inf
                 if slope < 0:
                     break
                 shift = max(10 * shift, 1.0)
             decrement = -slope / 2
             history.append((energy, float(np.abs(g).max()), decrement, shift))
+            if progress is not None:
+                progress(iteration, float(np.abs(g).max()))
             if decrement <= 1e-15 * scale:
                 break
             full = np.zeros(self.n_dofs)
             full[self.free] = step
             alpha = 1.0
             while alpha > 1e-8:
-                trial = x + alpha * full.reshape(-1, 3)
+                trial = q + alpha * full
                 if self.energy(trial) <= energy - 1e-4 * alpha * 2 * decrement:
                     break
                 alpha /= 2
             else:  # no decrease to roundoff: the energy is flat at this scale
                 break
-            x = trial
-        energy, gradient, _ = self.assemble(x)
-        return Statics(x, energy, iteration, float(np.abs(gradient[self.free]).max()),
-                       float(decrement), history)
+            q = trial
+        energy, gradient, _ = self.assemble(q)
+        return Statics(q, self.positions(q).copy(), energy, iteration,
+                       float(np.abs(gradient[self.free]).max()), float(decrement), history)
