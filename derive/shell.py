@@ -56,7 +56,7 @@ import sympy as sp
 from . import dimensions as dim
 from . import energy
 from .energy import Y, delta, h, nu, plate_form
-from .record import Derivation, Kernel, identity
+from .record import Derivation, Kernel, identity, paper_claim
 
 SECTION = "shell"
 SLOTS = 6  # the face's three vertices, then the three across its edges
@@ -451,11 +451,50 @@ def _claims(d, forms):
     return ratio, s, kappa
 
 
+# The model's verdicts on the paper's statements about the modes, measured with the runtime
+# (`modes.convergence(Sheet(), [20, 40, 80])`, benchmarks/shell-refinement.csv; Richardson
+# extrapolation of order 2 from 40 and 80 rings, observed orders 1.97-2.00; the clamp scan
+# of notebook 06 at 20 rings): quoted here, since a derivation does not run the shell.
+SPECTRUM_HZ = {"Bonnet": 6.0639, "tilt about the mount": 6.5811, "twist about the mount": 7.8294,
+               "m=0 bending": 10.2270, "flapping": 55.1343}
+REDUCED_F0_HZ = 6.0003
+
+
+def _verdicts(claims):
+    ranked = sorted(SPECTRUM_HZ, key=SPECTRUM_HZ.get)
+    listing = ", ".join(f"{label} {f:.4f} Hz" for label, f in SPECTRUM_HZ.items())
+    claims.append(paper_claim(
+        "shell.zero_mode_softest", SECTION,
+        "the aged sheet's softest normal mode is the Bonnet (zero) mode: its rank in the "
+        "second-order shell's spectrum (paper-free-aged, clamped at our 3 mm estimate)",
+        sp.Integer(1), sp.Integer(ranked.index("Bonnet") + 1),
+        because=f"model's verdict (extrapolated in the mesh): {listing}; reduced f0 = "
+        f"{REDUCED_F0_HZ} Hz. The next modes are the plate wobbling on its mount, which only "
+        "the clamp resists: at a clamp radius of 2 mm or less (reference disk) the twist and "
+        "the tilts fall below the Bonnet mode, at 2.5 mm and more they stay above it",
+        paper_text="Despite developing a preferred configuration, the zero mode remains the "
+        "softest mode (rank 1)"))
+    claims.append(paper_claim(
+        "shell.flapping_frequency", SECTION,
+        "the flapping mode (principal axes fixed, the lobes modulated) is reached by the drive "
+        "of the experiments, 1-6 Hz (paper: it emerged at high applied frequencies)",
+        sp.Integer(6), sp.Float(SPECTRUM_HZ["flapping"], 6), expect="differs",
+        because=f"the shell's flapping mode is at {SPECTRUM_HZ['flapping']} Hz = "
+        f"{SPECTRUM_HZ['flapping'] / REDUCED_F0_HZ:.2f} f0, a membrane mode (99 % of its "
+        "stiffness is stretching: growing lobes at a fixed metric stretch), nearly "
+        "independent of the aging and the thickness: neither its resonance nor the 2:1 "
+        "parametric one is in the drive's range, so the paper's flapping is not its linear "
+        "resonance (with our Y = 1 MPa estimate; the modulus would have to be ~80 times "
+        "smaller); the nonlinear coupling the paper points to is left to the shell dynamics",
+        paper_text="drive frequency reaching flapping <= 6 Hz"))
+
+
 def derive() -> Derivation:
     d = Derivation(name="shell", title="Discrete non-Euclidean shell: element energies, "
                    "gradients and Hessians")
     forms, _ = expressions("interior")
     ratio, s, kappa = _claims(d, forms)
+    _verdicts(d.claims)
     abar_from_lengths = (L2**2, (L1**2 + L2**2 - L0**2) / 2, L1**2)
     area = sp.sqrt(sym2(abar_from_lengths).det()) / 2
     d.kernels.append(Kernel(

@@ -10,9 +10,10 @@ puts a ring on the clamp's circle. A small clamp is where the modes that feel it
 (the membrane shear of a twist falls off as (r_inner/r)^2), so the mesh is graded towards it:
 between r_inner and r_t = m0 r_edge / rings, m0 = ceil(GRADING * rings), rings of a constant
 6 m0 vertices (staggered by half a spacing) at geometrically growing radii, the radial step
-close to the tangential one. The whole mesh refines with ``rings`` (m0 and the number of
-graded rings grow with it). A clamp at or beyond r_t needs no grading: the disk's rings from
-i = round(r_inner / spacing) are spread evenly over [r_inner, r_edge].
+close to the tangential one. The whole mesh refines with ``rings``: at multiples of 5
+(GRADING rings whole, m0 even) doubling ``rings`` halves every step, graded or not. A clamp
+at or beyond r_t needs no grading: the disk's rings from i = round(r_inner / spacing) are
+spread evenly over [r_inner, r_edge].
 
 Consecutive rings are joined by one zipper rule (advance along the ring whose next vertex
 comes first in angle, compared exactly as fractions of a turn, the inner one on ties), which
@@ -155,7 +156,10 @@ def ring_plan(rings: int, r_edge: float, r_inner: float = 0.0):
         return [(i * spacing, max(1, 6 * i), 0) for i in range(rings + 1)]
     m0 = max(1, math.ceil(GRADING * rings))
     outer = m0 * spacing
-    graded = round(math.log(outer / r_inner) / math.log1p(1 / m0)) if r_inner < outer else 0
+    # m0 k graded rings, k the half-integer nearest ln(r_t / r_inner): radial steps within
+    # 20 % of the tangential ones, and a refinement that doubles m0 doubles them exactly.
+    k = max(0.5, round(2 * math.log(outer / r_inner)) / 2) if r_inner < outer else 0.0
+    graded = round(m0 * k)
     if graded < 1:  # a large clamp: the disk's rings from the clamp on, spread evenly
         first = max(1, round(r_inner / spacing))
         if first >= rings:

@@ -415,10 +415,12 @@ def warnings(spectrum: Spectrum) -> list[str]:
     return out
 
 
-# Measured on 2 cores (annulus graded towards a 3 mm clamp, 12 modes): peak memory ~ 0.2 GB +
-# 1.1 kB n log2 n (the sparse LU's fill), time ~ 36 s (n / 44064)^1.7 (n the free dofs).
-MEMORY_BASE, MEMORY_PER = 0.2e9, 1.1e3
-TIME_REFERENCE, TIME_DOFS, TIME_POWER = 36.0, 44064, 1.7
+# Measured on 2 shared, loaded cores (paper-free-aged, 3 mm clamp, modes until flapping):
+# 40 rings, 42912 free dofs: 0.79 GB peak, 52 s; 80 rings, 171072 dofs: 3.40 GB, 708 s. Peak
+# memory ~ 0.2 GB + 0.59 GB (n / 42912)^1.25 (the sparse LU's fill), time ~ 50 s
+# (n / 42912)^1.8, n the free dofs.
+MEMORY_BASE, MEMORY_SCALE, MEMORY_POWER = 0.2e9, 0.59e9, 1.25
+TIME_REFERENCE, TIME_DOFS, TIME_POWER = 50.0, 42912, 1.8
 
 
 def resources(r_edge: float, rings: int, clamp_radius: float = CLAMP_RADIUS,
@@ -428,7 +430,8 @@ def resources(r_edge: float, rings: int, clamp_radius: float = CLAMP_RADIUS,
     3 V edges)."""
     vertices = sum(count for _, count, _ in mesh_rings(rings, r_edge, clamp_radius))
     dofs = 6 * vertices
-    memory = MEMORY_BASE + MEMORY_PER * dofs * np.log2(dofs) + 8.0 * dofs * (2 * count + 2)
+    memory = (MEMORY_BASE + MEMORY_SCALE * (dofs / TIME_DOFS) ** MEMORY_POWER
+              + 8.0 * dofs * (2 * count + 2))  # and the Lanczos vectors
     return {"dofs": dofs, "memory_bytes": float(memory),
             "seconds": float(TIME_REFERENCE * (dofs / TIME_DOFS) ** TIME_POWER)}
 

@@ -396,6 +396,7 @@ class Shell:
                     decrement = chord
                     history.append((energy, float(np.abs(g).max()), decrement, 0.0))
                     break
+            lu = None  # one factorization in memory at a time
             k = hessian[self.free][:, self.free]
             shift = 0.0
             while True:

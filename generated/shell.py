@@ -2,7 +2,7 @@
 
 GENERATED FILE: DO NOT EDIT. Regenerate with `enneper-sym regenerate`.
 Derivation: derive/shell.py derive()
-Derivation source sha256: 99e1619250de4a55
+Derivation source sha256: ff7fc1a148800586
 SymPy 1.14.0, generator 2
 """
 

@@ -29,7 +29,7 @@ FIGURES = {
     "05-accuracy-costs.py": ["05-workprecision-paper-free-aged.png",
                              "05-workprecision-paper-free-aged-undamped.png",
                              "05-hierarchy.png", "05-kernels.png", "05-effects.png"],
-    "06-normal-modes.py": ["06-bonnet-mode.png", "06-flapping-mode.png",
+    "06-normal-modes.py": ["06-bonnet-mode.png", "06-flapping-mode.png", "06-clamp.png",
                            "06-frequency-vs-aging.png", "06-mesh-convergence.png"],
 }
 

@@ -246,8 +246,8 @@ def test_listed_modes_converge_at_second_order(refinement):
     for label, values in f.items():
         d = np.diff(values)
         order = np.log2(abs(d[0] / d[1]))
-        # measured: Bonnet 1.91, tilt 1.97, twist 2.07, m=0 1.96, flapping 2.1 (at 20, 40,
-        # 80 rings: 1.85 - 2.04, notebook 06)
+        # measured: Bonnet 1.88, tilt 1.94, twist 1.99, m=0 1.95, flapping 2.02 (at 20, 40,
+        # 80 rings: 1.97 - 2.00, notebook 06)
         assert order >= 1.8, (label, values, order)
     for result in refinement.values():
         assert result.modes[0].label == "Bonnet"  # the softest mode (paper's abstract)
