@@ -73,6 +73,8 @@ KINDS = {"interior": (0, 1, 2, 3, 4, 5), "boundary": (0, 1, 2, 4, 5)}
 # The neighbour across edge i, counter-clockwise: (v(i+2), v(i+1), v(3+i)), its edge reversed.
 NEIGHBOURS = tuple(((i + 2) % 3, (i + 1) % 3, 3 + i) for i in range(3))
 FORMS = sp.symbols("a_11 a_12 a_22 II_11 II_12 II_22", real=True)
+# The first form of a flat triangle from its edge lengths (law of cosines; l_i opposite v_i).
+REFERENCE_FIRST_FORM = (L2**2, (L1**2 + L2**2 - L0**2) / 2, L1**2)
 
 
 def unit(v):
@@ -87,6 +89,11 @@ def sym2(components):
 def normal_of(a, b, c):
     """Unnormalized normal of the counter-clockwise triangle (a, b, c)."""
     return (b - a).cross(c - a)
+
+
+def midedge_average(normal, other):
+    """The mid-edge average of a face normal and its neighbour's (libshell's MidedgeAverage)."""
+    return unit(normal + other)
 
 
 def director(angle, average, tangent):
@@ -136,7 +143,7 @@ def formulation(kind, leaf, step):
         if x[c] is None:
             directors.append(step(f"d{i}", boundary_director, [phi[i], face, tangent]))
             continue
-        average = step(f"m{i}", lambda p, q: unit(p + q), [face, normal(f"o{i}", a, b, c)])
+        average = step(f"m{i}", midedge_average, [face, normal(f"o{i}", a, b, c)])
         directors.append(step(f"d{i}", director, [phi[i], average, tangent]))
     forms = step("F", fundamental_forms, directors + x[:3])
     return forms, step("E", energy_of_forms, [forms])
@@ -306,8 +313,8 @@ def _director_angle_kernels():
     tangent = unit(v[2] - v[1])
     face = unit(normal_of(v[0], v[1], v[2]))
     kernels = []
-    for kind, average in (("interior", unit(face + unit(normal_of(v[2], v[1], v[3])))),
-                          ("boundary", face)):
+    neighbour = unit(normal_of(*(v[s] for s in NEIGHBOURS[0])))
+    for kind, average in (("interior", midedge_average(face, neighbour)), ("boundary", face)):
         angle = sp.atan2(target.dot(tangent.cross(average)), target.dot(average))
         args = tuple(s for slot in range(4 if kind == "interior" else 3) for s in COORDS[slot])
         kernels.append(Kernel(
@@ -390,11 +397,9 @@ def _claims(d, forms):
         "the director at the angle atan2(N.(t x m), N.m) is N projected orthogonal to the "
         "edge, normalized: a smooth surface's normals are directors of the discrete one",
         director(angle, z, x_axis), projected / sp.sqrt(projected.dot(projected))))
-    # A face of a flat plate at its reference shape has zero energy, and the reference face
-    # from edge lengths is the law of cosines.
-    abar_from_lengths = (L2**2, (L1**2 + L2**2 - L0**2) / 2, L1**2)
+    # The reference face from edge lengths is the law of cosines.
     flat = {COORDS[0][0]: 0, COORDS[0][1]: 0, COORDS[1][0]: L2, COORDS[1][1]: 0}
-    cos0 = abar_from_lengths[1] / (L1 * L2)
+    cos0 = REFERENCE_FIRST_FORM[1] / (L1 * L2)
     flat.update({COORDS[2][0]: L1 * cos0, COORDS[2][1]: L1 * sp.sqrt(1 - cos0**2)})
     flat.update({COORDS[s][2]: 0 for s in range(3)})
     claims.append(identity(
@@ -402,7 +407,7 @@ def _claims(d, forms):
         "abar = [l2^2, (l1^2 + l2^2 - l0^2)/2, l1^2] is the first form of the flat triangle "
         "with edge lengths l0, l1, l2 (l_i opposite vertex i)",
         sp.Matrix([sp.simplify(forms[k].subs(flat)) for k in range(3)]),
-        sp.Matrix(abar_from_lengths)))
+        sp.Matrix(REFERENCE_FIRST_FORM)))
     # Why the non-Euclidean plate's Bonnet mode is an exact zero mode at any thickness: a
     # member of the family is a reference rotation of another. With a = exp(i alpha) and J
     # the rotation by alpha, b at Bonnet angle (n + 1) alpha is J^T b_0(a w) J; the metric
@@ -495,10 +500,9 @@ def derive() -> Derivation:
     forms, _ = expressions("interior")
     ratio, s, kappa = _claims(d, forms)
     _verdicts(d.claims)
-    abar_from_lengths = (L2**2, (L1**2 + L2**2 - L0**2) / 2, L1**2)
-    area = sp.sqrt(sym2(abar_from_lengths).det()) / 2
+    area = sp.sqrt(sym2(REFERENCE_FIRST_FORM).det()) / 2
     d.kernels.append(Kernel(
-        "reference_face", (L0, L1, L2), abar_from_lengths + (area,),
+        "reference_face", (L0, L1, L2), REFERENCE_FIRST_FORM + (area,),
         "Reference first form (11, 12, 22) and area of a face from its edge lengths "
         "(l_i opposite vertex i).", ("abar_11", "abar_12", "abar_22", "area")))
     for kind in KINDS:

@@ -171,7 +171,7 @@ def modes(args) -> int:
     if args.json:
         print(json.dumps({**summary, "modes": result.table()}, indent=2))
     else:
-        extra = len(result.modes) - m["count"]
+        extra = len(result.modes) - m["count"] if result.find("flapping") else 0
         print(f"{sc.name}: {m['mesh']} rings, {summary['free_dofs']} free dofs, clamped at "
               f"r = {1e3 * result.shell.clamp_radius:g} mm, aging {sheet.aging:g}; equilibrium "
               f"in {result.statics.iterations} Newton steps (residual "

@@ -408,10 +408,12 @@ def warnings(spectrum: Spectrum) -> list[str]:
                    f"{facts['locking_ratio']:.3g} > {LOCKING_ONSET:g}, the Bonnet mode is "
                    f"membrane-locked (too stiff); edges below "
                    f"{1e3 * facts['resolving_edge_m']:.3g} mm resolve it (more rings)")
-    sheet = spectrum.shell.sheet
-    if isinstance(sheet, Sheet) and spectrum.find("Bonnet") is None:
-        out.append(f"no mode among the {len(spectrum.modes)} lowest overlaps the Bonnet motion "
-                   f"(>= {BONNET_OVERLAP}): ask for more modes, or refine the mesh")
+    if isinstance(spectrum.shell.sheet, Sheet):
+        if spectrum.find("Bonnet") is None:
+            out.append(f"no mode among the {len(spectrum.modes)} lowest overlaps the Bonnet "
+                       f"motion (>= {BONNET_OVERLAP}): ask for more modes, or refine the mesh")
+        if spectrum.find("flapping") is None:
+            out.append(f"no flapping mode among the {len(spectrum.modes)} lowest")
     return out
 
 

@@ -171,8 +171,7 @@ class Shell:
             raise ValueError("clamp='inner' needs an annulus (a mesh with r_inner > 0)")
         self.sheet, self.mesh, self.clamp = sheet, mesh, clamp
         self.geometry = geometry_of(sheet)
-        self.clamp_radius = mesh.r_inner if clamp == "inner" else mesh.r_edge
-        self.held_radius = self.clamp_radius  # a ring of the mesh lies on it
+        self.clamp_radius = mesh.r_inner if clamp == "inner" else mesh.r_edge  # a ring of the mesh
         self.stencils = mesh.stencils
         nv, self.n_edges = mesh.n_vertices, mesh.n_edges
         self.n_dofs = 3 * nv + self.n_edges
@@ -182,7 +181,7 @@ class Shell:
             self.dofs[kind] = np.concatenate([coords, 3 * nv + mesh.element_edges[kind]], 1)
             self.signs[kind] = np.concatenate(
                 [np.ones(coords.shape), mesh.element_sense[kind]], 1).astype(np.float64)
-        clamped_ring = 0 if clamp == "inner" else mesh.rings
+        clamped_ring = 0 if clamp == "inner" else mesh.levels
         held_vertex = mesh.ring == clamped_ring
         held_edge = held_vertex[mesh.edges].all(1)  # the edges on the clamped circle
         self.free = ~np.concatenate([np.repeat(held_vertex, 3), held_edge])

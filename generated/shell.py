@@ -2,7 +2,7 @@
 
 GENERATED FILE: DO NOT EDIT. Regenerate with `enneper-sym regenerate`.
 Derivation: derive/shell.py derive()
-Derivation source sha256: ff7fc1a148800586
+Derivation source sha256: a494fcebd39774c3
 SymPy 1.14.0, generator 2
 """
 
