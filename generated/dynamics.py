@@ -2,7 +2,7 @@
 
 GENERATED FILE: DO NOT EDIT. Regenerate with `enneper-sym regenerate`.
 Derivation: derive/dynamics.py derive()
-Sources sha256: 92c95dff9f880018 (derive/__init__.py, derive/codegen.py, derive/dimensions.py, derive/dynamics.py, derive/energy.py, derive/geometry.py, derive/phases.py, derive/record.py)
+Sources sha256: 935cc8f4af74a170 (derive/__init__.py, derive/codegen.py, derive/dimensions.py, derive/dynamics.py, derive/energy.py, derive/geometry.py, derive/phases.py, derive/record.py)
 SymPy 1.14.0; CodegenConfig(cse=True, cancellation_free=True, fastmath=False, error_model='numpy')
 """
 

@@ -2,7 +2,7 @@
 
 GENERATED FILE: DO NOT EDIT. Regenerate with `enneper-sym regenerate`.
 Derivation: derive/energy.py derive()
-Sources sha256: c8d059ace13115d9 (derive/__init__.py, derive/codegen.py, derive/dimensions.py, derive/energy.py, derive/geometry.py, derive/phases.py, derive/record.py)
+Sources sha256: 4df56b1d7c6351fc (derive/__init__.py, derive/codegen.py, derive/dimensions.py, derive/energy.py, derive/geometry.py, derive/phases.py, derive/record.py)
 SymPy 1.14.0; CodegenConfig(cse=True, cancellation_free=True, fastmath=False, error_model='numpy')
 """
 

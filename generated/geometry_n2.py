@@ -2,7 +2,7 @@
 
 GENERATED FILE: DO NOT EDIT. Regenerate with `enneper-sym regenerate`.
 Derivation: derive/geometry.py derive(order=2)
-Sources sha256: cd810957314c2025 (derive/codegen.py, derive/geometry.py, derive/phases.py, derive/record.py)
+Sources sha256: f3d77b165350a7f6 (derive/codegen.py, derive/geometry.py, derive/phases.py, derive/record.py)
 SymPy 1.14.0; CodegenConfig(cse=True, cancellation_free=True, fastmath=False, error_model='numpy')
 """
 

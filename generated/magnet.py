@@ -2,7 +2,7 @@
 
 GENERATED FILE: DO NOT EDIT. Regenerate with `enneper-sym regenerate`.
 Derivation: derive/magnet.py derive()
-Sources sha256: 20752001c561c69b (derive/__init__.py, derive/codegen.py, derive/geometry.py, derive/magnet.py, derive/phases.py, derive/record.py)
+Sources sha256: 39c326f5907abe77 (derive/__init__.py, derive/codegen.py, derive/geometry.py, derive/magnet.py, derive/phases.py, derive/record.py)
 SymPy 1.14.0; CodegenConfig(cse=True, cancellation_free=True, fastmath=False, error_model='numpy')
 """
 
