@@ -22,7 +22,7 @@ PACKAGE_INIT = '"""Kernels and the claims ledger emitted by `enneper-sym regener
 
 
 ROOT = Path(__file__).resolve().parent.parent  # the repository, or the installed enneper_sym/
-GENERATOR = ("derive/codegen.py", "derive/record.py")
+GENERATOR = ("derive/codegen.py", "derive/record.py", "derive/unit_phases.py")
 
 
 def derivation_sources(module_name: str) -> dict[str, str]:

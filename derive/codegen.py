@@ -10,13 +10,14 @@ from __future__ import annotations
 
 import hashlib
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import sympy as sp
 from sympy.printing.precedence import precedence
 from sympy.printing.pycode import PythonCodePrinter
 
 from .record import Claim, Derivation, Kernel, Pack
+from .unit_phases import cos_sin, sincos_source, unit_phase_form
 
 _CSE_PREFIX = "t"
 
@@ -96,6 +97,9 @@ class NumbaPrinter(PythonCodePrinter):
         return f"{self.parenthesize(base, prec, strict=True)}**{self._print(sp.Float(exp))}"
 
 
+ARRAY_LOOPS = ("plain", "spans", "parallel")
+
+
 @dataclass(frozen=True)
 class CodegenConfig:
     """Every emission option, in one frozen record printed into each generated header."""
@@ -104,14 +108,37 @@ class CodegenConfig:
     cancellation_free: bool = True  # a - a cos x -> 2 a sin(x/2)**2 (see cancellation_free)
     fastmath: bool = False  # numba fastmath (reassociation: off, it breaks the forms above)
     error_model: str = "numpy"  # division by zero gives inf/nan, never an exception
+    # Angles whose sin/cos of integer combinations are emitted as products of powers of the
+    # unit phases e^{i angle}, from one sin and cos of each angle (see unit_phase_form).
+    unit_phases: tuple[str, ...] = ()
+    # Array loops: "plain", one loop calling the scalar kernel; "spans", a loop LLVM
+    # vectorizes (flat stores into a C-contiguous out, inlined bodies, branch-free sincos);
+    # "parallel", spans of parallel_min/2 points on numba's threads from parallel_min points
+    # (one span on the calling thread below).
+    array_loops: str = "plain"
+    parallel_min: int = 16384
 
-    def decorator(self, inline: bool = False) -> str:
+    def __post_init__(self):
+        if self.fastmath and self.unit_phases:
+            raise ValueError("fastmath reassociates the exact range reduction of the unit "
+                             "phases' sincos: choose one")
+        if self.array_loops not in ARRAY_LOOPS:
+            raise ValueError(f"array_loops must be one of {ARRAY_LOOPS}, got "
+                             f"{self.array_loops!r}")
+
+    def decorator(self, inline: bool = False, parallel: bool = False) -> str:
         flags = f'cache=True, error_model="{self.error_model}"'
         flags += ", fastmath=True" if self.fastmath else ""
+        flags += ", parallel=True" if parallel else ""
         return f"@numba.njit({flags}{', inline=' + repr('always') if inline else ''})"
 
 
 DEFAULT = CodegenConfig()
+
+
+def config_for(derivation: Derivation) -> CodegenConfig:
+    """The options a derivation's module is emitted with: the defaults and its own."""
+    return replace(DEFAULT, **derivation.codegen)
 
 
 def _identifier(symbol) -> str:
@@ -131,29 +158,75 @@ def pack_constant(kernel: Kernel, pack: Pack) -> str:
     return f"{kernel.name}_{pack.name}".upper()
 
 
+def _phase_form(kernel: Kernel, config: CodegenConfig, groups):
+    """The kernel's expressions in unit-phase form, or None if no angle's trig is in them."""
+    angles = [s for s in kernel.symbols if str(s) in config.unit_phases]
+    if not angles:
+        return None
+    form = unit_phase_form([e for group in groups for e in group], angles)
+    if not form.angles:
+        return None
+    if kernel.into or any(isinstance(a, Pack) for a in kernel.args):
+        raise ValueError(f"kernel {kernel.name}: unit phases are emitted for kernels of plain "
+                         "arguments only")
+    return form
+
+
+def _phase_arguments(kernel: Kernel, form) -> list[str]:
+    """The phase body's arguments: the kernel's, each angle as its (cos, sin), the angle
+    itself kept where it also enters outside trig functions."""
+    free = set().union(*(e.free_symbols for e in form.expressions),
+                       *(v.free_symbols for _, v in form.lines))
+    names = []
+    for symbol in kernel.symbols:
+        if symbol in form.angles:
+            names += [str(symbol)] if symbol in free else []
+            names += [str(x) for x in cos_sin(symbol)]
+        else:
+            names.append(_identifier(symbol))
+    return names
+
+
+def _sincos_lines(form, indent: str, reduced: bool, index: str = "") -> list[str]:
+    call = "_sincos_reduced" if reduced else "_sincos"
+    return [f"{indent}{sin}, {cos} = {call}({angle}{index})"
+            for angle in form.angles for cos, sin in [cos_sin(angle)]]
+
+
 def kernel_source(kernel: Kernel, printer: NumbaPrinter, config: CodegenConfig = DEFAULT) -> str:
     """Source of the scalar kernel (and its 1-D array loop if ``kernel.array``)."""
+    return _kernel(kernel, printer, config)[0]
+
+
+def _kernel(kernel: Kernel, printer: NumbaPrinter, config: CodegenConfig):
+    """(source, whether it uses the unit phases' sincos)."""
     for symbol in kernel.symbols:
         _identifier(symbol)
     args = _signature(kernel)
     temporaries = sp.numbered_symbols(_CSE_PREFIX)  # one numbering across stages and outputs
+    groups = [[value for _, value in group] for group in kernel.stages] + [list(kernel.outputs)]
+    if config.cancellation_free:
+        groups = [[cancellation_free(e) for e in group] for group in groups]
+    form = _phase_form(kernel, config, groups)
+    if form is not None:
+        flat = iter(form.expressions)
+        groups = [[next(flat) for _ in group] for group in groups]
 
     def reduce(expressions):
-        if config.cancellation_free:
-            expressions = [cancellation_free(e) for e in expressions]
         if not config.cse:
             return [], list(expressions)
         return sp.cse(expressions, symbols=temporaries, order="canonical")
 
-    staged = []
-    for group in kernel.stages:
-        replacements, reduced = reduce([value for _, value in group])
+    staged = list(form.lines) if form is not None else []
+    for group, values in zip(kernel.stages, groups):
+        replacements, reduced = reduce(values)
         staged += replacements
         staged += [(_identifier(symbol), value) for (symbol, _), value in zip(group, reduced)]
-    replacements, reduced = reduce(kernel.outputs)
+    replacements, reduced = reduce(groups[-1])
     replacements = staged + replacements
     ops = sum(sp.count_ops(value) for _, value in replacements) + sum(
         sp.count_ops(e) for e in reduced)
+    spans = kernel.array and config.array_loops != "plain"
     decorator = config.decorator()
     names = ", ".join(kernel.output_names) if kernel.output_names else ""
     if kernel.into:
@@ -164,23 +237,33 @@ def kernel_source(kernel: Kernel, printer: NumbaPrinter, config: CodegenConfig =
     values = [printer.doprint(e) for e in reduced]
     result = f"({', '.join(values)},)" if len(values) > 1 else values[0]
     scalars = [_identifier(s) for s in kernel.symbols]
-    if not (kernel.into or any(isinstance(a, Pack) for a in kernel.args)):
-        lines = [decorator, f"def {kernel.name}({', '.join(args)}):", f'    """{doc}"""']
-        lines += [f"    {sym} = {printer.doprint(value)}" for sym, value in replacements]
-        lines.append(f"    return {result}")
+    body = [f"    {sym} = {printer.doprint(value)}" for sym, value in replacements]
+    body.append(f"    return {result}")
+    if form is not None:
+        # The body takes the phases; the kernel computes them (one sincos per angle).
+        phased = _phase_arguments(kernel, form)
+        angles = ", ".join(str(a) for a in form.angles)
+        lines = [config.decorator(inline=True), f"def _{kernel.name}_phases({', '.join(phased)}):",
+                 f'    """{kernel.name} of the unit phases e^(i angle) of {angles}."""']
+        lines += body + ["", "", decorator, f"def {kernel.name}({', '.join(args)}):",
+                         f'    """{doc}"""']
+        lines += _sincos_lines(form, "    ", reduced=False)
+        lines.append(f"    return _{kernel.name}_phases({', '.join(phased)})")
+    elif not (kernel.into or any(isinstance(a, Pack) for a in kernel.args)):
+        lines = [config.decorator(inline=spans), f"def {kernel.name}({', '.join(args)}):",
+                 f'    """{doc}"""'] + body
     else:
         # The body takes scalars; the packed/into entry point unpacks and is inlined at its
         # call site (a call passing arrays costs reference counting on every evaluation).
-        body = f"_{kernel.name}_scalars"
-        lines = [decorator, f"def {body}({', '.join(scalars)}):",
-                 f'    """{kernel.name} on scalar arguments."""']
-        lines += [f"    {sym} = {printer.doprint(value)}" for sym, value in replacements]
-        lines += [f"    return {result}", "", "", config.decorator(inline=True),
+        scalar_body = f"_{kernel.name}_scalars"
+        lines = [decorator, f"def {scalar_body}({', '.join(scalars)}):",
+                 f'    """{kernel.name} on scalar arguments."""'] + body
+        lines += ["", "", config.decorator(inline=True),
                   f"def {kernel.name}({', '.join(args)}):", f'    """{doc}"""']
         for pack in (a for a in kernel.args if isinstance(a, Pack)):
             lines += [f"    {_identifier(s)} = {pack.name}[{i}]"
                       for i, s in enumerate(pack.symbols)]
-        call = f"{body}({', '.join(scalars)})"
+        call = f"{scalar_body}({', '.join(scalars)})"
         if kernel.into and len(values) > 1:
             outs = ", ".join(f"{kernel.into}[{k}]" for k in range(len(values)))
             lines.append(f"    {outs} = {call}")
@@ -188,26 +271,116 @@ def kernel_source(kernel: Kernel, printer: NumbaPrinter, config: CodegenConfig =
             lines.append(f"    {kernel.into}[0] = {call}")
         else:
             lines.append(f"    return {call}")
-    if kernel.array:
+    if spans:
+        lines += ["", ""] + _span_loops(kernel, args, len(values), config, form)
+    elif kernel.array:
         lines += ["", ""] + _array_loop(kernel, args, len(values), decorator)
-    return "\n".join(lines)
+    return "\n".join(lines), form is not None
+
+
+def _per_point(kernel: Kernel, args: list[str]) -> list[str]:
+    """The array loop's per-point arguments (not packs, not shared)."""
+    return [name for a, name in zip(kernel.args, args)
+            if not isinstance(a, Pack) and a not in kernel.shared]
+
+
+def _indexed(kernel: Kernel, args: list[str], names=None) -> str:
+    """The call arguments at point i: per-point ones indexed, packs and shared ones whole."""
+    points = set(_per_point(kernel, args))
+    return ", ".join(name + "[i]" if name in points else name for name in (names or args))
+
+
+def _loop_doc(kernel: Kernel, args: list[str], width: int) -> str:
+    points = _per_point(kernel, args)
+    shape = f"(n, {width})" if width > 1 else "(n,)"
+    shared = [str(s) for s in kernel.shared]
+    once = f"; {', '.join(shared)}: one value for all points" if shared else ""
+    return f"{kernel.name} over 1-D arrays ({', '.join(points)}) of equal length n{once}; " \
+           f"out has shape {shape}"
 
 
 def _array_loop(kernel: Kernel, args: list[str], width: int, decorator: str) -> list[str]:
     """The kernel over 1-D arrays of its scalar arguments; packs are shared by all points."""
-    scalars = [name for a, name in zip(kernel.args, args) if not isinstance(a, Pack)]
-    shape = f"(n, {width})" if width > 1 else "(n,)"
+    points = _per_point(kernel, args)
+    if kernel.shared:
+        doc = _loop_doc(kernel, args, width) + "."
+    else:
+        doc = (f"{kernel.name} over 1-D arrays of equal length n; out has shape "
+               f"{'(n, ' + str(width) + ')' if width > 1 else '(n,)'}.")
     lines = [decorator, f"def {kernel.name}_array({', '.join(args)}, out):",
-             f'    """{kernel.name} over 1-D arrays of equal length n; out has shape {shape}."""',
-             f"    for i in range({scalars[0]}.shape[0]):"]
-    call = ", ".join(name + "[i]" if not isinstance(a, Pack) else name
-                     for a, name in zip(kernel.args, args))
-    call = f"{kernel.name}({call})"
+             f'    """{doc}"""', f"    for i in range({points[0]}.shape[0]):"]
+    call = f"{kernel.name}({_indexed(kernel, args)})"
     if width > 1:
         lines.append(f"        v = {call}")
         lines += [f"        out[i, {k}] = v[{k}]" for k in range(width)]
     else:
         lines.append(f"        out[i] = {call}")
+    return lines
+
+
+def _span_loops(kernel: Kernel, args: list[str], width: int, config: CodegenConfig,
+                form) -> list[str]:
+    """A vectorizable span loop and the array loop that runs it (on threads if parallel).
+
+    The span writes through a flat view of the C-contiguous out (a constant stride LLVM
+    vectorizes, where out[i, k] is a run-time stride) and calls only inlined, branch-free
+    code; with unit phases it counts the points whose angles are beyond the branch-free
+    sincos, and the array loop recomputes those through the scalar kernel.
+    """
+    points = _per_point(kernel, args)
+    span = f"_{kernel.name}_span"
+    far = f"(not abs({{0}}[i]) <= SINCOS_LIMIT)"
+    doc = (f"{kernel.name} at each point of a span, a loop LLVM vectorizes"
+           + ("; returns the count of points with an angle beyond SINCOS_LIMIT." if form
+              else "."))
+    lines = [config.decorator(), f"def {span}({', '.join(args)}, out):", f'    """{doc}"""']
+    lines += ["    flat = out.reshape(-1)"] if width > 1 else []
+    lines += ["    far = 0"] if form else []
+    lines.append(f"    for i in range({points[0]}.shape[0]):")
+    if form:
+        lines += _sincos_lines(form, "        ", reduced=True, index="[i]")
+        call = f"_{kernel.name}_phases({_indexed(kernel, args, _phase_arguments(kernel, form))})"
+    else:
+        call = f"{kernel.name}({_indexed(kernel, args)})"
+    if width > 1:
+        lines.append(f"        v = {call}")
+        lines += [f"        flat[{width} * i{f' + {k}' if k else ''}] = v[{k}]"
+                  for k in range(width)]
+    else:
+        lines.append(f"        out[i] = {call}")
+    if form:
+        lines.append("        far += " + " | ".join(far.format(a) for a in form.angles))
+        lines.append("    return far")
+    parallel = config.array_loops == "parallel"
+    doc = _loop_doc(kernel, args, width) + ", C-contiguous."
+    doc += (" From PARALLEL_MIN points, spans of PARALLEL_SPAN points run on numba's "
+            "threads." if parallel else "")
+    doc += (" Points with an angle beyond SINCOS_LIMIT (or not finite) go through the scalar "
+            "kernel." if form else "")
+    lines += ["", "", config.decorator(parallel=parallel),
+              f"def {kernel.name}_array({', '.join(args)}, out):", f'    """{doc}"""',
+              f"    n = {points[0]}.shape[0]"]
+    run = f"{span}({', '.join(args)}, out)"
+    sliced = ", ".join(name + "[lo:hi]" if name in points else name for name in args)
+    count = "far = " if form else ""
+    if parallel:
+        lines += ["    if n < PARALLEL_MIN:", f"        {count}{run}", "    else:"]
+        lines += ["        far = 0"] if form else []
+        lines += ["        for k in numba.prange((n + PARALLEL_SPAN - 1) // PARALLEL_SPAN):",
+                  "            lo = k * PARALLEL_SPAN",
+                  "            hi = min(n, lo + PARALLEL_SPAN)",
+                  f"            {'far += ' if form else ''}{span}({sliced}, out[lo:hi])"]
+    else:
+        lines.append(f"    {count}{run}")
+    if form:
+        inside = " and ".join(f"abs({a}[i]) <= SINCOS_LIMIT" for a in form.angles)
+        lines += ["    if far:", "        for i in range(n):", f"            if not ({inside}):"]
+        call = f"{kernel.name}({_indexed(kernel, args)})"
+        if width > 1:
+            lines.append(f"                v = {call}")
+            lines += [f"                out[i, {k}] = v[{k}]" for k in range(width)]
+        else:
+            lines.append(f"                out[i] = {call}")
     return lines
 
 
@@ -219,12 +392,14 @@ def source_hash(*texts: str) -> str:
 
 
 def module_source(derivation: Derivation, origin: str, sources: dict[str, str],
-                  config: CodegenConfig = DEFAULT) -> str:
+                  config: CodegenConfig | None = None) -> str:
     """One generated module: header, imports, pack constants, kernels in the record's order.
 
     ``sources``: {path: text} of everything the derivation's output depends on (its derive/
-    modules, transitively, and the generator); their hash goes into the header.
+    modules, transitively, and the generator); their hash goes into the header. ``config``:
+    the derivation's own (:func:`config_for`) unless given.
     """
+    config = config or config_for(derivation)
     printer = NumbaPrinter({"fully_qualified_modules": True, "standard": "python3"})
     header = [
         f'"""{derivation.title}.',
@@ -244,7 +419,13 @@ def module_source(derivation: Derivation, origin: str, sources: dict[str, str],
                  for k in derivation.kernels for a in k.args if isinstance(a, Pack)]
     constants += [f"{k.name.upper()}_SIZE = {len(k.outputs)}" for k in derivation.kernels
                   if k.into]
-    body = [kernel_source(k, printer, config) for k in derivation.kernels]
+    emitted = [_kernel(k, printer, config) for k in derivation.kernels]
+    body = [text for text, _ in emitted]
+    if config.array_loops == "parallel" and any(k.array for k in derivation.kernels):
+        constants += [f"PARALLEL_MIN = {config.parallel_min}",
+                      f"PARALLEL_SPAN = {max(1, config.parallel_min // 2)}  # points per task"]
+    if any(phases for _, phases in emitted):
+        body.insert(0, sincos_source(config.decorator(), config.decorator(inline=True)))
     head = "\n".join(header)
     if constants:
         head += "\n\n" + "\n".join(constants)

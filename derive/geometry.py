@@ -333,7 +333,8 @@ def _kernels(d, g_disk, f, normal, m, k):
     e = d.expressions
 
     def kernel(name, outs, doc, names=()):
-        d.kernels.append(Kernel(name, ARGS, tuple(outs), doc, tuple(names), array=True))
+        d.kernels.append(Kernel(name, ARGS, tuple(outs), doc, tuple(names), array=True,
+                                shared=(c, R)))
 
     xyz = ("x", "y", "z")
     kernel("surface_bare", e["surface_bare"], "X(theta) of the bare associate family.", xyz)
@@ -370,6 +371,8 @@ def derive(order: int = 1) -> Derivation:
     d = Derivation(
         name=f"geometry_n{order}",
         title=f"Enneper associate family of order n = {order} and its constrained motion",
+        # one sincos of phi and of theta per point, vectorized array loops on every core
+        codegen=dict(unit_phases=("phi", "theta"), array_loops="parallel"),
     )
     claims = d.claims
     integrand, primitive, g = weierstrass(order)

@@ -48,7 +48,8 @@ class Kernel:
     that derivatives of a composite never have to be expanded. ``into`` names an output
     array argument the kernel fills instead of returning a tuple (a system's right-hand
     side). ``array``: also emit ``<name>_array``, the kernel over 1-D arrays of its scalar
-    arguments (only where something uses it).
+    arguments (only where something uses it). ``shared``: arguments the array loop takes
+    as one value for all points, as it takes packs (e.g. a surface's scale c and R).
     """
 
     name: str
@@ -59,6 +60,7 @@ class Kernel:
     stages: tuple[tuple[tuple[sp.Symbol, sp.Expr], ...], ...] = ()
     into: str = ""
     array: bool = False
+    shared: tuple[sp.Symbol, ...] = ()
 
     @property
     def symbols(self) -> tuple[sp.Symbol, ...]:
@@ -77,6 +79,9 @@ class Kernel:
             raise ValueError(f"kernel {self.name}: duplicate arguments: {', '.join(repeated)}")
         if self.into and self.array:
             raise ValueError(f"kernel {self.name}: an `into` kernel has no array loop")
+        if self.shared and (not self.array or not set(self.shared) <= set(self.args)):
+            raise ValueError(f"kernel {self.name}: shared arguments need an array loop and "
+                             "must be plain arguments")
         known = set(self.symbols)
         for group in self.stages:
             for symbol, value in group:
@@ -114,6 +119,7 @@ class Derivation:
 
     name: str
     title: str
+    codegen: dict = field(default_factory=dict)  # the module's CodegenConfig fields, if not default
     expressions: dict[str, sp.Expr] = field(default_factory=dict)
     kernels: list[Kernel] = field(default_factory=list)
     claims: list[Claim] = field(default_factory=list)

@@ -36,18 +36,42 @@ def _flat(value, shape, size):
     return np.ascontiguousarray(np.broadcast_to(value, shape)).reshape(-1)
 
 
-def _evaluate(kernel: str, width: int, r, phi, theta, c, R, order):
-    values = [np.asarray(v, dtype=np.float64) for v in (r, phi, theta, c, R)]
-    shape = np.broadcast_shapes(*(v.shape for v in values))
-    # Checked on the inputs before broadcasting (same verdicts, no full-size temporaries).
-    if np.any(values[0] < 0):
+def _least(values):
+    """The smallest value ignoring NaN (NaN if all are): one pass, no temporary array."""
+    return np.fmin.reduce(values, axis=None) if values.size else np.nan
+
+
+def _refuse(r, c, R):
+    if _least(r) < 0:
         raise ValueError("r must be >= 0 (a polar radius on the reference disk)")
-    if np.any(values[3] <= 0) or np.any(values[4] <= 0):
+    if _least(c) <= 0 or _least(R) <= 0:
         raise ValueError("c and R must be > 0")
+
+
+def _evaluate(kernel: str, width: int, r, phi, theta, c, R, order):
+    """The kernel's array loop over the broadcast inputs. The loops take (c, R) as one value
+    for all points: the usual scalar c and R are passed as they are, and several values run
+    the loop once per distinct pair."""
+    points = [np.asarray(v, dtype=np.float64) for v in (r, phi, theta)]
+    c, R = (np.asarray(v, dtype=np.float64) for v in (c, R))
+    shape = np.broadcast_shapes(*(v.shape for v in points), c.shape, R.shape)
+    _refuse(points[0], c, R)  # on the inputs before broadcasting: no full-size temporaries
     size = int(np.prod(shape, dtype=np.int64))
-    flat = [_flat(v, shape, size) for v in values]
+    flat = [_flat(v, shape, size) for v in points]
     out = np.empty((size, width) if width > 1 else size)
-    getattr(_module(order), f"{kernel}_array")(*flat, out)
+    loop = getattr(_module(order), f"{kernel}_array")
+    if c.size == 1 and R.size == 1:
+        loop(*flat, float(c.reshape(-1)[0]), float(R.reshape(-1)[0]), out)
+    else:
+        pairs = np.stack([_flat(c, shape, size), _flat(R, shape, size)], axis=1)
+        unique, group = np.unique(pairs, axis=0, return_inverse=True)
+        by_pair = np.argsort(group.reshape(-1), kind="stable")
+        edges = np.searchsorted(group.reshape(-1)[by_pair], np.arange(len(unique) + 1))
+        for k, (ck, Rk) in enumerate(unique):
+            at = by_pair[edges[k]:edges[k + 1]]
+            part = np.empty((at.size, width) if width > 1 else at.size)
+            loop(*(v[at] for v in flat), float(ck), float(Rk), part)
+            out[at] = part
     return out.reshape(shape + ((width,) if width > 1 else ()))
 
 

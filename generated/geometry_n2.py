@@ -2,145 +2,474 @@
 
 GENERATED FILE: DO NOT EDIT. Regenerate with `enneper-sym regenerate`.
 Derivation: derive/geometry.py derive(order=2)
-Sources sha256: cd810957314c2025 (derive/codegen.py, derive/geometry.py, derive/phases.py, derive/record.py)
-SymPy 1.14.0; CodegenConfig(cse=True, cancellation_free=True, fastmath=False, error_model='numpy')
+Sources sha256: 98953dd828c37e34 (derive/codegen.py, derive/geometry.py, derive/phases.py, derive/record.py, derive/unit_phases.py)
+SymPy 1.14.0; CodegenConfig(cse=True, cancellation_free=True, fastmath=False, error_model='numpy', unit_phases=('phi', 'theta'), array_loops='parallel', parallel_min=16384)
 """
 
 import math
 
 import numba
 
+PARALLEL_MIN = 16384
+PARALLEL_SPAN = 8192  # points per task
+
+
+SINCOS_LIMIT = 1048576.0
+INVPIO2 = 0.6366197723675814
+PIO2_1 = 1.5707963267341256
+PIO2_2 = 6.077100506303966e-11
+PIO2_2T = 2.0222662487959506e-21
+PIO2_3 = 2.0222662487111665e-21
+PIO2_3T = 8.4784276603689e-32
+S1 = -0.16666666666666632
+S2 = 0.00833333333332249
+S3 = -0.0001984126982985795
+S4 = 2.7557313707070068e-06
+S5 = -2.5050760253406863e-08
+S6 = 1.58969099521155e-10
+C1 = 0.0416666666666666
+C2 = -0.001388888888887411
+C3 = 2.480158728947673e-05
+C4 = -2.7557314351390663e-07
+C5 = 2.087572321298175e-09
+C6 = -1.1359647557788195e-11
+
+
+@numba.njit(cache=True, error_model="numpy", inline='always')
+def _sincos_reduced(x):
+    """(sin x, cos x) for |x| <= SINCOS_LIMIT, branch-free (LLVM vectorizes it); < 1 ulp."""
+    fn = math.floor(x * INVPIO2 + 0.5)
+    t = x - fn * PIO2_1
+    w = fn * PIO2_2
+    r = t - w
+    w = fn * PIO2_2T - ((t - r) - w)
+    y0 = r - w
+    # third round, within 2^-50 |x| of a multiple of pi/2 (where t - w above was exact)
+    w3 = fn * PIO2_3
+    r3 = r - w3
+    w3 = fn * PIO2_3T - ((r - r3) - w3)
+    y3 = r3 - w3
+    deep = abs(y0) < abs(x) * 8.881784197001252e-16
+    r = r3 if deep else r
+    w = w3 if deep else w
+    y0 = y3 if deep else y0
+    y1 = (r - y0) - w
+    z = y0 * y0
+    zz = z * z
+    v = z * y0
+    rs = S2 + z * (S3 + z * S4) + z * zz * (S5 + z * S6)
+    s = y0 - ((z * (0.5 * y1 - v * rs) - y1) - v * S1)
+    rc = z * (C1 + z * (C2 + z * C3)) + zz * zz * (C4 + z * (C5 + z * C6))
+    hz = 0.5 * z
+    u = 1.0 - hz
+    c = u + (((1.0 - u) - hz) + (z * rc - y0 * y1))
+    quadrant = int(fn) & 3
+    odd = (quadrant & 1) == 1
+    sin_x = c if odd else s
+    cos_x = s if odd else c
+    sin_x = -sin_x if quadrant >= 2 else sin_x
+    cos_x = -cos_x if (quadrant == 1) | (quadrant == 2) else cos_x
+    return sin_x, cos_x
+
+
+@numba.njit(cache=True, error_model="numpy")
+def _sincos(x):
+    """(sin x, cos x) for every x: _sincos_reduced within SINCOS_LIMIT, libm beyond."""
+    if abs(x) <= SINCOS_LIMIT:
+        return _sincos_reduced(x)
+    return math.sin(x), math.cos(x)
+
+
+@numba.njit(cache=True, error_model="numpy", inline='always')
+def _surface_bare_phases(r, cos_phi, sin_phi, cos_theta, sin_theta, c, R):
+    """surface_bare of the unit phases e^(i angle) of phi, theta."""
+    cos_phi_theta = cos_phi*cos_theta - sin_phi*sin_theta
+    sin_phi_theta = cos_phi*sin_theta + cos_theta*sin_phi
+    cos_2phi = (cos_phi*cos_phi) - (sin_phi*sin_phi)
+    sin_2phi = 2.0*cos_phi*sin_phi
+    cos_3phi = cos_2phi*cos_phi - sin_2phi*sin_phi
+    sin_3phi = cos_2phi*sin_phi + cos_phi*sin_2phi
+    cos_4phi = cos_3phi*cos_phi - sin_3phi*sin_phi
+    sin_4phi = cos_3phi*sin_phi + cos_phi*sin_3phi
+    cos_5phi = cos_4phi*cos_phi - sin_4phi*sin_phi
+    sin_5phi = cos_4phi*sin_phi + cos_phi*sin_4phi
+    cos_5phi_theta = cos_5phi*cos_theta - sin_5phi*sin_theta
+    sin_5phi_theta = cos_5phi*sin_theta + cos_theta*sin_5phi
+    cos_3phi_theta = cos_3phi*cos_theta - sin_3phi*sin_theta
+    t0 = c*r
+    t1 = (0.2)*c*r**5/(R*R*R*R)
+    return (-cos_5phi_theta*t1 + cos_phi_theta*t0, -sin_5phi_theta*t1 - sin_phi_theta*t0, (0.6666666666666666)*c*cos_3phi_theta*(r*r*r)/(R*R),)
+
 
 @numba.njit(cache=True, error_model="numpy")
 def surface_bare(r, phi, theta, c, R):
-    """X(theta) of the bare associate family. Returns (x, y, z). 30 operations."""
-    t0 = phi + theta
-    t1 = c*r
-    t2 = 5.0*phi + theta
-    t3 = (0.2)*c*r**5/(R*R*R*R)
-    return (t1*math.cos(t0) - t3*math.cos(t2), -t1*math.sin(t0) - t3*math.sin(t2), (0.6666666666666666)*c*(r*r*r)*math.cos(3.0*phi + theta)/(R*R),)
+    """X(theta) of the bare associate family. Returns (x, y, z). 58 operations."""
+    sin_phi, cos_phi = _sincos(phi)
+    sin_theta, cos_theta = _sincos(theta)
+    return _surface_bare_phases(r, cos_phi, sin_phi, cos_theta, sin_theta, c, R)
 
 
 @numba.njit(cache=True, error_model="numpy")
-def surface_bare_array(r, phi, theta, c, R, out):
-    """surface_bare over 1-D arrays of equal length n; out has shape (n, 3)."""
+def _surface_bare_span(r, phi, theta, c, R, out):
+    """surface_bare at each point of a span, a loop LLVM vectorizes; returns the count of points with an angle beyond SINCOS_LIMIT."""
+    flat = out.reshape(-1)
+    far = 0
     for i in range(r.shape[0]):
-        v = surface_bare(r[i], phi[i], theta[i], c[i], R[i])
-        out[i, 0] = v[0]
-        out[i, 1] = v[1]
-        out[i, 2] = v[2]
+        sin_phi, cos_phi = _sincos_reduced(phi[i])
+        sin_theta, cos_theta = _sincos_reduced(theta[i])
+        v = _surface_bare_phases(r[i], cos_phi, sin_phi, cos_theta, sin_theta, c, R)
+        flat[3 * i] = v[0]
+        flat[3 * i + 1] = v[1]
+        flat[3 * i + 2] = v[2]
+        far += (not abs(phi[i]) <= SINCOS_LIMIT) | (not abs(theta[i]) <= SINCOS_LIMIT)
+    return far
+
+
+@numba.njit(cache=True, error_model="numpy", parallel=True)
+def surface_bare_array(r, phi, theta, c, R, out):
+    """surface_bare over 1-D arrays (r, phi, theta) of equal length n; c, R: one value for all points; out has shape (n, 3), C-contiguous. From PARALLEL_MIN points, spans of PARALLEL_SPAN points run on numba's threads. Points with an angle beyond SINCOS_LIMIT (or not finite) go through the scalar kernel."""
+    n = r.shape[0]
+    if n < PARALLEL_MIN:
+        far = _surface_bare_span(r, phi, theta, c, R, out)
+    else:
+        far = 0
+        for k in numba.prange((n + PARALLEL_SPAN - 1) // PARALLEL_SPAN):
+            lo = k * PARALLEL_SPAN
+            hi = min(n, lo + PARALLEL_SPAN)
+            far += _surface_bare_span(r[lo:hi], phi[lo:hi], theta[lo:hi], c, R, out[lo:hi])
+    if far:
+        for i in range(n):
+            if not (abs(phi[i]) <= SINCOS_LIMIT and abs(theta[i]) <= SINCOS_LIMIT):
+                v = surface_bare(r[i], phi[i], theta[i], c, R)
+                out[i, 0] = v[0]
+                out[i, 1] = v[1]
+                out[i, 2] = v[2]
+
+
+@numba.njit(cache=True, error_model="numpy", inline='always')
+def _surface_rigid_phases(r, cos_phi, sin_phi, cos_theta, sin_theta, c, R):
+    """surface_rigid of the unit phases e^(i angle) of phi, theta."""
+    cos_2phi = (cos_phi*cos_phi) - (sin_phi*sin_phi)
+    sin_2phi = 2.0*cos_phi*sin_phi
+    cos_3phi = cos_2phi*cos_phi - sin_2phi*sin_phi
+    sin_3phi = cos_2phi*sin_phi + cos_phi*sin_2phi
+    cos_4phi = cos_3phi*cos_phi - sin_3phi*sin_phi
+    sin_4phi = cos_3phi*sin_phi + cos_phi*sin_3phi
+    cos_5phi = cos_4phi*cos_phi - sin_4phi*sin_phi
+    sin_5phi = cos_4phi*sin_phi + cos_phi*sin_4phi
+    cos_2theta = (cos_theta*cos_theta) - (sin_theta*sin_theta)
+    sin_2theta = 2.0*cos_theta*sin_theta
+    cos_5phi_2theta = cos_2theta*cos_5phi - sin_2theta*sin_5phi
+    sin_5phi_2theta = cos_2theta*sin_5phi + cos_5phi*sin_2theta
+    cos_3phi_theta = cos_3phi*cos_theta - sin_3phi*sin_theta
+    t0 = c*r
+    t1 = (0.2)*c*r**5/(R*R*R*R)
+    return (-cos_5phi_2theta*t1 + cos_phi*t0, -sin_5phi_2theta*t1 - sin_phi*t0, (0.6666666666666666)*c*cos_3phi_theta*(r*r*r)/(R*R),)
 
 
 @numba.njit(cache=True, error_model="numpy")
 def surface_rigid(r, phi, theta, c, R):
-    """R_z(theta) X(theta): the constrained motion (radial tangent at the origin fixed). Returns (x, y, z). 30 operations."""
-    t0 = c*r
-    t1 = 5.0*phi + 2.0*theta
-    t2 = (0.2)*c*r**5/(R*R*R*R)
-    return (t0*math.cos(phi) - t2*math.cos(t1), -t0*math.sin(phi) - t2*math.sin(t1), (0.6666666666666666)*c*(r*r*r)*math.cos(3.0*phi + theta)/(R*R),)
+    """R_z(theta) X(theta): the constrained motion (radial tangent at the origin fixed). Returns (x, y, z). 57 operations."""
+    sin_phi, cos_phi = _sincos(phi)
+    sin_theta, cos_theta = _sincos(theta)
+    return _surface_rigid_phases(r, cos_phi, sin_phi, cos_theta, sin_theta, c, R)
 
 
 @numba.njit(cache=True, error_model="numpy")
-def surface_rigid_array(r, phi, theta, c, R, out):
-    """surface_rigid over 1-D arrays of equal length n; out has shape (n, 3)."""
+def _surface_rigid_span(r, phi, theta, c, R, out):
+    """surface_rigid at each point of a span, a loop LLVM vectorizes; returns the count of points with an angle beyond SINCOS_LIMIT."""
+    flat = out.reshape(-1)
+    far = 0
     for i in range(r.shape[0]):
-        v = surface_rigid(r[i], phi[i], theta[i], c[i], R[i])
-        out[i, 0] = v[0]
-        out[i, 1] = v[1]
-        out[i, 2] = v[2]
+        sin_phi, cos_phi = _sincos_reduced(phi[i])
+        sin_theta, cos_theta = _sincos_reduced(theta[i])
+        v = _surface_rigid_phases(r[i], cos_phi, sin_phi, cos_theta, sin_theta, c, R)
+        flat[3 * i] = v[0]
+        flat[3 * i + 1] = v[1]
+        flat[3 * i + 2] = v[2]
+        far += (not abs(phi[i]) <= SINCOS_LIMIT) | (not abs(theta[i]) <= SINCOS_LIMIT)
+    return far
+
+
+@numba.njit(cache=True, error_model="numpy", parallel=True)
+def surface_rigid_array(r, phi, theta, c, R, out):
+    """surface_rigid over 1-D arrays (r, phi, theta) of equal length n; c, R: one value for all points; out has shape (n, 3), C-contiguous. From PARALLEL_MIN points, spans of PARALLEL_SPAN points run on numba's threads. Points with an angle beyond SINCOS_LIMIT (or not finite) go through the scalar kernel."""
+    n = r.shape[0]
+    if n < PARALLEL_MIN:
+        far = _surface_rigid_span(r, phi, theta, c, R, out)
+    else:
+        far = 0
+        for k in numba.prange((n + PARALLEL_SPAN - 1) // PARALLEL_SPAN):
+            lo = k * PARALLEL_SPAN
+            hi = min(n, lo + PARALLEL_SPAN)
+            far += _surface_rigid_span(r[lo:hi], phi[lo:hi], theta[lo:hi], c, R, out[lo:hi])
+    if far:
+        for i in range(n):
+            if not (abs(phi[i]) <= SINCOS_LIMIT and abs(theta[i]) <= SINCOS_LIMIT):
+                v = surface_rigid(r[i], phi[i], theta[i], c, R)
+                out[i, 0] = v[0]
+                out[i, 1] = v[1]
+                out[i, 2] = v[2]
+
+
+@numba.njit(cache=True, error_model="numpy", inline='always')
+def _unit_normal_bare_phases(r, cos_phi, sin_phi, theta, c, R):
+    """unit_normal_bare of the unit phases e^(i angle) of phi."""
+    cos_2phi = (cos_phi*cos_phi) - (sin_phi*sin_phi)
+    sin_2phi = 2.0*cos_phi*sin_phi
+    t0 = (1.0/((R*R*R*R) + (r*r*r*r)))
+    t1 = (R*R)
+    t2 = (r*r)
+    t3 = 2.0*t0*t1*t2
+    return (cos_2phi*t3, sin_2phi*t3, t0*(-R + r)*(R + r)*(t1 + t2),)
 
 
 @numba.njit(cache=True, error_model="numpy")
 def unit_normal_bare(r, phi, theta, c, R):
-    """Unit normal of the bare family. Returns (x, y, z). 20 operations."""
-    t0 = 2.0*phi
-    t1 = (1.0/((R*R*R*R) + (r*r*r*r)))
-    t2 = (R*R)
-    t3 = (r*r)
-    t4 = 2.0*t1*t2*t3
-    return (t4*math.cos(t0), t4*math.sin(t0), t1*(-R + r)*(R + r)*(t2 + t3),)
+    """Unit normal of the bare family. Returns (x, y, z). 22 operations."""
+    sin_phi, cos_phi = _sincos(phi)
+    return _unit_normal_bare_phases(r, cos_phi, sin_phi, theta, c, R)
 
 
 @numba.njit(cache=True, error_model="numpy")
-def unit_normal_bare_array(r, phi, theta, c, R, out):
-    """unit_normal_bare over 1-D arrays of equal length n; out has shape (n, 3)."""
+def _unit_normal_bare_span(r, phi, theta, c, R, out):
+    """unit_normal_bare at each point of a span, a loop LLVM vectorizes; returns the count of points with an angle beyond SINCOS_LIMIT."""
+    flat = out.reshape(-1)
+    far = 0
     for i in range(r.shape[0]):
-        v = unit_normal_bare(r[i], phi[i], theta[i], c[i], R[i])
-        out[i, 0] = v[0]
-        out[i, 1] = v[1]
-        out[i, 2] = v[2]
+        sin_phi, cos_phi = _sincos_reduced(phi[i])
+        v = _unit_normal_bare_phases(r[i], cos_phi, sin_phi, theta[i], c, R)
+        flat[3 * i] = v[0]
+        flat[3 * i + 1] = v[1]
+        flat[3 * i + 2] = v[2]
+        far += (not abs(phi[i]) <= SINCOS_LIMIT)
+    return far
+
+
+@numba.njit(cache=True, error_model="numpy", parallel=True)
+def unit_normal_bare_array(r, phi, theta, c, R, out):
+    """unit_normal_bare over 1-D arrays (r, phi, theta) of equal length n; c, R: one value for all points; out has shape (n, 3), C-contiguous. From PARALLEL_MIN points, spans of PARALLEL_SPAN points run on numba's threads. Points with an angle beyond SINCOS_LIMIT (or not finite) go through the scalar kernel."""
+    n = r.shape[0]
+    if n < PARALLEL_MIN:
+        far = _unit_normal_bare_span(r, phi, theta, c, R, out)
+    else:
+        far = 0
+        for k in numba.prange((n + PARALLEL_SPAN - 1) // PARALLEL_SPAN):
+            lo = k * PARALLEL_SPAN
+            hi = min(n, lo + PARALLEL_SPAN)
+            far += _unit_normal_bare_span(r[lo:hi], phi[lo:hi], theta[lo:hi], c, R, out[lo:hi])
+    if far:
+        for i in range(n):
+            if not (abs(phi[i]) <= SINCOS_LIMIT):
+                v = unit_normal_bare(r[i], phi[i], theta[i], c, R)
+                out[i, 0] = v[0]
+                out[i, 1] = v[1]
+                out[i, 2] = v[2]
+
+
+@numba.njit(cache=True, error_model="numpy", inline='always')
+def _unit_normal_rigid_phases(r, cos_phi, sin_phi, cos_theta, sin_theta, c, R):
+    """unit_normal_rigid of the unit phases e^(i angle) of phi, theta."""
+    cos_2phi = (cos_phi*cos_phi) - (sin_phi*sin_phi)
+    sin_2phi = 2.0*cos_phi*sin_phi
+    cos_2phi_theta = cos_2phi*cos_theta - sin_2phi*sin_theta
+    sin_2phi_theta = cos_2phi*sin_theta + cos_theta*sin_2phi
+    t0 = (1.0/((R*R*R*R) + (r*r*r*r)))
+    t1 = (R*R)
+    t2 = (r*r)
+    t3 = 2.0*t0*t1*t2
+    return (cos_2phi_theta*t3, sin_2phi_theta*t3, t0*(-R + r)*(R + r)*(t1 + t2),)
 
 
 @numba.njit(cache=True, error_model="numpy")
 def unit_normal_rigid(r, phi, theta, c, R):
-    """Unit normal of the constrained motion. Returns (x, y, z). 21 operations."""
-    t0 = 2.0*phi + theta
-    t1 = (1.0/((R*R*R*R) + (r*r*r*r)))
-    t2 = (R*R)
-    t3 = (r*r)
-    t4 = 2.0*t1*t2*t3
-    return (t4*math.cos(t0), t4*math.sin(t0), t1*(-R + r)*(R + r)*(t2 + t3),)
+    """Unit normal of the constrained motion. Returns (x, y, z). 28 operations."""
+    sin_phi, cos_phi = _sincos(phi)
+    sin_theta, cos_theta = _sincos(theta)
+    return _unit_normal_rigid_phases(r, cos_phi, sin_phi, cos_theta, sin_theta, c, R)
 
 
 @numba.njit(cache=True, error_model="numpy")
-def unit_normal_rigid_array(r, phi, theta, c, R, out):
-    """unit_normal_rigid over 1-D arrays of equal length n; out has shape (n, 3)."""
+def _unit_normal_rigid_span(r, phi, theta, c, R, out):
+    """unit_normal_rigid at each point of a span, a loop LLVM vectorizes; returns the count of points with an angle beyond SINCOS_LIMIT."""
+    flat = out.reshape(-1)
+    far = 0
     for i in range(r.shape[0]):
-        v = unit_normal_rigid(r[i], phi[i], theta[i], c[i], R[i])
-        out[i, 0] = v[0]
-        out[i, 1] = v[1]
-        out[i, 2] = v[2]
+        sin_phi, cos_phi = _sincos_reduced(phi[i])
+        sin_theta, cos_theta = _sincos_reduced(theta[i])
+        v = _unit_normal_rigid_phases(r[i], cos_phi, sin_phi, cos_theta, sin_theta, c, R)
+        flat[3 * i] = v[0]
+        flat[3 * i + 1] = v[1]
+        flat[3 * i + 2] = v[2]
+        far += (not abs(phi[i]) <= SINCOS_LIMIT) | (not abs(theta[i]) <= SINCOS_LIMIT)
+    return far
+
+
+@numba.njit(cache=True, error_model="numpy", parallel=True)
+def unit_normal_rigid_array(r, phi, theta, c, R, out):
+    """unit_normal_rigid over 1-D arrays (r, phi, theta) of equal length n; c, R: one value for all points; out has shape (n, 3), C-contiguous. From PARALLEL_MIN points, spans of PARALLEL_SPAN points run on numba's threads. Points with an angle beyond SINCOS_LIMIT (or not finite) go through the scalar kernel."""
+    n = r.shape[0]
+    if n < PARALLEL_MIN:
+        far = _unit_normal_rigid_span(r, phi, theta, c, R, out)
+    else:
+        far = 0
+        for k in numba.prange((n + PARALLEL_SPAN - 1) // PARALLEL_SPAN):
+            lo = k * PARALLEL_SPAN
+            hi = min(n, lo + PARALLEL_SPAN)
+            far += _unit_normal_rigid_span(r[lo:hi], phi[lo:hi], theta[lo:hi], c, R, out[lo:hi])
+    if far:
+        for i in range(n):
+            if not (abs(phi[i]) <= SINCOS_LIMIT and abs(theta[i]) <= SINCOS_LIMIT):
+                v = unit_normal_rigid(r[i], phi[i], theta[i], c, R)
+                out[i, 0] = v[0]
+                out[i, 1] = v[1]
+                out[i, 2] = v[2]
+
+
+@numba.njit(cache=True, error_model="numpy", inline='always')
+def _bonnet_velocity_rigid_phases(r, cos_phi, sin_phi, cos_theta, sin_theta, c, R):
+    """bonnet_velocity_rigid of the unit phases e^(i angle) of phi, theta."""
+    cos_2phi = (cos_phi*cos_phi) - (sin_phi*sin_phi)
+    sin_2phi = 2.0*cos_phi*sin_phi
+    cos_3phi = cos_2phi*cos_phi - sin_2phi*sin_phi
+    sin_3phi = cos_2phi*sin_phi + cos_phi*sin_2phi
+    sin_3phi_theta = cos_3phi*sin_theta + cos_theta*sin_3phi
+    cos_4phi = cos_3phi*cos_phi - sin_3phi*sin_phi
+    sin_4phi = cos_3phi*sin_phi + cos_phi*sin_3phi
+    cos_5phi = cos_4phi*cos_phi - sin_4phi*sin_phi
+    sin_5phi = cos_4phi*sin_phi + cos_phi*sin_4phi
+    cos_2theta = (cos_theta*cos_theta) - (sin_theta*sin_theta)
+    sin_2theta = 2.0*cos_theta*sin_theta
+    cos_5phi_2theta = cos_2theta*cos_5phi - sin_2theta*sin_5phi
+    sin_5phi_2theta = cos_2theta*sin_5phi + cos_5phi*sin_2theta
+    t0 = (0.4)*c*r**5/(R*R*R*R)
+    return (sin_5phi_2theta*t0, -cos_5phi_2theta*t0, -0.6666666666666666*c*(r*r*r)*sin_3phi_theta/(R*R),)
 
 
 @numba.njit(cache=True, error_model="numpy")
 def bonnet_velocity_rigid(r, phi, theta, c, R):
-    """dX/dtheta of the constrained motion (the Bonnet tangent field). Returns (x, y, z). 25 operations."""
-    t0 = 5.0*phi + 2.0*theta
-    t1 = (0.4)*c*r**5/(R*R*R*R)
-    return (t1*math.sin(t0), -t1*math.cos(t0), -0.6666666666666666*c*(r*r*r)*math.sin(3.0*phi + theta)/(R*R),)
+    """dX/dtheta of the constrained motion (the Bonnet tangent field). Returns (x, y, z). 54 operations."""
+    sin_phi, cos_phi = _sincos(phi)
+    sin_theta, cos_theta = _sincos(theta)
+    return _bonnet_velocity_rigid_phases(r, cos_phi, sin_phi, cos_theta, sin_theta, c, R)
 
 
 @numba.njit(cache=True, error_model="numpy")
-def bonnet_velocity_rigid_array(r, phi, theta, c, R, out):
-    """bonnet_velocity_rigid over 1-D arrays of equal length n; out has shape (n, 3)."""
+def _bonnet_velocity_rigid_span(r, phi, theta, c, R, out):
+    """bonnet_velocity_rigid at each point of a span, a loop LLVM vectorizes; returns the count of points with an angle beyond SINCOS_LIMIT."""
+    flat = out.reshape(-1)
+    far = 0
     for i in range(r.shape[0]):
-        v = bonnet_velocity_rigid(r[i], phi[i], theta[i], c[i], R[i])
-        out[i, 0] = v[0]
-        out[i, 1] = v[1]
-        out[i, 2] = v[2]
+        sin_phi, cos_phi = _sincos_reduced(phi[i])
+        sin_theta, cos_theta = _sincos_reduced(theta[i])
+        v = _bonnet_velocity_rigid_phases(r[i], cos_phi, sin_phi, cos_theta, sin_theta, c, R)
+        flat[3 * i] = v[0]
+        flat[3 * i + 1] = v[1]
+        flat[3 * i + 2] = v[2]
+        far += (not abs(phi[i]) <= SINCOS_LIMIT) | (not abs(theta[i]) <= SINCOS_LIMIT)
+    return far
+
+
+@numba.njit(cache=True, error_model="numpy", parallel=True)
+def bonnet_velocity_rigid_array(r, phi, theta, c, R, out):
+    """bonnet_velocity_rigid over 1-D arrays (r, phi, theta) of equal length n; c, R: one value for all points; out has shape (n, 3), C-contiguous. From PARALLEL_MIN points, spans of PARALLEL_SPAN points run on numba's threads. Points with an angle beyond SINCOS_LIMIT (or not finite) go through the scalar kernel."""
+    n = r.shape[0]
+    if n < PARALLEL_MIN:
+        far = _bonnet_velocity_rigid_span(r, phi, theta, c, R, out)
+    else:
+        far = 0
+        for k in numba.prange((n + PARALLEL_SPAN - 1) // PARALLEL_SPAN):
+            lo = k * PARALLEL_SPAN
+            hi = min(n, lo + PARALLEL_SPAN)
+            far += _bonnet_velocity_rigid_span(r[lo:hi], phi[lo:hi], theta[lo:hi], c, R, out[lo:hi])
+    if far:
+        for i in range(n):
+            if not (abs(phi[i]) <= SINCOS_LIMIT and abs(theta[i]) <= SINCOS_LIMIT):
+                v = bonnet_velocity_rigid(r[i], phi[i], theta[i], c, R)
+                out[i, 0] = v[0]
+                out[i, 1] = v[1]
+                out[i, 2] = v[2]
+
+
+@numba.njit(cache=True, error_model="numpy", inline='always')
+def _tangents_rigid_phases(r, cos_phi, sin_phi, cos_theta, sin_theta, c, R):
+    """tangents_rigid of the unit phases e^(i angle) of phi, theta."""
+    cos_2phi = (cos_phi*cos_phi) - (sin_phi*sin_phi)
+    sin_2phi = 2.0*cos_phi*sin_phi
+    cos_3phi = cos_2phi*cos_phi - sin_2phi*sin_phi
+    sin_3phi = cos_2phi*sin_phi + cos_phi*sin_2phi
+    cos_3phi_theta = cos_3phi*cos_theta - sin_3phi*sin_theta
+    sin_3phi_theta = cos_3phi*sin_theta + cos_theta*sin_3phi
+    cos_4phi = cos_3phi*cos_phi - sin_3phi*sin_phi
+    sin_4phi = cos_3phi*sin_phi + cos_phi*sin_3phi
+    cos_5phi = cos_4phi*cos_phi - sin_4phi*sin_phi
+    sin_5phi = cos_4phi*sin_phi + cos_phi*sin_4phi
+    cos_2theta = (cos_theta*cos_theta) - (sin_theta*sin_theta)
+    sin_2theta = 2.0*cos_theta*sin_theta
+    cos_5phi_2theta = cos_2theta*cos_5phi - sin_2theta*sin_5phi
+    sin_5phi_2theta = cos_2theta*sin_5phi + cos_5phi*sin_2theta
+    t0 = c*cos_phi
+    t1 = (1.0/(R*R*R*R))
+    t2 = c*t1
+    t3 = (r*r*r*r)*t2
+    t4 = c*sin_phi
+    t5 = 2.0*c/(R*R)
+    t6 = r**5
+    return (-cos_5phi_2theta*t3 + t0, -sin_5phi_2theta*t3 - t4, cos_3phi_theta*(r*r)*t5, c*sin_5phi_2theta*t1*t6 - r*t4, -cos_5phi_2theta*t2*t6 - r*t0, -(r*r*r)*sin_3phi_theta*t5,)
 
 
 @numba.njit(cache=True, error_model="numpy")
 def tangents_rigid(r, phi, theta, c, R):
-    """X_r and X_phi of the constrained motion. Returns (x_r, y_r, z_r, x_phi, y_phi, z_phi). 44 operations."""
-    t0 = c*math.cos(phi)
-    t1 = 5.0*phi + 2.0*theta
-    t2 = math.cos(t1)
-    t3 = (1.0/(R*R*R*R))
-    t4 = c*t3
-    t5 = (r*r*r*r)*t4
-    t6 = c*math.sin(phi)
-    t7 = math.sin(t1)
-    t8 = 3.0*phi + theta
-    t9 = 2.0*c/(R*R)
-    t10 = r**5
-    return (t0 - t2*t5, -t5*t7 - t6, (r*r)*t9*math.cos(t8), c*t10*t3*t7 - r*t6, -r*t0 - t10*t2*t4, -(r*r*r)*t9*math.sin(t8),)
+    """X_r and X_phi of the constrained motion. Returns (x_r, y_r, z_r, x_phi, y_phi, z_phi). 73 operations."""
+    sin_phi, cos_phi = _sincos(phi)
+    sin_theta, cos_theta = _sincos(theta)
+    return _tangents_rigid_phases(r, cos_phi, sin_phi, cos_theta, sin_theta, c, R)
 
 
 @numba.njit(cache=True, error_model="numpy")
-def tangents_rigid_array(r, phi, theta, c, R, out):
-    """tangents_rigid over 1-D arrays of equal length n; out has shape (n, 6)."""
+def _tangents_rigid_span(r, phi, theta, c, R, out):
+    """tangents_rigid at each point of a span, a loop LLVM vectorizes; returns the count of points with an angle beyond SINCOS_LIMIT."""
+    flat = out.reshape(-1)
+    far = 0
     for i in range(r.shape[0]):
-        v = tangents_rigid(r[i], phi[i], theta[i], c[i], R[i])
-        out[i, 0] = v[0]
-        out[i, 1] = v[1]
-        out[i, 2] = v[2]
-        out[i, 3] = v[3]
-        out[i, 4] = v[4]
-        out[i, 5] = v[5]
+        sin_phi, cos_phi = _sincos_reduced(phi[i])
+        sin_theta, cos_theta = _sincos_reduced(theta[i])
+        v = _tangents_rigid_phases(r[i], cos_phi, sin_phi, cos_theta, sin_theta, c, R)
+        flat[6 * i] = v[0]
+        flat[6 * i + 1] = v[1]
+        flat[6 * i + 2] = v[2]
+        flat[6 * i + 3] = v[3]
+        flat[6 * i + 4] = v[4]
+        flat[6 * i + 5] = v[5]
+        far += (not abs(phi[i]) <= SINCOS_LIMIT) | (not abs(theta[i]) <= SINCOS_LIMIT)
+    return far
 
 
-@numba.njit(cache=True, error_model="numpy")
+@numba.njit(cache=True, error_model="numpy", parallel=True)
+def tangents_rigid_array(r, phi, theta, c, R, out):
+    """tangents_rigid over 1-D arrays (r, phi, theta) of equal length n; c, R: one value for all points; out has shape (n, 6), C-contiguous. From PARALLEL_MIN points, spans of PARALLEL_SPAN points run on numba's threads. Points with an angle beyond SINCOS_LIMIT (or not finite) go through the scalar kernel."""
+    n = r.shape[0]
+    if n < PARALLEL_MIN:
+        far = _tangents_rigid_span(r, phi, theta, c, R, out)
+    else:
+        far = 0
+        for k in numba.prange((n + PARALLEL_SPAN - 1) // PARALLEL_SPAN):
+            lo = k * PARALLEL_SPAN
+            hi = min(n, lo + PARALLEL_SPAN)
+            far += _tangents_rigid_span(r[lo:hi], phi[lo:hi], theta[lo:hi], c, R, out[lo:hi])
+    if far:
+        for i in range(n):
+            if not (abs(phi[i]) <= SINCOS_LIMIT and abs(theta[i]) <= SINCOS_LIMIT):
+                v = tangents_rigid(r[i], phi[i], theta[i], c, R)
+                out[i, 0] = v[0]
+                out[i, 1] = v[1]
+                out[i, 2] = v[2]
+                out[i, 3] = v[3]
+                out[i, 4] = v[4]
+                out[i, 5] = v[5]
+
+
+@numba.njit(cache=True, error_model="numpy", inline='always')
 def metric(r, phi, theta, c, R):
     """g_rr, g_rphi, g_phiphi (independent of theta). Returns (g_rr, g_rphi, g_phiphi). 9 operations."""
     t0 = (c*c)*((1.0 + (r*r*r*r)/(R*R*R*R))*(1.0 + (r*r*r*r)/(R*R*R*R)))
@@ -148,35 +477,89 @@ def metric(r, phi, theta, c, R):
 
 
 @numba.njit(cache=True, error_model="numpy")
-def metric_array(r, phi, theta, c, R, out):
-    """metric over 1-D arrays of equal length n; out has shape (n, 3)."""
+def _metric_span(r, phi, theta, c, R, out):
+    """metric at each point of a span, a loop LLVM vectorizes."""
+    flat = out.reshape(-1)
     for i in range(r.shape[0]):
-        v = metric(r[i], phi[i], theta[i], c[i], R[i])
-        out[i, 0] = v[0]
-        out[i, 1] = v[1]
-        out[i, 2] = v[2]
+        v = metric(r[i], phi[i], theta[i], c, R)
+        flat[3 * i] = v[0]
+        flat[3 * i + 1] = v[1]
+        flat[3 * i + 2] = v[2]
+
+
+@numba.njit(cache=True, error_model="numpy", parallel=True)
+def metric_array(r, phi, theta, c, R, out):
+    """metric over 1-D arrays (r, phi, theta) of equal length n; c, R: one value for all points; out has shape (n, 3), C-contiguous. From PARALLEL_MIN points, spans of PARALLEL_SPAN points run on numba's threads."""
+    n = r.shape[0]
+    if n < PARALLEL_MIN:
+        _metric_span(r, phi, theta, c, R, out)
+    else:
+        for k in numba.prange((n + PARALLEL_SPAN - 1) // PARALLEL_SPAN):
+            lo = k * PARALLEL_SPAN
+            hi = min(n, lo + PARALLEL_SPAN)
+            _metric_span(r[lo:hi], phi[lo:hi], theta[lo:hi], c, R, out[lo:hi])
+
+
+@numba.njit(cache=True, error_model="numpy", inline='always')
+def _second_fundamental_form_phases(r, cos_phi, sin_phi, cos_theta, sin_theta, c, R):
+    """second_fundamental_form of the unit phases e^(i angle) of phi, theta."""
+    cos_2phi = (cos_phi*cos_phi) - (sin_phi*sin_phi)
+    sin_2phi = 2.0*cos_phi*sin_phi
+    cos_3phi = cos_2phi*cos_phi - sin_2phi*sin_phi
+    sin_3phi = cos_2phi*sin_phi + cos_phi*sin_2phi
+    cos_3phi_theta = cos_3phi*cos_theta - sin_3phi*sin_theta
+    sin_3phi_theta = cos_3phi*sin_theta + cos_theta*sin_3phi
+    t0 = 4.0*c/(R*R)
+    t1 = cos_3phi_theta*t0
+    return (-r*t1, (r*r)*sin_3phi_theta*t0, (r*r*r)*t1,)
 
 
 @numba.njit(cache=True, error_model="numpy")
 def second_fundamental_form(r, phi, theta, c, R):
-    """b_rr, b_rphi, b_phiphi in the paper's polar coordinates. Returns (b_rr, b_rphi, b_phiphi). 15 operations."""
-    t0 = 3.0*phi + theta
-    t1 = 4.0*c/(R*R)
-    t2 = t1*math.cos(t0)
-    return (-r*t2, (r*r)*t1*math.sin(t0), (r*r*r)*t2,)
+    """b_rr, b_rphi, b_phiphi in the paper's polar coordinates. Returns (b_rr, b_rphi, b_phiphi). 28 operations."""
+    sin_phi, cos_phi = _sincos(phi)
+    sin_theta, cos_theta = _sincos(theta)
+    return _second_fundamental_form_phases(r, cos_phi, sin_phi, cos_theta, sin_theta, c, R)
 
 
 @numba.njit(cache=True, error_model="numpy")
-def second_fundamental_form_array(r, phi, theta, c, R, out):
-    """second_fundamental_form over 1-D arrays of equal length n; out has shape (n, 3)."""
+def _second_fundamental_form_span(r, phi, theta, c, R, out):
+    """second_fundamental_form at each point of a span, a loop LLVM vectorizes; returns the count of points with an angle beyond SINCOS_LIMIT."""
+    flat = out.reshape(-1)
+    far = 0
     for i in range(r.shape[0]):
-        v = second_fundamental_form(r[i], phi[i], theta[i], c[i], R[i])
-        out[i, 0] = v[0]
-        out[i, 1] = v[1]
-        out[i, 2] = v[2]
+        sin_phi, cos_phi = _sincos_reduced(phi[i])
+        sin_theta, cos_theta = _sincos_reduced(theta[i])
+        v = _second_fundamental_form_phases(r[i], cos_phi, sin_phi, cos_theta, sin_theta, c, R)
+        flat[3 * i] = v[0]
+        flat[3 * i + 1] = v[1]
+        flat[3 * i + 2] = v[2]
+        far += (not abs(phi[i]) <= SINCOS_LIMIT) | (not abs(theta[i]) <= SINCOS_LIMIT)
+    return far
 
 
-@numba.njit(cache=True, error_model="numpy")
+@numba.njit(cache=True, error_model="numpy", parallel=True)
+def second_fundamental_form_array(r, phi, theta, c, R, out):
+    """second_fundamental_form over 1-D arrays (r, phi, theta) of equal length n; c, R: one value for all points; out has shape (n, 3), C-contiguous. From PARALLEL_MIN points, spans of PARALLEL_SPAN points run on numba's threads. Points with an angle beyond SINCOS_LIMIT (or not finite) go through the scalar kernel."""
+    n = r.shape[0]
+    if n < PARALLEL_MIN:
+        far = _second_fundamental_form_span(r, phi, theta, c, R, out)
+    else:
+        far = 0
+        for k in numba.prange((n + PARALLEL_SPAN - 1) // PARALLEL_SPAN):
+            lo = k * PARALLEL_SPAN
+            hi = min(n, lo + PARALLEL_SPAN)
+            far += _second_fundamental_form_span(r[lo:hi], phi[lo:hi], theta[lo:hi], c, R, out[lo:hi])
+    if far:
+        for i in range(n):
+            if not (abs(phi[i]) <= SINCOS_LIMIT and abs(theta[i]) <= SINCOS_LIMIT):
+                v = second_fundamental_form(r[i], phi[i], theta[i], c, R)
+                out[i, 0] = v[0]
+                out[i, 1] = v[1]
+                out[i, 2] = v[2]
+
+
+@numba.njit(cache=True, error_model="numpy", inline='always')
 def curvatures(r, phi, theta, c, R):
     """H, K and the principal curvatures c_+ >= c_-. Returns (H, K, c_plus, c_minus). 13 operations."""
     t0 = 4.0*r/((R*R)*c*((1.0 + (r*r*r*r)/(R*R*R*R))*(1.0 + (r*r*r*r)/(R*R*R*R))))
@@ -184,26 +567,72 @@ def curvatures(r, phi, theta, c, R):
 
 
 @numba.njit(cache=True, error_model="numpy")
-def curvatures_array(r, phi, theta, c, R, out):
-    """curvatures over 1-D arrays of equal length n; out has shape (n, 4)."""
+def _curvatures_span(r, phi, theta, c, R, out):
+    """curvatures at each point of a span, a loop LLVM vectorizes."""
+    flat = out.reshape(-1)
     for i in range(r.shape[0]):
-        v = curvatures(r[i], phi[i], theta[i], c[i], R[i])
-        out[i, 0] = v[0]
-        out[i, 1] = v[1]
-        out[i, 2] = v[2]
-        out[i, 3] = v[3]
+        v = curvatures(r[i], phi[i], theta[i], c, R)
+        flat[4 * i] = v[0]
+        flat[4 * i + 1] = v[1]
+        flat[4 * i + 2] = v[2]
+        flat[4 * i + 3] = v[3]
+
+
+@numba.njit(cache=True, error_model="numpy", parallel=True)
+def curvatures_array(r, phi, theta, c, R, out):
+    """curvatures over 1-D arrays (r, phi, theta) of equal length n; c, R: one value for all points; out has shape (n, 4), C-contiguous. From PARALLEL_MIN points, spans of PARALLEL_SPAN points run on numba's threads."""
+    n = r.shape[0]
+    if n < PARALLEL_MIN:
+        _curvatures_span(r, phi, theta, c, R, out)
+    else:
+        for k in numba.prange((n + PARALLEL_SPAN - 1) // PARALLEL_SPAN):
+            lo = k * PARALLEL_SPAN
+            hi = min(n, lo + PARALLEL_SPAN)
+            _curvatures_span(r[lo:hi], phi[lo:hi], theta[lo:hi], c, R, out[lo:hi])
+
+
+@numba.njit(cache=True, error_model="numpy", inline='always')
+def _principal_direction_angle_phases(r, cos_phi, sin_phi, cos_theta, sin_theta, c, R):
+    """principal_direction_angle of the unit phases e^(i angle) of phi, theta."""
+    cos_phi_theta = cos_phi*cos_theta - sin_phi*sin_theta
+    sin_phi_theta = cos_phi*sin_theta + cos_theta*sin_phi
+    t0 = 4.0*c*r/(R*R)
+    return (0.5)*math.atan2(sin_phi_theta*t0, -cos_phi_theta*t0)
 
 
 @numba.njit(cache=True, error_model="numpy")
 def principal_direction_angle(r, phi, theta, c, R):
-    """Angle of the maximum principal direction from the reference phi = 0 axis. 12 operations."""
-    t0 = phi + theta
-    t1 = 4.0*c*r/(R*R)
-    return (0.5)*math.atan2(t1*math.sin(t0), -t1*math.cos(t0))
+    """Angle of the maximum principal direction from the reference phi = 0 axis. 15 operations."""
+    sin_phi, cos_phi = _sincos(phi)
+    sin_theta, cos_theta = _sincos(theta)
+    return _principal_direction_angle_phases(r, cos_phi, sin_phi, cos_theta, sin_theta, c, R)
 
 
 @numba.njit(cache=True, error_model="numpy")
-def principal_direction_angle_array(r, phi, theta, c, R, out):
-    """principal_direction_angle over 1-D arrays of equal length n; out has shape (n,)."""
+def _principal_direction_angle_span(r, phi, theta, c, R, out):
+    """principal_direction_angle at each point of a span, a loop LLVM vectorizes; returns the count of points with an angle beyond SINCOS_LIMIT."""
+    far = 0
     for i in range(r.shape[0]):
-        out[i] = principal_direction_angle(r[i], phi[i], theta[i], c[i], R[i])
+        sin_phi, cos_phi = _sincos_reduced(phi[i])
+        sin_theta, cos_theta = _sincos_reduced(theta[i])
+        out[i] = _principal_direction_angle_phases(r[i], cos_phi, sin_phi, cos_theta, sin_theta, c, R)
+        far += (not abs(phi[i]) <= SINCOS_LIMIT) | (not abs(theta[i]) <= SINCOS_LIMIT)
+    return far
+
+
+@numba.njit(cache=True, error_model="numpy", parallel=True)
+def principal_direction_angle_array(r, phi, theta, c, R, out):
+    """principal_direction_angle over 1-D arrays (r, phi, theta) of equal length n; c, R: one value for all points; out has shape (n,), C-contiguous. From PARALLEL_MIN points, spans of PARALLEL_SPAN points run on numba's threads. Points with an angle beyond SINCOS_LIMIT (or not finite) go through the scalar kernel."""
+    n = r.shape[0]
+    if n < PARALLEL_MIN:
+        far = _principal_direction_angle_span(r, phi, theta, c, R, out)
+    else:
+        far = 0
+        for k in numba.prange((n + PARALLEL_SPAN - 1) // PARALLEL_SPAN):
+            lo = k * PARALLEL_SPAN
+            hi = min(n, lo + PARALLEL_SPAN)
+            far += _principal_direction_angle_span(r[lo:hi], phi[lo:hi], theta[lo:hi], c, R, out[lo:hi])
+    if far:
+        for i in range(n):
+            if not (abs(phi[i]) <= SINCOS_LIMIT and abs(theta[i]) <= SINCOS_LIMIT):
+                out[i] = principal_direction_angle(r[i], phi[i], theta[i], c, R)

@@ -2,8 +2,8 @@
 
 GENERATED FILE: DO NOT EDIT. Regenerate with `enneper-sym regenerate`.
 Derivation: derive/mathieu.py derive()
-Sources sha256: c7d1d503ff660dd7 (derive/__init__.py, derive/codegen.py, derive/geometry.py, derive/magnet.py, derive/mathieu.py, derive/phases.py, derive/record.py)
-SymPy 1.14.0; CodegenConfig(cse=True, cancellation_free=True, fastmath=False, error_model='numpy')
+Sources sha256: f725eb9667dfd22d (derive/__init__.py, derive/codegen.py, derive/geometry.py, derive/magnet.py, derive/mathieu.py, derive/phases.py, derive/record.py, derive/unit_phases.py)
+SymPy 1.14.0; CodegenConfig(cse=True, cancellation_free=True, fastmath=False, error_model='numpy', unit_phases=(), array_loops='plain', parallel_min=16384)
 """
 
 import math

@@ -63,7 +63,7 @@ def _call(module, kernel, values):
     args = [np.array([values[s] for s in a.symbols]) if isinstance(a, Pack) else values[a]
             for a in kernel.args]
     if kernel.array:  # the loop the runtime calls (its compiled specialisation is shared)
-        columns = [np.array([values[a]]) if not isinstance(a, Pack) else arg
+        columns = [arg if isinstance(a, Pack) or a in kernel.shared else np.array([values[a]])
                    for a, arg in zip(kernel.args, args)]
         out = np.empty((1, len(kernel.outputs))) if len(kernel.outputs) > 1 else np.empty(1)
         getattr(module, f"{kernel.name}_array")(*columns, out)

@@ -60,7 +60,10 @@ def test_header_names_source_versions_config_and_hash(geometry_files):
     head = geometry_files["geometry_n1.py"].split('"""')[1]
     assert "GENERATED FILE: DO NOT EDIT" in head
     assert "derive/geometry.py derive(order=1)" in head
-    assert f"SymPy {sp.__version__}; {codegen.DEFAULT}" in head
+    from enneper_sym.derive import geometry
+
+    config = codegen.config_for(geometry.derive(1))
+    assert config.unit_phases and f"SymPy {sp.__version__}; {config}" in head
     # the hash covers the derivation, what it imports from derive/ and the generator
     sources = head.split("Sources sha256: ")[1].split("\n")[0]
     for label in ("derive/geometry.py", "derive/phases.py", "derive/codegen.py",

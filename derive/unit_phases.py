@@ -1,0 +1,197 @@
+"""Unit-phase emission: sin/cos of integer angle combinations from one sincos per angle.
+
+The derivations hold the angles as unit phases ``p = e^{i phi}``, ``q = e^{i theta}`` and
+print their results as ``cos``/``sin`` of integer combinations (``cos(3 phi + 2 theta)``).
+:func:`unit_phase_form` turns those back into products of powers of the phases: each
+angle's ``(cos, sin)`` enters once, ``p^k = p^(k-1) p`` and ``p^a q^b`` are complex
+multiplications written out in real arithmetic. A kernel then costs one sincos per angle
+instead of one per combination, and no argument ``3 phi + 2 theta`` is ever rounded.
+
+Accuracy. ``|p| = 1``; a complex product in floating point has a normwise relative error of
+at most ``sqrt(5) u`` (Brent, Percival, Zimmermann 2007; ``u = 2^-53``) and the phases enter
+with ``|p_computed - p| <= sqrt(2) u``, so ``p^a q^b`` is within about
+``((|a| + |b|) sqrt(2) + (|a| + |b| - 1) sqrt(5)) u`` of the exact value in absolute terms:
+for the third powers here at most ``16 u``, independent of the angles' size (a libm call on
+a rounded ``3 phi + 2 theta`` of size 25 is already ``8 u`` off). Near ``theta = m pi``,
+``Im q^k = Im q^(k-1) cos + Re q^(k-1) sin`` adds terms of one sign, so ``sin k theta``
+keeps its relative accuracy there (k ulp).
+
+The sincos. This machine's Numba has no vector math library (no SVML), so a ``math.sin``
+call stops LLVM from vectorizing a loop. :data:`SINCOS` is a branch-free ``sin``/``cos``
+that LLVM vectorizes: fdlibm's Cody-Waite reduction by pi/2 (its constants, 118 bits of
+pi/2, and a third round of 151 bits selected near multiples of pi/2, where the second
+round's subtraction was exact), then fdlibm's ``__kernel_sin``/``__kernel_cos`` (FreeBSD's
+forms, < 1 ulp on ``[-pi/4, pi/4]`` with the reduction's tail). It holds for
+``|x| <= SINCOS_LIMIT = 2^20`` (the multiples of pi/2 are then exact products); the array
+loops count the points beyond, or not finite, and recompute them through ``math.sin``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import sympy as sp
+
+SINCOS_LIMIT = 2.0**20
+
+# fdlibm's constants, bit for bit (e_rem_pio2.c, k_sin.c, k_cos.c).
+_CONSTANTS = (
+    ("INVPIO2", "0x1.45f306dc9c883p-1"),  # 2/pi
+    ("PIO2_1", "0x1.921fb54400000p+0"),  # first 33 bits of pi/2
+    ("PIO2_2", "0x1.0b4611a600000p-34"),  # second 33 bits of pi/2
+    ("PIO2_2T", "0x1.3198a2e037073p-69"),  # pi/2 - PIO2_1 - PIO2_2
+    ("PIO2_3", "0x1.3198a2e000000p-69"),  # third 33 bits of pi/2
+    ("PIO2_3T", "0x1.b839a252049c1p-104"),  # pi/2 - PIO2_1 - PIO2_2 - PIO2_3
+    ("S1", "-0x1.5555555555549p-3"), ("S2", "0x1.111111110f8a6p-7"),
+    ("S3", "-0x1.a01a019c161d5p-13"), ("S4", "0x1.71de357b1fe7dp-19"),
+    ("S5", "-0x1.ae5e68a2b9cebp-26"), ("S6", "0x1.5d93a5acfd57cp-33"),
+    ("C1", "0x1.555555555554cp-5"), ("C2", "-0x1.6c16c16c15177p-10"),
+    ("C3", "0x1.a01a019cb1590p-16"), ("C4", "-0x1.27e4f809c52adp-22"),
+    ("C5", "0x1.1ee9ebdb4b1c4p-29"), ("C6", "-0x1.8fae9be8838d4p-37"),
+)
+
+_SINCOS_BODY = '''
+def _sincos_reduced(x):
+    """(sin x, cos x) for |x| <= SINCOS_LIMIT, branch-free (LLVM vectorizes it); < 1 ulp."""
+    fn = math.floor(x * INVPIO2 + 0.5)
+    t = x - fn * PIO2_1
+    w = fn * PIO2_2
+    r = t - w
+    w = fn * PIO2_2T - ((t - r) - w)
+    y0 = r - w
+    # third round, within 2^-50 |x| of a multiple of pi/2 (where t - w above was exact)
+    w3 = fn * PIO2_3
+    r3 = r - w3
+    w3 = fn * PIO2_3T - ((r - r3) - w3)
+    y3 = r3 - w3
+    deep = abs(y0) < abs(x) * 8.881784197001252e-16
+    r = r3 if deep else r
+    w = w3 if deep else w
+    y0 = y3 if deep else y0
+    y1 = (r - y0) - w
+    z = y0 * y0
+    zz = z * z
+    v = z * y0
+    rs = S2 + z * (S3 + z * S4) + z * zz * (S5 + z * S6)
+    s = y0 - ((z * (0.5 * y1 - v * rs) - y1) - v * S1)
+    rc = z * (C1 + z * (C2 + z * C3)) + zz * zz * (C4 + z * (C5 + z * C6))
+    hz = 0.5 * z
+    u = 1.0 - hz
+    c = u + (((1.0 - u) - hz) + (z * rc - y0 * y1))
+    quadrant = int(fn) & 3
+    odd = (quadrant & 1) == 1
+    sin_x = c if odd else s
+    cos_x = s if odd else c
+    sin_x = -sin_x if quadrant >= 2 else sin_x
+    cos_x = -cos_x if (quadrant == 1) | (quadrant == 2) else cos_x
+    return sin_x, cos_x
+
+
+{plain}
+def _sincos(x):
+    """(sin x, cos x) for every x: _sincos_reduced within SINCOS_LIMIT, libm beyond."""
+    if abs(x) <= SINCOS_LIMIT:
+        return _sincos_reduced(x)
+    return math.sin(x), math.cos(x)'''
+
+
+def sincos_source(plain: str, inline: str) -> str:
+    """The constants and the two sincos functions, under the given decorators."""
+    lines = [f"SINCOS_LIMIT = {SINCOS_LIMIT!r}"]
+    lines += [f"{name} = {float.fromhex(value)!r}" for name, value in _CONSTANTS]
+    return "\n".join(lines) + "\n\n\n" + inline + _SINCOS_BODY.format(plain=plain)
+
+
+def cos_sin(angle) -> tuple[sp.Symbol, sp.Symbol]:
+    """The symbols an angle's own phase is passed as."""
+    return sp.Symbol(f"cos_{angle}", real=True), sp.Symbol(f"sin_{angle}", real=True)
+
+
+def combination(arg, angles) -> tuple[int, ...] | None:
+    """Integer coefficients of ``arg`` over ``angles``; None if it is not such a combination."""
+    arg = sp.sympify(arg)
+    if not arg.free_symbols or not arg.free_symbols <= set(angles):
+        return None
+    poly = sp.Poly(arg, *angles)
+    if poly.total_degree() != 1 or poly.coeff_monomial(1) != 0:
+        return None
+    coefficients = [poly.coeff_monomial(a) for a in angles]
+    if not all(k.is_Integer for k in coefficients):
+        return None
+    return tuple(int(k) for k in coefficients)
+
+
+def _name(combo, angles) -> str:
+    """3 phi - theta -> '3phi_mtheta'."""
+    parts = [("m" if k < 0 else "") + (str(abs(k)) if abs(k) != 1 else "") + str(a)
+             for k, a in zip(combo, angles) if k]
+    return "_".join(parts)
+
+
+@dataclass(frozen=True)
+class PhaseForm:
+    """Expressions with the angles' trig replaced by phase components, and their definitions."""
+
+    angles: tuple[sp.Symbol, ...]  # the angles whose (cos, sin) the expressions need
+    lines: tuple[tuple[sp.Symbol, sp.Expr], ...]  # powers and products, in order
+    expressions: tuple[sp.Expr, ...]
+
+
+class _Builder:
+    def __init__(self, angles):
+        self.angles = tuple(angles)
+        self.lines: list[tuple[sp.Symbol, sp.Expr]] = []
+        self.known: dict[tuple[int, ...], tuple[sp.Symbol, sp.Symbol]] = {}
+
+    def unit(self, combo):
+        """(cos, sin) of e^{i combo . angles}; the first nonzero entry of combo is > 0."""
+        if combo in self.known:
+            return self.known[combo]
+        nonzero = [j for j, k in enumerate(combo) if k]
+        last = nonzero[-1]
+        name = _name(combo, self.angles)
+        c, s = sp.Symbol(f"cos_{name}", real=True), sp.Symbol(f"sin_{name}", real=True)
+        self.known[combo] = (c, s)
+        if len(nonzero) == 1 and combo[last] == 1:
+            return c, s  # the angle's own phase, an input
+        if len(nonzero) == 1:  # p^k = p^(k-1) p
+            head = tuple(k - (j == last) for j, k in enumerate(combo))
+            tail = tuple(int(j == last) for j in range(len(combo)))
+            sign = 1
+        else:  # p^a q^b = p^a (q^|b| or its conjugate)
+            head = tuple(0 if j == last else k for j, k in enumerate(combo))
+            tail = tuple(abs(k) if j == last else 0 for j, k in enumerate(combo))
+            sign = 1 if combo[last] > 0 else -1
+        (hc, hs), (tc, ts) = self.unit(head), self.unit(tail)
+        ts = sign * ts
+        self.lines += [(c, hc * tc - hs * ts), (s, hs * tc + hc * ts)]
+        return c, s
+
+
+def unit_phase_form(expressions, angles) -> PhaseForm:
+    """Replace every sin/cos of an integer combination of ``angles`` by a phase component.
+
+    Other trig functions (e.g. a half angle) are left as they are. Only the powers and
+    products something uses are kept.
+    """
+    angles = tuple(angles)
+    builder = _Builder(angles)
+    expressions = [sp.sympify(e) for e in expressions]
+    atoms = set().union(*(e.atoms(sp.sin, sp.cos) for e in expressions))
+    mapping = {}
+    for atom in sorted(atoms, key=sp.default_sort_key):
+        combo = combination(atom.args[0], angles)
+        if combo is None:
+            continue
+        sign = 1 if next(k for k in combo if k) > 0 else -1
+        c, s = builder.unit(tuple(sign * k for k in combo))
+        mapping[atom] = c if isinstance(atom, sp.cos) else sign * s
+    replaced = tuple(e.xreplace(mapping) for e in expressions)
+    needed = set().union(*(e.free_symbols for e in replaced))
+    kept = []
+    for symbol, value in reversed(builder.lines):
+        if symbol in needed:
+            kept.append((symbol, value))
+            needed |= value.free_symbols
+    used = tuple(a for a in angles if set(cos_sin(a)) & needed)
+    return PhaseForm(used, tuple(reversed(kept)), replaced)

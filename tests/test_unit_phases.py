@@ -1,0 +1,167 @@
+"""The unit-phase emission keeps its accuracy where it is hard.
+
+The geometry kernels are emitted through the unit phases (one sincos of phi and of theta,
+their powers and products as complex multiplications, see derive/unit_phases.py) and run as
+vectorized, threaded array loops. Here, against mpmath at 40 digits on the same double
+inputs: the branch-free sincos (< 1 ulp, also next to multiples of pi/2 and at 2^20), and
+every geometry kernel of both orders, evaluated from its derivation record (the trig form),
+near r = 0, at large r/R, within ulps of theta = m pi, at angles of 1e5 and beyond the
+sincos's range (where the loops recompute through libm). The bound is a multiple of the unit
+roundoff u times the expression with every sum taken in absolute value, the scale of a
+floating-point evaluation's forward error; outputs that vanish at theta = m pi, phi = 0 keep
+their relative accuracy next to it.
+"""
+
+from __future__ import annotations
+
+import importlib
+import math
+
+import mpmath
+import numpy as np
+import pytest
+import sympy as sp
+
+from enneper_sym import geometry
+from enneper_sym.derive import geometry as derivation
+from enneper_sym.derive.unit_phases import SINCOS_LIMIT
+
+U = 2.0**-53
+C, R = 0.7, 0.12
+
+
+def _module(order):
+    return importlib.import_module(f"enneper_sym.generated.geometry_n{order}")
+
+
+def _ulp(x: float) -> float:
+    return math.ulp(x) if x != 0 else 5e-324
+
+
+def _sincos_points():
+    rng = np.random.default_rng(3)
+    near = []
+    for k in [*range(1, 400), *rng.integers(400, int(SINCOS_LIMIT / (np.pi / 2)), 300)]:
+        x = float(mpmath.mpf(int(k)) * mpmath.pi / 2)  # the double nearest k pi/2
+        near += [x, math.nextafter(x, 0), math.nextafter(x, math.inf)]
+    spread = np.concatenate([rng.uniform(-10, 10, 500),
+                             np.exp(rng.uniform(-40, math.log(SINCOS_LIMIT), 500))])
+    tiny = [0.0, -0.0, 5e-324, 1e-300, 1e-8, math.pi / 4, -math.pi / 4]
+    beyond = [SINCOS_LIMIT, math.nextafter(SINCOS_LIMIT, math.inf), 3e7, -1e15]
+    return [*near, *(-x for x in near), *spread, *(-spread), *tiny, *beyond]
+
+
+def test_sincos_is_within_one_ulp():
+    sincos = _module(1)._sincos
+    mpmath.mp.dps = 40
+    worst = 0.0
+    for x in _sincos_points():
+        s, c = sincos(x)
+        exact_s, exact_c = mpmath.sin(mpmath.mpf(x)), mpmath.cos(mpmath.mpf(x))
+        for got, exact in ((s, exact_s), (c, exact_c)):
+            worst = max(worst, float(abs(mpmath.mpf(got) - exact)) / _ulp(float(exact)))
+    assert worst <= 1.0, worst
+    s, c = sincos(math.inf)
+    assert math.isnan(s) and math.isnan(c)
+
+
+def _absolute(expr):
+    """The expression with every sum and product of absolute values, |sin|, |cos| -> 1."""
+    expr = sp.sympify(expr)
+    if expr.is_Add or expr.is_Mul:
+        return expr.func(*(_absolute(a) for a in expr.args))
+    if isinstance(expr, (sp.sin, sp.cos)):
+        return sp.Integer(1)
+    return sp.Abs(expr)
+
+
+def _hard_points():
+    pis = [float(mpmath.mpf(m) * mpmath.pi) for m in range(-3, 4)]
+    thetas = sorted({*pis, *(math.nextafter(x, math.inf) for x in pis),
+                     *(math.nextafter(math.nextafter(x, -math.inf), -math.inf) for x in pis),
+                     0.4, -2.2, 1e5 + 0.25, -2.5e7})
+    phis = [0.0, 0.7, math.pi / 2, 2.5, -3.0, 1e5 + 0.3, 3e7]
+    radii = [0.0, 1e-9 * R, 0.3 * R, R, 7 * R, 1e3 * R]
+    grid = np.array([(r, p, t) for r in radii for p in phis for t in thetas]).T
+    return grid
+
+
+@pytest.mark.parametrize("order", [1, 2])
+def test_every_geometry_kernel_at_hard_points_against_mpmath(order):
+    record = derivation.derive(order)
+    module = _module(order)
+    r, phi, theta = _hard_points()
+    mpmath.mp.dps = 40
+    for kernel in record.kernels:
+        width = len(kernel.outputs)
+        out = np.empty((r.size, width) if width > 1 else r.size)
+        getattr(module, f"{kernel.name}_array")(r, phi, theta, C, R, out)
+        got = out.reshape(r.size, width)
+        # the vectorized loop agrees bit for bit with the scalar kernel (same operations)
+        scalar = np.array([getattr(module, kernel.name)(*p, C, R) for p in zip(r, phi, theta)])
+        assert np.array_equal(got, scalar.reshape(got.shape), equal_nan=True), kernel.name
+        exact = sp.lambdify(kernel.args, list(kernel.outputs), "mpmath")
+        scale = sp.lambdify(kernel.args, [_absolute(e) for e in kernel.outputs], "mpmath")
+        worst = 0.0
+        for i, point in enumerate(zip(r, phi, theta)):
+            args = [mpmath.mpf(float(v)) for v in (*point, C, R)]
+            for k, (want, size) in enumerate(zip(exact(*args), scale(*args))):
+                err = abs(mpmath.mpf(got[i, k]) - want)
+                worst = max(worst, float(err / (size * U)) if size else float(err))
+        assert worst <= 16, (kernel.name, worst)  # observed <= 8 (libm of a rounded 3 phi + 2 theta: 1e8)
+
+
+@pytest.mark.parametrize("order", [1, 2])
+def test_outputs_vanishing_at_theta_m_pi_keep_relative_accuracy(order):
+    """phi = 0 and theta within ulps of m pi: an output that is zero at exactly m pi is
+    small next to it, and it comes out with a small relative error (the recurrence
+    Im q^k = Im q^(k-1) cos + Re q^(k-1) sin adds terms of one sign)."""
+    record = derivation.derive(order)
+    module = _module(order)
+    mpmath.mp.dps = 40
+    checked = 0
+    for m in (-2, 1, 3):
+        centre = float(mpmath.mpf(m) * mpmath.pi)
+        thetas = [centre, math.nextafter(centre, math.inf), math.nextafter(centre, -math.inf)]
+        for kernel in record.kernels:
+            at_m_pi = {derivation.phi: 0, derivation.theta: m * sp.pi}
+            vanishing = [k for k, e in enumerate(map(sp.sympify, kernel.outputs))
+                         if e.has(derivation.theta) and sp.simplify(e.subs(at_m_pi)) == 0]
+            exact = sp.lambdify(kernel.args, list(kernel.outputs), "mpmath")
+            for theta in thetas:
+                got = np.atleast_1d(getattr(module, kernel.name)(0.5 * R, 0.0, theta, C, R))
+                want = exact(*(mpmath.mpf(v) for v in (0.5 * R, 0.0, theta, C, R)))
+                for k in vanishing:
+                    assert want[k] != 0
+                    rel = float(abs(mpmath.mpf(got[k]) - want[k]) / abs(want[k]))
+                    assert rel <= 16 * U, (kernel.name, k, theta, rel)
+                    checked += 1
+    assert checked >= 9
+
+
+def test_threaded_loop_equals_the_scalar_kernel():
+    """From PARALLEL_MIN points the loop runs in spans on numba's threads; points beyond the
+    sincos's range are recomputed after it: every point equals the scalar kernel."""
+    module = _module(1)
+    n = module.PARALLEL_MIN + 1001
+    rng = np.random.default_rng(5)
+    r, phi, theta = rng.uniform(0, 2 * R, n), rng.uniform(-7, 7, n), rng.uniform(-4, 4, n)
+    phi[::997] = 4e7
+    theta[5] = np.nan
+    out = np.empty((n, 3))
+    module.surface_rigid_array(r, phi, theta, C, R, out)
+    scalar = np.array([module.surface_rigid(*p, C, R) for p in zip(r, phi, theta)])
+    assert np.array_equal(out, scalar, equal_nan=True)
+    assert np.isnan(out[5]).all() and np.isfinite(np.delete(out, 5, axis=0)).all()
+
+
+def test_several_scale_values_run_once_per_pair():
+    """The loops take one (c, R) for all points; arrays of them give each point its own."""
+    rng = np.random.default_rng(6)
+    r, phi, theta = rng.uniform(0, 0.2, 40), rng.uniform(-3, 3, 40), rng.uniform(-3, 3, 40)
+    c = np.where(np.arange(40) % 3 == 0, 0.5, 0.7)
+    R_ = np.array([0.1, 0.12])[np.arange(40) % 2]
+    got = geometry.surface(r, phi, theta, c, R_)
+    each = np.array([geometry.surface(*p) for p in zip(r, phi, theta, c, R_)])
+    assert np.array_equal(got, each)
+    assert geometry.curvatures(r[:, None], 0.0, 0.0, c[None, :3], 0.12).shape == (40, 3, 4)
