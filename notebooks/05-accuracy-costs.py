@@ -75,19 +75,21 @@ for r in h_rows:
 rows = kernels.compare(points=10**5, repeats=3)
 print(f"{'kernel':<26}{'first call s':>13}{'numba s':>10}{'lambdify s':>12}{'ratio':>8}"
       f"{'max rel diff':>14}")
-for name, first, tn, tl, ratio, diff in rows:
-    print(f"{name:<26}{first:>13.3f}{tn:>10.4f}{tl:>12.4f}{ratio:>7.1f}x{diff:>14.2e}")
+for r in rows:
+    print(f"{r['kernel']:<26}{r['first_s']:>13.3f}{r['numba_s']:>10.4f}{r['lambdify_s']:>12.4f}"
+          f"{r['ratio']:>7.1f}x{r['rel_diff']:>14.2e}")
 
-names = [r[0] for r in rows]
+names = [r["kernel"] for r in rows]
 x = np.arange(len(rows))
 fig, axes = plt.subplots(1, 2, figsize=(12, 4))
-axes[0].bar(x - 0.2, [1e9 * r[2] / 10**5 for r in rows], 0.4, label="generated Numba")
-axes[0].bar(x + 0.2, [1e9 * r[3] / 10**5 for r in rows], 0.4, label="sympy.lambdify numpy")
+axes[0].bar(x - 0.2, [1e9 * r["numba_s"] / 10**5 for r in rows], 0.4, label="generated Numba")
+axes[0].bar(x + 0.2, [1e9 * r["lambdify_s"] / 10**5 for r in rows], 0.4,
+            label="sympy.lambdify numpy")
 axes[0].set_yscale("log")
 axes[0].set_xticks(x, names, rotation=20, fontsize=8)
 axes[0].set(ylabel="ns per point", title="time per point")
 axes[0].legend()
-axes[1].bar(x, [max(r[5], 1e-17) for r in rows], color="C2")
+axes[1].bar(x, [max(r["rel_diff"], 1e-17) for r in rows], color="C2")
 axes[1].set_yscale("log")
 axes[1].axhline(np.finfo(float).eps, color="k", ls=":", lw=0.8, label="double epsilon")
 axes[1].set_xticks(x, names, rotation=20, fontsize=8)

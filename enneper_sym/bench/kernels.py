@@ -1,7 +1,8 @@
 """Generated Numba kernels against ``sympy.lambdify(..., "numpy", cse=True)``.
 
 Both evaluate the same derived expressions on the same points; time is the minimum over
-repeats, the Numba compile (or cache load) excluded and reported apart.
+repeats (wall clock: the array loops run on numba's threads), the Numba compile (or cache
+load) excluded and reported apart; the same call on one thread is reported beside it.
 """
 
 from __future__ import annotations
@@ -21,8 +22,13 @@ def sample_points(points, seed=0):
     return r, phi, theta, c, R
 
 
+KERNELS = ("surface_rigid", "unit_normal_rigid", "second_fundamental_form", "curvatures")
+
+
 def compare(points=10**6, repeats=5, seed=0):
-    """Rows (kernel, numba s, lambdify s, ratio, max |difference| relative to max |value|)."""
+    """Rows {kernel, first_s (the first call), numba_s, numba_1thread_s, lambdify_s, ratio,
+    rel_diff (max |difference| relative to max |value|)}."""
+    import numba
     import sympy as sp
 
     from enneper_sym import geometry
@@ -34,8 +40,7 @@ def compare(points=10**6, repeats=5, seed=0):
     r, phi, theta, c, R = sample_points(points, seed)
     rows = []
     for kernel in record.kernels:
-        if kernel.name not in ("surface_rigid", "unit_normal_rigid", "curvatures",
-                               "second_fundamental_form"):
+        if kernel.name not in KERNELS:
             continue
         lam = sp.lambdify(kernel.args, list(kernel.outputs), "numpy", cse=True)
         reference = lambda: np.stack(np.broadcast_arrays(*lam(r, phi, theta, c, R)), -1)  # noqa: E731
@@ -45,11 +50,19 @@ def compare(points=10**6, repeats=5, seed=0):
         first = time.perf_counter() - start
         run = lambda: geometry._evaluate(kernel.name, width, r, phi, theta, c, R, 1)  # noqa: E731
         t_numba, t_lambdify = best_time(run, repeats)[1], best_time(reference, repeats)[1]
+        threads = numba.get_num_threads()
+        numba.set_num_threads(1)
+        try:
+            t_one = best_time(run, repeats)[1]
+        finally:
+            numba.set_num_threads(threads)
         expected = reference()
         ours = run().reshape(expected.shape)
         scale = np.max(np.abs(expected))
-        rows.append((kernel.name, first, t_numba, t_lambdify, t_lambdify / t_numba,
-                     float(np.max(np.abs(ours - expected)) / scale)))
+        rows.append(dict(kernel=kernel.name, first_s=first, numba_s=t_numba,
+                         numba_1thread_s=t_one, lambdify_s=t_lambdify,
+                         ratio=t_lambdify / t_numba,
+                         rel_diff=float(np.max(np.abs(ours - expected)) / scale)))
     return rows
 
 
@@ -57,8 +70,10 @@ def main(points=10**6):
     rows = compare(points)
     print(f"generated kernels vs sympy.lambdify(numpy, cse=True) on {points:,} points "
           "(min of 5 runs; first call = compile or cache load, excluded)")
-    print(f"{'kernel':<26}{'first call s':>13}{'numba s':>10}{'lambdify s':>12}{'ratio':>8}"
-          f"{'max rel diff':>14}")
-    for name, first, tn, tl, ratio, diff in rows:
-        print(f"{name:<26}{first:>13.3f}{tn:>10.4f}{tl:>12.4f}{ratio:>7.1f}x{diff:>14.2e}")
+    print(f"{'kernel':<26}{'first call s':>13}{'numba s':>10}{'1 thread s':>12}{'lambdify s':>12}"
+          f"{'ratio':>8}{'max rel diff':>14}")
+    for row in rows:
+        print(f"{row['kernel']:<26}{row['first_s']:>13.3f}{row['numba_s']:>10.4f}"
+              f"{row['numba_1thread_s']:>12.4f}{row['lambdify_s']:>12.4f}{row['ratio']:>7.1f}x"
+              f"{row['rel_diff']:>14.2e}")
     return rows

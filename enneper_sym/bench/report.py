@@ -162,13 +162,11 @@ def run(out: Path, quick=False, log=print, command=None, parts=None) -> dict:
     points = 2 * 10**5 if quick else 10**6
     if "codegen" in parts:
         log("codegen options ...")
-        res["codegen"] = codegen_options.run(points=points, repeats=repeats)
+        res["codegen"] = codegen_options.run(points=points, repeats=repeats, quick=quick)
         write_csv(out / "codegen_options.csv", res["codegen"])
     if "kernels" in parts:
         log("kernels vs lambdify (10^6 points) ...")
-        res["kernels"] = [dict(zip(("kernel", "first_s", "numba_s", "lambdify_s", "ratio",
-                                    "rel_diff"), row))
-                          for row in kernels.compare(10**6, repeats=repeats)]
+        res["kernels"] = kernels.compare(10**6, repeats=repeats)
         write_csv(out / "kernels.csv", res["kernels"])
     if "sweep" in parts:
         n = 30 if quick else 100
@@ -198,10 +196,12 @@ def _targets(res) -> list[str]:
     if k:
         worst, best = min(r["ratio"] for r in k), max(r["ratio"] for r in k)
         ok = worst >= 10
+        agree = max(r["rel_diff"] for r in k)
         lines.append(f"- generated kernels vs `sympy.lambdify(numpy, cse=True)` on 10^6 points: "
                      f"{worst:.1f}x to {best:.1f}x (target >= 10x: "
                      f"{'met' if ok else f'MISSED by a factor {10 / worst:.1f} to {10 / best:.1f}'}"
-                     ").")
+                     f"); largest difference from lambdify {agree:.2g} of max |value| (target "
+                     f"1e-14: {'met' if agree <= 1e-14 else 'MISSED'}).")
     tr = res.get("trajectory_ratio")
     if tr:
         eq, same = tr["ours_equal_error"], tr["ours_same_rtol"]
@@ -280,19 +280,9 @@ def markdown(res) -> str:
     parts.append("")
     if res.get("kernels"):
         parts += ["## Generated kernels vs lambdify (10^6 points)", "",
-                  _table(res["kernels"], ["kernel", "first_s", "numba_s", "lambdify_s",
-                                          "ratio", "rel_diff"]), "",
-                  "Why the ratio is small: both sides evaluate the same CSE'd expressions, "
-                  "dominated by sin/cos/sqrt. NumPy's ufuncs evaluate those with SIMD "
-                  "(vectorized) loops, while the generated Numba loop calls the scalar libm "
-                  "per point (LLVM does not vectorize across libm calls without Intel SVML; "
-                  f"numba SVML here: {m['numba SVML']}); fastmath does not change this (see "
-                  "codegen options). The wrapper `geometry._evaluate` adds two fills of the "
-                  "scalar c and R to full-size arrays (the generated array loops take arrays "
-                  "only): a few ms, most of what separates curvatures from the bare loop (see "
-                  "codegen options, same kernels without the wrapper). A 10x gain would need "
-                  "SIMD transcendental functions or multithreading (`parallel=True`), which "
-                  "the generator does not emit.", ""]
+                  _table(res["kernels"], ["kernel", "first_s", "numba_s", "numba_1thread_s",
+                                          "lambdify_s", "ratio", "rel_diff"]), "",
+                  KERNELS_NOTE.format(svml=m["numba SVML"], parallel_min=_parallel_min()), ""]
     if res.get("wp"):
         parts += ["## Work-precision sets", "",
                   "Reference: SciPy `solve_ivp(DOP853, rtol=1e-13, atol=1e-16)` with the "
@@ -349,13 +339,38 @@ def markdown(res) -> str:
                           "wall (s)", "exit"]), ""]
     if res.get("codegen"):
         parts += ["## Code generator options", "",
-                  "The geometry derivation (order 1) emitted with "
-                  "`module_source(..., cse=..., fastmath=...)` into a temporary directory; "
-                  f"array loops on {res['codegen'][0]['points']:,} points; error relative to "
-                  "the shipped module (CSE on, fastmath off).", "",
+                  "The geometry derivation (order 1) emitted with `module_source(..., config)` "
+                  "into a temporary directory, the shipped `CodegenConfig` with the changes "
+                  f"named; array loops on {res['codegen'][0]['points']:,} points into a "
+                  "preallocated output (no wrapper); error relative to the shipped module.", "",
                   _table(res["codegen"], ["options", "kernel", "time_s", "compile_s",
                                           "rel_err"]), ""]
     return "\n".join(parts) + "\n"
+
+
+KERNELS_NOTE = (
+    "`numba_s`: `enneper_sym.geometry` (the wrapper and the generated array loop, on numba's "
+    "threads); `numba_1thread_s`: the same with `numba.set_num_threads(1)`; `rel_diff`: max "
+    "|ours - lambdify| / max |lambdify|. What the generator does (`CodegenConfig(unit_phases="
+    "('phi', 'theta'), array_loops='parallel')` in the geometry modules' headers): the angles "
+    "enter as their unit phases, one sincos of phi and one of theta per point, and "
+    "cos(3 phi + 2 theta) etc. are real and imaginary parts of products of their powers "
+    "(derive/unit_phases.py, with the error analysis); numba SVML here: {svml}, so the sincos "
+    "is a branch-free fdlibm reduction and kernel (< 1 ulp) that LLVM vectorizes, where a libm "
+    "call would keep the loop scalar; the loop writes through a flat view of the output (a "
+    "constant stride), runs in spans on numba's threads from {parallel_min} points, and takes "
+    "c and R "
+    "as one value for all points (no broadcast copies). Against mpmath at hard points "
+    "(tests/test_unit_phases.py) the unit-phase kernels stay within 8 u of the expression's "
+    "scale, where libm on a rounded 3 phi + 2 theta is up to 57 u off at moderate angles and "
+    "1e8 u at angles of 1e5: most of `rel_diff` is lambdify's own rounding of the combined "
+    "angles.")
+
+
+def _parallel_min():
+    from enneper_sym.generated import geometry_n1
+
+    return geometry_n1.PARALLEL_MIN
 
 
 def hierarchy_doc():
