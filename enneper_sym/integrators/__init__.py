@@ -258,8 +258,8 @@ def solve(method, y0, t_span, args, *, system="pendulum", save=None, t_eval=None
     y0 = np.ascontiguousarray(np.asarray(y0, dtype=np.float64))
     if y0.shape != (spec.size,):
         raise ValueError(f"y0 must be {spec.state}, got shape {y0.shape}")
-    t0, t1 = (float(v) for v in t_span)
-    if not (np.isfinite(t0) and np.isfinite(t1) and t1 > t0):
+    t0, t1 = map(float, t_span)
+    if not (math.isfinite(t0) and math.isfinite(t1) and t1 > t0):
         raise ValueError(f"t_span must be finite with t1 > t0, got {t_span}")
     if save is None:
         save = SaveAt(t=t_eval)
@@ -308,6 +308,10 @@ class _Run:
 
     def compiled(self, progress):
         """Run the compiled loop, pausing PAUSES times to update a bar if asked."""
+        if not progress and self.method not in FIXED:  # one segment: the loop, called once
+            h = 0.0 if self.control.first_step is None else float(self.control.first_step)
+            return self._adaptive(self.y0, self.t0, self.t1, h, 1e-4, self.max_steps,
+                                  self.save.record(self.module))
         pauses = np.linspace(self.t0, self.t1, PAUSES + 1)[1:-1] if progress else []
         bar = _bar(progress, self.t0, self.t1)
         parts = []
@@ -330,11 +334,7 @@ class _Run:
             else:
                 if stop <= t:
                     continue
-                control = self.control.record(self.module, self.max_steps - steps)
-                loop = (self.module.sdirk if self.method == "sdirk4"
-                        else self.module.adaptive_erk)
-                res = loop(TABLEAUS[self.method], y, t, self.t1, stop, h, err_old, control,
-                           save, self.events, self.args)
+                res = self._adaptive(y, t, stop, h, err_old, self.max_steps - steps, save)
                 h, err_old = res.h_next, res.err_old
             parts.append(res)
             steps += res.nsteps
@@ -346,6 +346,11 @@ class _Run:
         if bar is not None:
             bar.close()
         return _merge(parts, self.save.t is None)
+
+    def _adaptive(self, y, t, stop, h, err_old, budget, save):
+        loop = self.module.sdirk if self.method == "sdirk4" else self.module.adaptive_erk
+        return loop(TABLEAUS[self.method], y, t, self.t1, stop, h, err_old,
+                    self.control.record(self.module, budget), save, self.events, self.args)
 
     def _fixed(self, y, n, i, stop, budget, save):
         if self.method == "rk4":
