@@ -30,8 +30,11 @@ def test_every_solver_in_the_table(tiny):
 
 def test_errors_finite_and_decreasing(tiny):
     _, _, _, rows = tiny
-    for method in METHODS:
-        sel = [r for r in rows if r["method"] == method]
+    assert {r["solver"] for r in rows} >= {"enneper_sym.dop853+hermite",
+                                           "enneper_sym.dopri5+hermite"}
+    for solver in {r["solver"] for r in rows}:
+        sel = [r for r in rows if r["solver"] == solver]
+        method = sel[0]["solver"]
         errs = [r["err_dense"] for r in sel]
         assert all(math.isfinite(e) and math.isfinite(r["err_final"])
                    for e, r in zip(errs, sel))
@@ -66,8 +69,11 @@ def test_alternatives_and_markdown(tiny, tmp_path):
     text = report.markdown(dict(machine=report.machine(), quick=True, wp=rows,
                                 references={c.name: dict(seconds=0.1, self_check=1e-13,
                                                          duration=0.2, points=201, note="")},
-                                alt=alt, alt_ours=rows, trajectory_ratio=tr))
+                                alt=alt, alt_ours=rows, trajectory_ratio=[tr]))
     assert "## Work-precision sets" in text and "nproc" in text
+    target = next(line for line in text.splitlines() if line.startswith("- one trajectory"))
+    assert "ours dop853 native" in target and "ours dop853 hermite" in target
+    assert ("(target >= 100x: met)" in target) == (tr["ours_equal_error"]["ratio"] >= 100)
     assert report.plot_workprecision(rows, tmp_path)
 
 

@@ -99,3 +99,12 @@ def test_every_kernel_equals_lambdify_of_its_record(results, name):
                 scale = max(1.0, float(np.max(np.abs(want[finite]))))
                 worst = max(worst, float(np.max(np.abs(got[finite] - want[finite]))) / scale)
         assert worst < 1e-11, (kernel.name, worst)
+
+
+def test_the_bench_lambdifies_the_derived_pendulum_rhs(results):
+    """bench/alternatives lambdifies the dynamics derivation's equation-of-motion step alone
+    (the whole derivation takes tens of seconds): the same expressions as its kernel."""
+    from enneper_sym.bench import alternatives
+
+    kernel = next(k for k in results["dynamics"][4].kernels if k.name == "pendulum_rhs")
+    assert alternatives.pendulum_expressions() == (tuple(kernel.args), tuple(kernel.outputs))

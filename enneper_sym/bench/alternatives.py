@@ -1,7 +1,12 @@
-"""The alternatives a user has: ``scipy.integrate.solve_ivp`` with a right-hand side that is
-(a) ``sympy.lambdify(..., "numpy", cse=True)`` of the derivation's expressions (what a user
-would write) or (b) the generated, compiled one (``equation.rhs``), against the package's own
-compiled integrators. Same problem, same tolerances, same reference.
+"""The alternatives a user has, and the trajectory target.
+
+``scipy.integrate.solve_ivp`` with a right-hand side that is (a) ``sympy.lambdify(...,
+"numpy", cse=True)`` of the derivations' expressions (what a user would write: the
+``pendulum_rhs`` kernel's outputs, plus the ``dipole_torque`` kernel's for a driven scene)
+or (b) the generated, compiled one (``equation.rhs``), against the package's own compiled
+integrators, dop853 with either interpolant (its own 7th-order continuous extension and
+the cubic Hermite one). Same problem, same output times, same tolerances, the error of
+every run measured against the same independent reference at the output times.
 """
 
 from __future__ import annotations
@@ -10,39 +15,77 @@ import math
 
 import numpy as np
 
-from enneper_sym.bench.workprecision import best_time, numba_rhs
+from enneper_sym.bench.workprecision import INTERPOLANTS, best_time, errors, numba_rhs
 
 SCIPY_METHODS = ("RK45", "DOP853", "LSODA", "Radau")
 OURS = {"RK45": "dopri5", "DOP853": "dop853"}
+#: The trajectory target's scenes at their shipped durations (paper-free-aged 2 s,
+#: paper-spinning 10 s); the spinning one is chaotic, so its errors are compared over the
+#: first SPINNING_DURATION s, which the reference resolves (workprecision.SPINNING_NOTE).
+TRAJECTORIES = ("paper-free-aged", "paper-spinning")
+#: Our dop853 tolerances for the equal-error comparison: half decades, rtol 1e-6 .. 1e-12.
+LADDER = tuple(10.0 ** (-k / 2) for k in range(12, 25))
+QUICK_LADDER = LADDER[::2]
+
+
+_RECORDS: dict = {}
+
+
+def records(names):
+    """The derivation records a user would lambdify, by registry name ("magnet",
+    "magnet_radial"): seconds of SymPy each, so derived once per process (the missing
+    ones in parallel processes)."""
+    from enneper_sym.derive import build
+
+    missing = [n for n in names if n not in _RECORDS]
+    if missing:
+        _RECORDS.update({n: out[4] for n, out in build.run_all(missing, keep=True).items()})
+    return {n: _RECORDS[n] for n in names}
 
 
 def pendulum_expressions():
-    """(args, outputs) of the derivation's ``pendulum_rhs`` kernel (runs derive/dynamics.py,
-    tens of seconds of SymPy: what a user would lambdify)."""
-    from enneper_sym.derive import dynamics
+    """(args, outputs) of the derivation's ``pendulum_rhs`` kernel: theta' = omega and the
+    acceleration derive/dynamics.py solves from Euler-Lagrange with Rayleigh dissipation
+    (its equation-of-motion step; the rest of that derivation, the plate's integrals, takes
+    tens of seconds and is not needed here: tests/test_kernels.py checks the two agree)."""
+    from enneper_sym.derive import dynamics as d
 
-    kernel = next(k for k in dynamics.derive().kernels if k.name == "pendulum_rhs")
-    return tuple(kernel.args), tuple(kernel.outputs)
+    return (d.theta, d.omega, d.I_s, d.beta_s, d.k_s), (d.omega, d._equation_of_motion([]))
+
+
+def _torque_record(drive):
+    return "magnet" if drive[-1] == 0.0 else "magnet_radial"  # the moment entry
 
 
 def lambdified_rhs(effects):
-    """A solve_ivp right-hand side from sympy.lambdify (numpy, cse=True): no drive."""
+    """A solve_ivp right-hand side from sympy.lambdify (numpy, cse=True) of the derivations'
+    expressions: the pendulum, and the dipole torque over the inertia if the drive is on."""
     import sympy as sp
 
-    if effects[2] is not None:
-        raise ValueError("the lambdified alternative covers the undriven pendulum only")
+    drive = effects[2]
     args, outputs = pendulum_expressions()
     lam = sp.lambdify(args, list(outputs), "numpy", cse=True)
     inertia, stiffness = float(effects[0][0]), float(effects[0][1])
     beta = 0.0 if effects[1] is None else float(effects[1][0])
+    if drive is None:
+        def fun(t, y):
+            return lam(y[0], y[1], inertia, beta, stiffness)
 
-    def fun(t, y):
-        return lam(y[0], y[1], inertia, beta, stiffness)
+        return fun
+    moment = _torque_record(drive)
+    torque = _kernel(records((moment,))[moment], "dipole_torque")
+    q = sp.lambdify(torque.symbols, torque.outputs[0], "numpy", cse=True)
+    p = [float(v) for v in drive[:-1]]  # the torque's parameters (the last entry: moment)
 
-    return fun
+    def driven(t, y):
+        dtheta, domega = lam(y[0], y[1], inertia, beta, stiffness)
+        return [dtheta, domega + q(y[0], t, *p) / inertia]
+
+    return driven
 
 
-def measure(c, theta_ref, *, rtol=1e-8, atol=1e-11, repeats=3, budget=10.0):
+def measure(c, theta_ref, *, rtol=1e-8, atol=1e-11, repeats=3, budget=10.0,
+            methods=SCIPY_METHODS, window=None):
     """Rows: solve_ivp(method) with each right-hand side, at (rtol, atol)."""
     from scipy.integrate import solve_ivp
 
@@ -50,12 +93,13 @@ def measure(c, theta_ref, *, rtol=1e-8, atol=1e-11, repeats=3, budget=10.0):
     rhs = {"lambdify": lambdified_rhs(c.effects),
            "generated numba": numba_rhs(c.effects)}
     y0 = np.array(c.y0, float)
-    for method in SCIPY_METHODS:
+    for method in methods:
         for label, fun in rhs.items():
             row = dict(case=c.name, solver=f"solve_ivp.{method} + {label} rhs", method=method,
-                       setting="rtol", value=rtol, status="ok", message="", nfev=0,
-                       first_s=math.nan, time_s=math.nan, compile_s=math.nan,
-                       err_final=math.nan, err_dense=math.nan)
+                       interpolant="scipy", setting="rtol", value=rtol, status="ok",
+                       message="", nfev=0, first_s=math.nan, time_s=math.nan,
+                       compile_s=math.nan, err_final=math.nan, err_dense=math.nan,
+                       err_resolved=math.nan)
             first, best, sol = best_time(
                 lambda: solve_ivp(fun, c.t_span, y0, method=method, t_eval=c.t_eval,
                                   rtol=rtol, atol=atol), repeats, budget=budget)
@@ -64,33 +108,81 @@ def measure(c, theta_ref, *, rtol=1e-8, atol=1e-11, repeats=3, budget=10.0):
             if not sol.success:
                 row.update(status="failed", message=sol.message)
             else:
-                diff = np.abs(sol.y[0] - theta_ref)
-                row.update(err_final=float(diff[-1]), err_dense=float(np.max(diff)))
+                row.update(errors(sol.y[0], theta_ref, c.t_eval, window))
             rows.append(row)
     return rows
 
 
-def trajectory_ratio(alternative_rows, ours_rows, case_name, rtol=1e-8):
+def trajectory_ratio(alternative_rows, ours_rows, case_name, rtol=1e-8, window=None):
     """The 100x target: solve_ivp(DOP853) + lambdify rhs at ``rtol`` against the cheapest of
-    our dop853 runs on the same case whose dense error is equal or smaller.
+    our dop853 runs on the same case (either interpolant) whose error is equal or smaller;
+    the error is the max over the output times (up to ``window``, see TRAJECTORIES).
 
-    Returns a dict (their time and error, ours, the ratio), or None if nothing qualifies.
+    Returns a dict (their time and error, ours at the same rtol per interpolant, ours at
+    equal or smaller error, the ratios), ``ours_equal_error`` None if nothing qualifies.
     """
     theirs = next(r for r in alternative_rows if r["case"] == case_name
                   and r["solver"] == "solve_ivp.DOP853 + lambdify rhs" and r["value"] == rtol)
-    ok = [r for r in ours_rows if r["case"] == case_name and r["method"] == "dop853"
-          and r["status"] == "ok" and r["err_dense"] <= theirs["err_dense"]]
-    same = [r for r in ours_rows if r["case"] == case_name and r["method"] == "dop853"
-            and r["value"] == rtol and r["status"] == "ok"]
-    out = dict(case=case_name, rtol=rtol, their_time_s=theirs["time_s"],
-               their_err=theirs["err_dense"], ours_same_rtol=None, ours_equal_error=None)
-    if same:
-        out["ours_same_rtol"] = dict(rtol=same[0]["value"], time_s=same[0]["time_s"],
-                                     err=same[0]["err_dense"],
-                                     ratio=theirs["time_s"] / same[0]["time_s"])
-    if ok:
-        best = min(ok, key=lambda r: r["time_s"])
-        out["ours_equal_error"] = dict(rtol=best["value"], time_s=best["time_s"],
-                                       err=best["err_dense"],
-                                       ratio=theirs["time_s"] / best["time_s"])
-    return out
+    mine = [r for r in ours_rows if r["case"] == case_name and r["method"] == "dop853"
+            and r["status"] == "ok"]
+
+    def entry(r):
+        return dict(rtol=r["value"], interpolant=r["interpolant"], time_s=r["time_s"],
+                    err=r["err_resolved"], nfev=r["nfev"],
+                    ratio=theirs["time_s"] / r["time_s"])
+
+    same = {r["interpolant"]: entry(r) for r in mine if math.isclose(r["value"], rtol)}
+    ok = [r for r in mine if r["err_resolved"] <= theirs["err_resolved"]]
+    return dict(case=case_name, rtol=rtol, window=window, duration=theirs.get("duration"),
+                their_time_s=theirs["time_s"], their_err=theirs["err_resolved"],
+                their_nfev=theirs["nfev"], ours_same_rtol=same,
+                ours_equal_error=entry(min(ok, key=lambda r: r["time_s"])) if ok else None)
+
+
+def trajectories(quick=False, repeats=3, log=print, scenes=TRAJECTORIES):
+    """The trajectory target on each scene (and drive model): (rows, ratios)."""
+    from enneper_sym.bench import workprecision
+
+    cases = []
+    for name in scenes:
+        duration = None
+        if quick and name == "paper-spinning":
+            duration = 2.0
+        for model in drive_models(name):
+            sets = [] if model == "exact" else [f"effects.magnet.drive_model={model}"]
+            c = workprecision.case(name, duration, sets=sets)
+            c.name = name if model == "exact" else f"{name} ({model} drive)"
+            cases.append(c)
+    needed = sorted({_torque_record(c.effects[2]) for c in cases if c.effects[2] is not None})
+    if needed:
+        log(f"  deriving the torque a user would lambdify: {', '.join(needed)} ...")
+        records(needed)
+    rows, ratios = [], []
+    for c in cases:
+        window = (workprecision.SPINNING_DURATION
+                  if c.name.startswith("paper-spinning") and c.t_span[1] > 3.0 else None)
+        theta_ref, _, check = workprecision.reference(c, window)
+        log(f"  {c.name} ({c.t_span[1]:g} s): reference self-check {check:.1e} rad")
+        theirs = measure(c, theta_ref, rtol=1e-8, atol=1e-11, repeats=repeats,
+                         methods=("DOP853",), window=window)
+        ladder = QUICK_LADDER if quick else LADDER
+        ours = workprecision.measure(c, theta_ref, methods=("dop853",), repeats=max(repeats, 5),
+                                     settings={"dop853": [("rtol", v) for v in ladder]},
+                                     interpolants=INTERPOLANTS, window=window)
+        for r in theirs + ours:
+            r.update(duration=c.t_span[1], window=window)
+        rows += theirs + ours
+        ratios.append(trajectory_ratio(theirs, ours, c.name, window=window))
+    return rows, ratios
+
+
+def drive_models(scene_name):
+    """The drive models to measure a scene with: "exact", and "tabulated" once the scene
+    schema offers ``effects.magnet.drive_model`` (issue 13's cheaper drive) and the scene is
+    driven."""
+    from enneper_sym import scene as scenes
+
+    s = scenes.load(scene_name)
+    if "magnet" in s.effects and "drive_model" in scenes.SCHEMA["magnet"]:
+        return ("exact", "tabulated")
+    return ("exact",)

@@ -33,7 +33,7 @@ OPTIONS = (
     ("plain loop, cse off", dict(unit_phases=(), array_loops="plain", cse=False)),
     ("plain loop, fastmath on", dict(unit_phases=(), array_loops="plain", fastmath=True)),
 )
-QUICK_OPTIONS = OPTIONS[:4]
+QUICK_OPTIONS = (OPTIONS[0], OPTIONS[3])  # the shipped emission and the one before
 
 
 def _import(path: Path, name: str):

@@ -74,12 +74,12 @@ def baseline() -> dict:
                 seconds=time.perf_counter() - start, **measured, error="")
 
 
-def run(log=print) -> list[dict]:
-    """The baseline, then one row a shipped scene."""
+def run(log=print, names=None) -> list[dict]:
+    """The baseline, then one row a shipped scene (``names``: those only)."""
     from enneper_sym import scene
 
     rows = [baseline()]
-    for name in scene.shipped_scenes():
+    for name in names or scene.shipped_scenes():
         rows.append(scene_peak(name))
         log(f"  {name}: {rows[-1]['peak_rss_mb']:.0f} MB")
     return rows

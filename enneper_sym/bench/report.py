@@ -7,14 +7,19 @@ import csv
 import math
 import os
 import platform
+import re
 import sys
 import time
 from pathlib import Path
 
 PARTS = ("workprecision", "alternatives", "hierarchy", "codegen", "kernels", "sweep",
          "regenerate", "import", "memory")
-WP_FIELDS = ("case", "solver", "method", "setting", "value", "status", "message", "nfev",
-             "first_s", "time_s", "compile_s", "err_final", "err_dense")
+WP_FIELDS = ("case", "solver", "method", "interpolant", "setting", "value", "status",
+             "message", "nfev", "first_s", "time_s", "compile_s", "err_final", "err_dense",
+             "err_resolved")
+TRAJECTORY_FIELDS = WP_FIELDS + ("duration", "window")
+QUICK_SWEEP = 20  # --quick: a 20x20 sweep, extrapolated to 100x100
+QUICK_MEMORY = ("paper-free-aged", "paper-spinning")  # --quick: the default and the largest
 
 
 def machine() -> dict:
@@ -77,7 +82,7 @@ def plot_workprecision(rows, out: Path) -> list[str]:
         fig.suptitle(f"work-precision: {case}" + (f"  (refused/failed: {', '.join(failed)})"
                                                    if failed else ""), fontsize=10)
         fig.tight_layout()
-        name = f"workprecision-{case}.png"
+        name = "workprecision-" + re.sub(r"[^A-Za-z0-9_.-]+", "-", case).strip("-") + ".png"
         fig.savefig(out / name, dpi=110)
         files.append(name)
     return files
@@ -133,56 +138,78 @@ def run(out: Path, quick=False, log=print, command=None, parts=None) -> dict:
     res: dict = {"machine": machine(), "quick": quick, "command": command,
                  "load_before": os.getloadavg()}
     repeats = 2 if quick else 3
+    points = 2 * 10**5 if quick else 10**6
 
-    if "workprecision" in parts:
-        log("work-precision sets ...")
+    def run_workprecision():
         res["wp"], res["references"] = workprecision.run(quick=quick, repeats=repeats, log=log)
         write_csv(out / "workprecision.csv", res["wp"], WP_FIELDS)
         res["wp_png"] = plot_workprecision(res["wp"], out)
-    if "alternatives" in parts:
-        log("alternatives (solve_ivp) ...")
+
+    def run_alternatives():
+        res["trajectory"], res["trajectory_ratio"] = alternatives.trajectories(
+            quick=quick, repeats=repeats, log=log)
+        write_csv(out / "trajectory.csv", res["trajectory"], TRAJECTORY_FIELDS)
+        res["trajectory_png"] = plot_workprecision(
+            [dict(r, case="trajectory-" + r["case"]) for r in res["trajectory"]], out)
         c = workprecision.case("paper-free-aged")  # always the shipped 2 s
         theta_ref, _, _ = workprecision.reference(c)
         res["alt"] = alternatives.measure(c, theta_ref, repeats=repeats + 2)
         ladder = {"dop853": [("rtol", 10.0 ** -k) for k in range(6, 13)],
                   "dopri5": [("rtol", 10.0 ** -k) for k in range(6, 13)]}
-        ours = workprecision.measure(c, theta_ref, methods=("dopri5", "dop853"),
-                                     repeats=max(repeats, 5), settings=ladder)
-        res["alt_ours"] = ours
-        res["trajectory_ratio"] = alternatives.trajectory_ratio(res["alt"], ours, c.name)
-        rows = res["alt"] + ours
+        res["alt_ours"] = workprecision.measure(c, theta_ref, methods=("dopri5", "dop853"),
+                                                repeats=max(repeats, 5), settings=ladder)
+        rows = res["alt"] + res["alt_ours"]
         write_csv(out / "alternatives.csv", rows, WP_FIELDS)
         res["alt_png"] = plot_workprecision([dict(r, case="alternatives-" + r["case"])
                                              for r in rows], out)
-    if "hierarchy" in parts:
-        log("model hierarchy ...")
+
+    def run_hierarchy():
         res["hierarchy"] = hierarchy.run(quick=quick, repeats=repeats)
         write_csv(out / "hierarchy.csv", res["hierarchy"])
         res["hierarchy_png"] = plot_hierarchy(res["hierarchy"], out)
-    points = 2 * 10**5 if quick else 10**6
-    if "codegen" in parts:
-        log("codegen options ...")
+
+    def run_codegen():
         res["codegen"] = codegen_options.run(points=points, repeats=repeats, quick=quick)
         write_csv(out / "codegen_options.csv", res["codegen"])
-    if "kernels" in parts:
-        log("kernels vs lambdify (10^6 points) ...")
+
+    def run_kernels():
         res["kernels"] = kernels.compare(10**6, repeats=repeats)
         write_csv(out / "kernels.csv", res["kernels"])
-    if "sweep" in parts:
-        n = 30 if quick else 100
-        log(f"sweep {n}x{n} ...")
-        res["sweep"] = performance.sweep(n)
+
+    def run_sweep():
+        res["sweep"] = performance.sweep(QUICK_SWEEP if quick else 100)
         res["sweep_breakdown"] = performance.sweep_breakdown(20 if quick else 40)
-    if "regenerate" in parts and not quick:
-        log("regenerate --check, cold ...")
+
+    def run_regenerate():
         res["regenerate"] = performance.regenerate_cold()
-    if "import" in parts:
-        log("import + first call ...")
+
+    def run_import():
         res["import"] = performance.import_first_call(2 if quick else 3)
-    if "memory" in parts:
-        log("peak memory of the shipped scenes ...")
-        res["memory"] = memory.run(log=log)
+
+    def run_memory():
+        res["memory"] = memory.run(log=log, names=QUICK_MEMORY if quick else None)
         write_csv(out / "memory.csv", res["memory"])
+
+    steps = (("workprecision", "work-precision sets", run_workprecision),
+             ("alternatives", "alternatives (solve_ivp) and the trajectory target",
+              run_alternatives),
+             ("hierarchy", "model hierarchy", run_hierarchy),
+             ("codegen", "codegen options", run_codegen),
+             ("kernels", "kernels vs lambdify (10^6 points)", run_kernels),
+             ("sweep", f"sweep {QUICK_SWEEP if quick else 100}x{QUICK_SWEEP if quick else 100}",
+              run_sweep),
+             ("regenerate", "regenerate --check, cold", run_regenerate),
+             ("import", "import + first call", run_import),
+             ("memory", "peak memory of the shipped scenes", run_memory))
+    res["part_seconds"] = {}
+    for name, what, step in steps:
+        if name not in parts or (quick and name == "regenerate"):
+            continue
+        log(f"{what} ...")
+        begun = time.perf_counter()
+        step()
+        res["part_seconds"][name] = time.perf_counter() - begun
+        log(f"  {name}: {res['part_seconds'][name]:.0f} s")
     res["seconds"] = time.perf_counter() - started
     res["load_after"] = os.getloadavg()
     (out / "BENCHMARKS.md").write_text(markdown(res))
@@ -202,20 +229,8 @@ def _targets(res) -> list[str]:
                      f"{'met' if ok else f'MISSED by a factor {10 / worst:.1f} to {10 / best:.1f}'}"
                      f"); largest difference from lambdify {agree:.2g} of max |value| (target "
                      f"1e-14: {'met' if agree <= 1e-14 else 'MISSED'}).")
-    tr = res.get("trajectory_ratio")
-    if tr:
-        eq, same = tr["ours_equal_error"], tr["ours_same_rtol"]
-        text = (f"- one trajectory (paper-free-aged, 2 s) at rtol 1e-8: solve_ivp(DOP853) + lambdify rhs {tr['their_time_s'] * 1e3:.1f} ms "
-                f"(max error {tr['their_err']:.2g} rad)")
-        if same:
-            text += (f"; ours dop853 at rtol 1e-8 {same['time_s'] * 1e3:.3f} ms (error "
-                     f"{same['err']:.2g}): {same['ratio']:.0f}x")
-        if eq:
-            text += (f"; cheapest ours at equal or smaller error (rtol {eq['rtol']:.0e}) "
-                     f"{eq['time_s'] * 1e3:.3f} ms (error {eq['err']:.2g}): "
-                     f"**{eq['ratio']:.0f}x** (target >= 100x: "
-                     f"{'met' if eq['ratio'] >= 100 else 'MISSED'})")
-        lines.append(text + ".")
+    for tr in res.get("trajectory_ratio") or ():
+        lines.append(_trajectory_line(tr))
     sw = res.get("sweep")
     if sw:
         extrap = sw["seconds"] * 10000 / sw["points"]
@@ -257,6 +272,30 @@ def _targets(res) -> list[str]:
     return lines
 
 
+def _trajectory_line(tr) -> str:
+    eq, same = tr["ours_equal_error"], tr["ours_same_rtol"]
+    where = ("at the output times" if tr["window"] is None else
+             f"at the output times of the first {tr['window']:g} s, which the reference "
+             "resolves (chaotic beyond)")
+    span = f", {tr['duration']:g} s" if tr.get("duration") else ""
+    text = (f"- one trajectory ({tr['case']}{span}) at rtol {tr['rtol']:g}: "
+            f"solve_ivp(DOP853) + lambdify rhs {tr['their_time_s'] * 1e3:.1f} ms (max error "
+            f"{tr['their_err']:.2g} rad {where})")
+    for interpolant in ("native", "hermite"):
+        if interpolant in same:
+            s = same[interpolant]
+            text += (f"; ours dop853 {interpolant} at rtol {tr['rtol']:g} "
+                     f"{s['time_s'] * 1e3:.3f} ms (error {s['err']:.2g}): {s['ratio']:.0f}x")
+    if eq:
+        text += (f"; cheapest ours at equal or smaller error (dop853 {eq['interpolant']}, "
+                 f"rtol {eq['rtol']:.2g}) {eq['time_s'] * 1e3:.3f} ms (error {eq['err']:.2g}): "
+                 f"**{eq['ratio']:.0f}x** (target >= 100x: "
+                 f"{'met' if eq['ratio'] >= 100 else 'MISSED'})")
+    else:
+        text += "; none of ours reaches its error (target >= 100x: MISSED)"
+    return text + "."
+
+
 def _loads(values):
     return "-" if not values else ", ".join(f"{v:.2f}" for v in values)
 
@@ -265,11 +304,13 @@ def markdown(res) -> str:
     m = res["machine"]
     parts = ["# Benchmarks", ""]
     if res.get("quick"):
-        parts += ["**These are `--quick` figures** (shortened scenes, fewer tolerances and "
-                  "repeats, a 30x30 sweep extrapolated to 100x100, no cold regenerate). "
+        parts += ["**These are `--quick` figures** (shortened scenes, fewer tolerances, "
+                  f"options and repeats, a {QUICK_SWEEP}x{QUICK_SWEEP} sweep extrapolated to "
+                  "100x100, the memory of two scenes, no cold regenerate). "
                   "The full run is `enneper-sym bench --out DIR`.", ""]
+    times = ", ".join(f"{k} {v:.0f} s" for k, v in res.get("part_seconds", {}).items())
     parts += [f"Produced by `{res.get('command') or 'enneper-sym bench'}` in "
-              f"{res.get('seconds', 0):.0f} s.", "",
+              f"{res.get('seconds', 0):.0f} s" + (f" ({times})" if times else "") + ".", "",
               "Machine: " + ", ".join(f"{k} {v}" for k, v in m.items()), "",
               "Timing: minimum over repeats, wall clock, compile (or cache load) excluded "
               "and reported apart; the machine is shared, so small times carry noise of tens "
@@ -296,9 +337,9 @@ def markdown(res) -> str:
                   "t_eval, `err_final` at the last time.", ""]
         for png in res.get("wp_png", []):
             parts.append(f"![{png}]({png})")
-        parts += ["", _table(res["wp"], ["case", "method", "setting", "value", "status",
-                                          "nfev", "time_s", "compile_s", "err_final",
-                                          "err_dense"]), ""]
+        parts += ["", _table(res["wp"], ["case", "method", "interpolant", "setting", "value",
+                                          "status", "nfev", "time_s", "compile_s",
+                                          "err_final", "err_dense"]), ""]
         bad = [r for r in res["wp"] if r["status"] != "ok"]
         if bad:
             parts += ["Refused or failed (listed, not hidden):", ""]
@@ -309,13 +350,17 @@ def markdown(res) -> str:
                     seen.add(key)
                     parts.append(f"- {r['case']} / {r['method']}: {r['status']}: {r['message']}")
             parts.append("")
+    if res.get("trajectory"):
+        parts += ["## Trajectory target", "", TRAJECTORY_NOTE, "",
+                  _table(res["trajectory"], ["case", "duration", "solver", "value", "nfev",
+                                             "time_s", "err_final", "err_dense",
+                                             "err_resolved"]), ""]
+        parts += [f"![{png}]({png})" for png in res.get("trajectory_png", [])] + [""]
     if res.get("alt"):
         parts += ["## Alternatives: scipy.integrate.solve_ivp", "",
                   "paper-free-aged (2 s, 2001 output times), rtol 1e-8, atol 1e-11; the "
                   "lambdified rhs is `sympy.lambdify(args, outputs, 'numpy', cse=True)` of the "
-                  "derivation's `pendulum_rhs` expressions"
-                  + (" (written out in --quick to skip the 35 s derivation)" if res["quick"]
-                     else "") + ".", "",
+                  "derivation's `pendulum_rhs` expressions.", "",
                   _table(res["alt"] + res["alt_ours"], ["solver", "value", "status", "nfev",
                                                         "time_s", "err_final", "err_dense"]),
                   ""]
@@ -346,6 +391,20 @@ def markdown(res) -> str:
                   _table(res["codegen"], ["options", "kernel", "time_s", "compile_s",
                                           "rel_err"]), ""]
     return "\n".join(parts) + "\n"
+
+
+TRAJECTORY_NOTE = (
+    "One trajectory of each scene at its shipped duration and output times (1 ms): SciPy "
+    "`solve_ivp(DOP853, rtol=1e-8, atol=1e-11)` with the lambdified right-hand side "
+    "(`sympy.lambdify(..., 'numpy', cse=True)` of the derivations' `pendulum_rhs` and, driven, "
+    "`dipole_torque` outputs) and with the compiled one, against our dop853 over half-decade "
+    "tolerances (atol = 1e-3 rtol) with its own 7th-order interpolant (`native`, 3 extra "
+    "evaluations a step) and the cubic Hermite one (`+hermite`, none). Errors against the "
+    "work-precision reference at the output times: `err_resolved` over the window the reference "
+    "resolves (all of it for the free scene; the first 3 s of the chaotic spinning one), which "
+    "the target compares. Time: wall clock, minimum over repeats; ours includes the Python "
+    "front of `solve()`. Drive models measured: exact (and tabulated, once a scene offers "
+    "`effects.magnet.drive_model`).")
 
 
 KERNELS_NOTE = (

@@ -6,7 +6,9 @@ sizes (fixed step); the error is measured against a reference computed independe
 evaluated through the compiled ``equation.rhs``), at the final time and as the maximum over
 the dense output ``t_eval``; the time is the minimum over repeated runs, the first call
 (Numba compile or cache load) timed and reported apart; a method that fails or refuses a
-case is a row with its status and message, never dropped.
+case is a row with its status and message, never dropped. dopri5 and dop853 run with each
+interpolant (``SaveAt(interpolant=...)``): their own continuous extension and the cubic
+Hermite one (no extra evaluations).
 """
 
 from __future__ import annotations
@@ -19,10 +21,12 @@ import numpy as np
 
 from enneper_sym import engine, equation
 from enneper_sym import scene as scenes
-from enneper_sym.integrators import ADAPTIVE, METHODS, solve
+from enneper_sym.integrators import ADAPTIVE, INTERPOLANTS, METHODS, SaveAt, solve
 
 TOLERANCES = tuple(10.0 ** -k for k in range(3, 13))           # 1e-3 .. 1e-12
 QUICK_TOLERANCES = (1e-3, 1e-5, 1e-7, 1e-9, 1e-11, 1e-12)
+#: SciPy's Radau, stepped from Python, takes seconds a run at tight tolerances.
+QUICK_RADAU_TOLERANCES = (1e-3, 1e-5, 1e-7)
 STEPS_PER_PERIOD = (8, 16, 32, 64, 128, 256, 512, 1024, 2048, 4096)
 QUICK_STEPS_PER_PERIOD = (10, 30, 100, 300, 1000)
 #: The spinning trajectory is chaotic: over the shipped 10 s the reference at rtol 1e-13 and
@@ -32,6 +36,8 @@ SPINNING_DURATION = 3.0
 SPINNING_NOTE = ("shortened from 10 s: chaotic (over 10 s the rtol 1e-13 and 1e-12 references "
                  "end 20 rad apart)")
 REFERENCE = dict(method="DOP853", rtol=1e-13, atol=1e-16)
+#: The methods whose outputs can come from either interpolant.
+WITH_HERMITE = ("dopri5", "dop853")
 
 
 @dataclass
@@ -46,13 +52,15 @@ class Case:
     t_eval: np.ndarray
     period: float           # small-angle period 1/f0 (s), the unit of the fixed steps
     note: str = ""
+    system: str = "pendulum"  # the integrator system the effects belong to
 
 
-def case(scene_name: str, duration=None, label=None, undamped=False) -> Case:
+def case(scene_name: str, duration=None, label=None, undamped=False, sets=()) -> Case:
     """A Case from a shipped scene; ``duration`` (s) shortens it; ``undamped`` drops damping
-    (so that the symplectic methods, which refuse damping, can be measured)."""
-    sets = [] if duration is None else [f"time.duration={duration!r}",
-                                        f"time.transient={0.25 * duration!r}"]
+    (so that the symplectic methods, which refuse damping, can be measured); ``sets``: more
+    scene overrides (KEY=VALUE)."""
+    sets = list(sets) + ([] if duration is None else [f"time.duration={duration!r}",
+                                                      f"time.transient={0.25 * duration!r}"])
     s = scenes.load(scene_name, sets)
     effects = engine.effects_of(s)
     note = ""
@@ -87,11 +95,12 @@ def numba_rhs(effects):
     return fun
 
 
-def reference(c: Case):
+def reference(c: Case, window=None):
     """(theta on t_eval, seconds, self-check) from SciPy DOP853 at rtol 1e-13.
 
-    The self-check is the max difference from the same solve at rtol 1e-12, atol 1e-15: an
-    estimate of the reference's own error (errors below it are not resolved).
+    The self-check is the max difference from the same solve at rtol 1e-12, atol 1e-15 (over
+    the output times up to ``window``, if given): an estimate of the reference's own error
+    (errors below it are not resolved).
     """
     from scipy.integrate import solve_ivp
 
@@ -103,7 +112,7 @@ def reference(c: Case):
         raise RuntimeError(f"reference failed on {c.name}: {ref.message}")
     check = solve_ivp(fun, c.t_span, np.array(c.y0, float), t_eval=c.t_eval,
                       method="DOP853", rtol=1e-12, atol=1e-15)
-    return ref.y[0], seconds, float(np.max(np.abs(check.y[0] - ref.y[0])))
+    return ref.y[0], seconds, errors(check.y[0], ref.y[0], c.t_eval, window)["err_resolved"]
 
 
 def best_time(fn, repeats, budget=np.inf):
@@ -124,43 +133,63 @@ def best_time(fn, repeats, budget=np.inf):
 
 def _settings(method, quick):
     if method in ADAPTIVE:
-        return [("rtol", tol) for tol in (QUICK_TOLERANCES if quick else TOLERANCES)]
+        quick_ladder = QUICK_RADAU_TOLERANCES if method == "radau" else QUICK_TOLERANCES
+        return [("rtol", tol) for tol in (quick_ladder if quick else TOLERANCES)]
     return [("steps_per_period", n) for n in (QUICK_STEPS_PER_PERIOD if quick
                                               else STEPS_PER_PERIOD)]
 
 
-def measure(c: Case, theta_ref, *, methods=METHODS, quick=False, repeats=3, settings=None):
-    """Rows (dicts) of the work-precision set of ``c``, one per method and setting."""
+def solver_label(method, interpolant="native"):
+    return f"enneper_sym.{method}" + ("" if interpolant == "native" else f"+{interpolant}")
+
+
+def errors(theta, theta_ref, t_eval, window=None):
+    """err_final (at the last time), err_dense (max over the output times) and err_resolved
+    (max over the output times up to ``window``, all of them without one)."""
+    diff = np.abs(theta - theta_ref)
+    inside = diff if window is None else diff[t_eval <= window]
+    return dict(err_final=float(diff[-1]), err_dense=float(np.max(diff)),
+                err_resolved=float(np.max(inside)))
+
+
+def measure(c: Case, theta_ref, *, methods=METHODS, quick=False, repeats=3, settings=None,
+            interpolants=None, window=None):
+    """Rows (dicts) of the work-precision set of ``c``, one per method, interpolant and
+    setting (``interpolants``: default both for WITH_HERMITE, the method's own otherwise)."""
     rows = []
     for method in methods:
-        for kind, value in (settings or {}).get(method, _settings(method, quick)):
-            row = dict(case=c.name, solver=f"enneper_sym.{method}", method=method,
-                       setting=kind, value=value, status="ok", message="", nfev=0,
-                       first_s=math.nan, time_s=math.nan, compile_s=math.nan,
-                       err_final=math.nan, err_dense=math.nan)
-            if kind == "rtol":
-                kw = dict(rtol=value, atol=value * 1e-3)
-            else:
-                kw = dict(dt=c.period / value)
-            try:
-                first, best, sol = best_time(
-                    lambda: solve(method, c.y0, c.t_span, t_eval=c.t_eval, args=c.effects,
-                                  **kw), repeats, budget=5.0)
-            except ValueError as err:  # refused before running (e.g. symplectic + damping)
-                row.update(status="refused", message=str(err))
-                rows.append(row)
-                continue
-            row.update(nfev=sol.nfev, first_s=first, time_s=best,
-                       compile_s=max(0.0, first - best))
-            if not sol.success:
-                row.update(status="failed", message=sol.message)
-            elif not np.all(np.isfinite(sol.y[0])):
-                row.update(status="failed", message="non-finite output")
-            else:
-                diff = np.abs(sol.y[0] - theta_ref)
-                row.update(err_final=float(diff[-1]), err_dense=float(np.max(diff)))
-            rows.append(row)
+        for interpolant in interpolants or (INTERPOLANTS if method in WITH_HERMITE
+                                            else ("native",)):
+            for kind, value in (settings or {}).get(method, _settings(method, quick)):
+                rows.append(_row(c, theta_ref, method, interpolant, kind, value, repeats,
+                                 window))
     return rows
+
+
+def _row(c, theta_ref, method, interpolant, kind, value, repeats, window):
+    row = dict(case=c.name, solver=solver_label(method, interpolant), method=method,
+               interpolant=interpolant, setting=kind, value=value, status="ok", message="",
+               nfev=0, first_s=math.nan, time_s=math.nan, compile_s=math.nan,
+               err_final=math.nan, err_dense=math.nan, err_resolved=math.nan)
+    if kind == "rtol":
+        kw = dict(rtol=value, atol=value * 1e-3)
+    else:
+        kw = dict(dt=c.period / value)
+    try:  # the output times validated in each timed call, as solve_ivp validates t_eval
+        first, best, sol = best_time(
+            lambda: solve(method, c.y0, c.t_span, save=SaveAt(c.t_eval, interpolant),
+                          args=c.effects, system=c.system, **kw), repeats, budget=5.0)
+    except ValueError as err:  # refused before running (e.g. symplectic + damping)
+        row.update(status="refused", message=str(err))
+        return row
+    row.update(nfev=sol.nfev, first_s=first, time_s=best, compile_s=max(0.0, first - best))
+    if not sol.success:
+        row.update(status="failed", message=sol.message)
+    elif not np.all(np.isfinite(sol.y[0])):
+        row.update(status="failed", message="non-finite output")
+    else:
+        row.update(errors(sol.y[0], theta_ref, c.t_eval, window))
+    return row
 
 
 def run(quick=False, repeats=None, selected=None, log=print):
