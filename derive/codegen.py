@@ -329,7 +329,7 @@ def _span_loops(kernel: Kernel, args: list[str], width: int, config: CodegenConf
     """
     points = _per_point(kernel, args)
     span = f"_{kernel.name}_span"
-    far = f"(not abs({{0}}[i]) <= SINCOS_LIMIT)"
+    far = "(not abs({0}[i]) <= SINCOS_LIMIT)"
     doc = (f"{kernel.name} at each point of a span, a loop LLVM vectorizes"
            + ("; returns the count of points with an angle beyond SINCOS_LIMIT." if form
               else "."))

@@ -53,6 +53,10 @@ def pendulum_expressions():
     return (d.theta, d.omega, d.I_s, d.beta_s, d.k_s), (d.omega, d._equation_of_motion([]))
 
 
+def _kernel(record, name):
+    return next(k for k in record.kernels if k.name == name)
+
+
 def _torque_record(drive):
     return "magnet" if drive[-1] == 0.0 else "magnet_radial"  # the moment entry
 
