@@ -193,13 +193,9 @@ def _sincos_lines(form, indent: str, reduced: bool, index: str = "") -> list[str
             for angle in form.angles for cos, sin in [cos_sin(angle)]]
 
 
-def kernel_source(kernel: Kernel, printer: NumbaPrinter, config: CodegenConfig = DEFAULT) -> str:
-    """Source of the scalar kernel (and its 1-D array loop if ``kernel.array``)."""
-    return _kernel(kernel, printer, config)[0]
-
-
-def _kernel(kernel: Kernel, printer: NumbaPrinter, config: CodegenConfig):
-    """(source, whether it uses the unit phases' sincos)."""
+def kernel_source(kernel: Kernel, printer: NumbaPrinter, config: CodegenConfig = DEFAULT):
+    """(source of the scalar kernel and of its array loop if ``kernel.array``, whether it
+    calls the unit phases' sincos)."""
     for symbol in kernel.symbols:
         _identifier(symbol)
     args = _signature(kernel)
@@ -309,13 +305,14 @@ def _array_loop(kernel: Kernel, args: list[str], width: int, decorator: str) -> 
                f"{'(n, ' + str(width) + ')' if width > 1 else '(n,)'}.")
     lines = [decorator, f"def {kernel.name}_array({', '.join(args)}, out):",
              f'    """{doc}"""', f"    for i in range({points[0]}.shape[0]):"]
-    call = f"{kernel.name}({_indexed(kernel, args)})"
-    if width > 1:
-        lines.append(f"        v = {call}")
-        lines += [f"        out[i, {k}] = v[{k}]" for k in range(width)]
-    else:
-        lines.append(f"        out[i] = {call}")
-    return lines
+    return lines + _store(f"{kernel.name}({_indexed(kernel, args)})", width, " " * 8)
+
+
+def _store(call: str, width: int, indent: str) -> list[str]:
+    """Lines writing the kernel's outputs at point i into out, shape (n, width) or (n,)."""
+    if width == 1:
+        return [f"{indent}out[i] = {call}"]
+    return [f"{indent}v = {call}"] + [f"{indent}out[i, {k}] = v[{k}]" for k in range(width)]
 
 
 def _span_loops(kernel: Kernel, args: list[str], width: int, config: CodegenConfig,
@@ -375,12 +372,7 @@ def _span_loops(kernel: Kernel, args: list[str], width: int, config: CodegenConf
     if form:
         inside = " and ".join(f"abs({a}[i]) <= SINCOS_LIMIT" for a in form.angles)
         lines += ["    if far:", "        for i in range(n):", f"            if not ({inside}):"]
-        call = f"{kernel.name}({_indexed(kernel, args)})"
-        if width > 1:
-            lines.append(f"                v = {call}")
-            lines += [f"                out[i, {k}] = v[{k}]" for k in range(width)]
-        else:
-            lines.append(f"                out[i] = {call}")
+        lines += _store(f"{kernel.name}({_indexed(kernel, args)})", width, " " * 16)
     return lines
 
 
@@ -419,7 +411,7 @@ def module_source(derivation: Derivation, origin: str, sources: dict[str, str],
                  for k in derivation.kernels for a in k.args if isinstance(a, Pack)]
     constants += [f"{k.name.upper()}_SIZE = {len(k.outputs)}" for k in derivation.kernels
                   if k.into]
-    emitted = [_kernel(k, printer, config) for k in derivation.kernels]
+    emitted = [kernel_source(k, printer, config) for k in derivation.kernels]
     body = [text for text, _ in emitted]
     if config.array_loops == "parallel" and any(k.array for k in derivation.kernels):
         constants += [f"PARALLEL_MIN = {config.parallel_min}",

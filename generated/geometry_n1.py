@@ -2,7 +2,7 @@
 
 GENERATED FILE: DO NOT EDIT. Regenerate with `enneper-sym regenerate`.
 Derivation: derive/geometry.py derive(order=1)
-Sources sha256: 7f08bf5917409c47 (derive/codegen.py, derive/geometry.py, derive/phases.py, derive/record.py, derive/unit_phases.py)
+Sources sha256: 1d33169002d59a81 (derive/codegen.py, derive/geometry.py, derive/phases.py, derive/record.py, derive/unit_phases.py)
 SymPy 1.14.0; CodegenConfig(cse=True, cancellation_free=True, fastmath=False, error_model='numpy', unit_phases=('phi', 'theta'), array_loops='parallel', parallel_min=16384)
 """
 

@@ -2,7 +2,7 @@
 
 GENERATED FILE: DO NOT EDIT. Regenerate with `enneper-sym regenerate`.
 Derivation: derive/magnet.py derive()
-Sources sha256: 6e5cad16403652d1 (derive/__init__.py, derive/codegen.py, derive/geometry.py, derive/magnet.py, derive/phases.py, derive/record.py, derive/unit_phases.py)
+Sources sha256: 912c8295392ced8f (derive/__init__.py, derive/codegen.py, derive/geometry.py, derive/magnet.py, derive/phases.py, derive/record.py, derive/unit_phases.py)
 SymPy 1.14.0; CodegenConfig(cse=True, cancellation_free=True, fastmath=False, error_model='numpy', unit_phases=(), array_loops='plain', parallel_min=16384)
 """
 

@@ -2,7 +2,7 @@
 
 GENERATED FILE: DO NOT EDIT. Regenerate with `enneper-sym regenerate`.
 Derivation: derive/mathieu.py derive()
-Sources sha256: 8fb62099353528de (derive/__init__.py, derive/codegen.py, derive/geometry.py, derive/magnet.py, derive/mathieu.py, derive/phases.py, derive/record.py, derive/unit_phases.py)
+Sources sha256: 156b367399b323c9 (derive/__init__.py, derive/codegen.py, derive/geometry.py, derive/magnet.py, derive/mathieu.py, derive/phases.py, derive/record.py, derive/unit_phases.py)
 SymPy 1.14.0; CodegenConfig(cse=True, cancellation_free=True, fastmath=False, error_model='numpy', unit_phases=(), array_loops='plain', parallel_min=16384)
 """
 

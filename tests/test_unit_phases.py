@@ -165,3 +165,34 @@ def test_several_scale_values_run_once_per_pair():
     each = np.array([geometry.surface(*p) for p in zip(r, phi, theta, c, R_)])
     assert np.array_equal(got, each)
     assert geometry.curvatures(r[:, None], 0.0, 0.0, c[None, :3], 0.12).shape == (40, 3, 4)
+
+
+def test_unit_phase_form_replaces_integer_combinations_only():
+    """cos/sin of integer combinations become products of powers of the phases (any sign,
+    any mix); a half angle is left to libm; the result equals the trig form."""
+    from enneper_sym.derive.unit_phases import cos_sin, unit_phase_form
+
+    phi, theta, a = sp.symbols("phi theta a", real=True)
+    exprs = [a * sp.cos(3 * phi - 2 * theta) + sp.sin(theta - phi), sp.sin(phi / 2) ** 2,
+             sp.cos(2 * theta) * sp.sin(-4 * phi)]
+    form = unit_phase_form(exprs, (phi, theta))
+    assert form.angles == (phi, theta)
+    assert not form.expressions[0].has(sp.cos, sp.sin)
+    assert form.expressions[1] == exprs[1]
+    values = {phi: 0.37, theta: -2.9, a: 1.7}
+    for angle in (phi, theta):
+        c, s = cos_sin(angle)
+        values.update({c: math.cos(values[angle]), s: math.sin(values[angle])})
+    for symbol, value in form.lines:
+        values[symbol] = float(value.subs(values))
+    for got, want in zip(form.expressions, exprs):
+        assert float(got.subs(values)) == pytest.approx(float(want.subs(values)), abs=1e-15)
+
+
+def test_config_refuses_fastmath_with_unit_phases_and_unknown_loops():
+    from enneper_sym.derive import codegen
+
+    with pytest.raises(ValueError, match="fastmath"):
+        codegen.CodegenConfig(fastmath=True, unit_phases=("phi",))
+    with pytest.raises(ValueError, match="array_loops"):
+        codegen.CodegenConfig(array_loops="simd")

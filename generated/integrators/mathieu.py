@@ -2,7 +2,7 @@
 
 GENERATED FILE: DO NOT EDIT. Regenerate with `enneper-sym regenerate`.
 Template: enneper_sym/integrators/template.py, inlining enneper_sym/integrators/_core.py; see the template for the methods.
-Sources sha256: 3f4f3bc0f2df6261 (enneper_sym/integrators/_core.py, enneper_sym/integrators/_tableaus.py, enneper_sym/integrators/template.py, generated/mathieu.py)
+Sources sha256: 7b83171295a95058 (enneper_sym/integrators/_core.py, enneper_sym/integrators/_tableaus.py, enneper_sym/integrators/template.py, generated/mathieu.py)
 """
 
 
