@@ -54,7 +54,12 @@ def write_csv(path: Path, rows, fields=None):
             w.writerow(r)
 
 
-def plot_workprecision(rows, out: Path) -> list[str]:
+WP_PANELS = (("err_dense", "max error over dense output"), ("err_final", "error at final time"))
+TRAJECTORY_PANELS = (("err_resolved", "max error over the output times the reference resolves"),
+                     ("err_dense", "max error over all output times"))
+
+
+def plot_workprecision(rows, out: Path, panels=WP_PANELS) -> list[str]:
     from enneper_sym.output import figure
 
     files = []
@@ -69,11 +74,11 @@ def plot_workprecision(rows, out: Path) -> list[str]:
                 continue
             ok.sort(key=lambda r: r["time_s"])
             style = "o-" if solver.startswith("enneper_sym") else "s--"
-            for ax, key in zip(axes, ("err_dense", "err_final")):
+            for ax, (key, _) in zip(axes, panels):
                 ax.loglog([r["time_s"] for r in ok], [max(r[key], 1e-17) for r in ok], style,
                           label=solver, ms=4)
         failed = sorted({r["solver"].split(".")[-1] for r in mine if r["status"] != "ok"})
-        for ax, title in zip(axes, ("max error over dense output", "error at final time")):
+        for ax, (_, title) in zip(axes, panels):
             ax.set_xlabel("wall time (s, min over repeats; compile excluded)")
             ax.set_ylabel("|theta - theta_ref| (rad)")
             ax.set_title(title)
@@ -150,7 +155,8 @@ def run(out: Path, quick=False, log=print, command=None, parts=None) -> dict:
             quick=quick, repeats=repeats, log=log)
         write_csv(out / "trajectory.csv", res["trajectory"], TRAJECTORY_FIELDS)
         res["trajectory_png"] = plot_workprecision(
-            [dict(r, case="trajectory-" + r["case"]) for r in res["trajectory"]], out)
+            [dict(r, case="trajectory-" + r["case"]) for r in res["trajectory"]], out,
+            TRAJECTORY_PANELS)
         c = workprecision.case("paper-free-aged")  # always the shipped 2 s
         theta_ref, _, _ = workprecision.reference(c)
         res["alt"] = alternatives.measure(c, theta_ref, repeats=repeats + 2)
