@@ -63,7 +63,7 @@ def _call(module, kernel, values):
     args = [np.array([values[s] for s in a.symbols]) if isinstance(a, Pack) else values[a]
             for a in kernel.args]
     if kernel.array:  # the loop the runtime calls (its compiled specialisation is shared)
-        columns = [np.array([values[a]]) if not isinstance(a, Pack) else arg
+        columns = [arg if isinstance(a, Pack) or a in kernel.shared else np.array([values[a]])
                    for a, arg in zip(kernel.args, args)]
         out = np.empty((1, len(kernel.outputs))) if len(kernel.outputs) > 1 else np.empty(1)
         getattr(module, f"{kernel.name}_array")(*columns, out)
@@ -99,3 +99,12 @@ def test_every_kernel_equals_lambdify_of_its_record(results, name):
                 scale = max(1.0, float(np.max(np.abs(want[finite]))))
                 worst = max(worst, float(np.max(np.abs(got[finite] - want[finite]))) / scale)
         assert worst < 1e-11, (kernel.name, worst)
+
+
+def test_the_bench_lambdifies_the_derived_pendulum_rhs(results):
+    """bench/alternatives lambdifies the dynamics derivation's equation-of-motion step alone
+    (the whole derivation takes tens of seconds): the same expressions as its kernel."""
+    from enneper_sym.bench import alternatives
+
+    kernel = next(k for k in results["dynamics"][4].kernels if k.name == "pendulum_rhs")
+    assert alternatives.pendulum_expressions() == (tuple(kernel.args), tuple(kernel.outputs))
