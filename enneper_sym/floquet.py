@@ -44,7 +44,8 @@ def _monodromy(eps_mu, eps_gamma, w, phase_g, steps):
     same loop from Python: :func:`monodromy`)."""
     n = _n_steps(w, steps)
     save = _variational.Save(np.empty(0), False, False)
-    events = _variational.Events(np.empty(0, dtype=np.int64), np.empty(0), np.empty(0))
+    events = _variational.Events(np.empty(0, dtype=np.int64), np.empty(0), np.empty(0),
+                                 np.empty(0, dtype=np.int64), np.empty(0))
     p = np.array([eps_mu, eps_gamma, w, phase_g])
     res = _variational.fixed_erk(RK4, IDENTITY, 0.0, 2.0 * math.pi / w, n, 0, n, n, save,
                                  events, p)

@@ -124,6 +124,46 @@ def test_events_on_the_toy(method):
                                                       sol.direction_events[0], 0))
 
 
+@pytest.mark.parametrize("method", ["dop853", "dopri5", "sdirk4", "rk4", "verlet", "radau"])
+def test_a_terminal_event_ends_the_run_where_the_whole_run_has_it(method):
+    """Terminal(3, after=5): the run ends at the 3rd x = 0 crossing at t >= 5 of the run
+    without it (same steps: the same time, bit for bit), status 2, at the event's state;
+    the outputs and the other events up to it are the whole run's, nothing after it; paused
+    and resumed for a progress bar (the count carried over), the same; every-step output
+    ends at the event."""
+    args = np.array([OMEGA, 0.0, 0.0, 0.0]) if method == "verlet" else TOY
+    opts = dict(dt=1e-2) if method in ("rk4", "verlet") else dict(rtol=1e-9, atol=1e-11)
+    t = np.linspace(0, 30, 301)
+    kw = dict(system="toy", t_eval=t, events=("v_zero", "x_zero"), **opts)
+    whole = solve(method, [1.0, 0.0], (0, 30), args, **kw)
+    stop = integrators.Terminal(3, after=5.0)
+    cut = solve(method, [1.0, 0.0], (0, 30), args, terminal={"x_zero": stop}, **kw)
+    x_zero = whole.t_events[1]
+    t_stop = x_zero[x_zero >= 5.0][2]
+    assert cut.status == 2 and cut.success and "terminal event" in cut.message
+    assert cut.t_final == t_stop == cut.t_events[1][-1]
+    assert np.array_equal(cut.y_final, cut.y_events[1][-1])
+    assert np.array_equal(cut.t, t[t <= t_stop]) and np.array_equal(cut.y, whole.y[:, t <= t_stop])
+    for a, b in zip(whole.t_events, cut.t_events):
+        assert np.array_equal(a[a <= t_stop], b)
+    if method != "radau":  # SciPy's stepper does not pause
+        paused = solve(method, [1.0, 0.0], (0, 30), args, terminal={"x_zero": stop},
+                       progress=True, **kw)
+        assert paused.t_final == t_stop and np.array_equal(paused.y, cut.y)
+    steps = solve(method, [1.0, 0.0], (0, 30), args, system="toy", events=("x_zero",),
+                  terminal={"x_zero": stop}, **opts)
+    assert steps.t[-1] == steps.t_final == t_stop and np.all(np.diff(steps.t) > 0)
+
+
+def test_terminal_events_are_validated():
+    for bad in (0, 1.5, True):
+        with pytest.raises(ValueError, match="count must be an integer >= 1"):
+            integrators.Terminal(bad)
+    with pytest.raises(ValueError, match="must be among `events`"):
+        solve("dop853", [1.0, 0.0], (0, 1), TOY, system="toy", events=("v_zero",),
+              terminal={"x_zero": integrators.Terminal()})
+
+
 @pytest.mark.parametrize("method, opts", [("dop853", dict(rtol=1e-9, atol=1e-12)),
                                           ("sdirk4", dict(rtol=1e-8, atol=1e-11)),
                                           ("rk4", dict(dt=7e-3))])

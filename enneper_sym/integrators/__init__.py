@@ -55,6 +55,7 @@ _EMPTY = np.empty(0)
 PAUSES = 100  # progress updates over a run
 
 STATUS_SUCCESS = _core.STATUS_SUCCESS
+STATUS_EVENT = _core.STATUS_EVENT
 STATUS_MAX_STEPS = _core.STATUS_MAX_STEPS
 STATUS_STEP_UNDERFLOW = _core.STATUS_STEP_UNDERFLOW
 STATUS_NONFINITE = _core.STATUS_NONFINITE
@@ -62,6 +63,7 @@ STATUS_NEWTON = _core.STATUS_NEWTON
 STATUS_SOLVER_FAILED = -5
 MESSAGES = {
     STATUS_SUCCESS: "The solver successfully reached the end of the integration interval.",
+    STATUS_EVENT: "A terminal event occurred: stopped there, before the end of the interval.",
     STATUS_MAX_STEPS: "Too many steps: max_steps reached before the end of the interval.",
     STATUS_STEP_UNDERFLOW: "Required step size is less than spacing between numbers.",
     STATUS_NONFINITE: "The state or its derivative became non-finite (inf or NaN).",
@@ -86,7 +88,8 @@ class Solution:
 
     ``y`` has shape (N, n), one row per state component (``system.state``).
     ``t_events[i]`` / ``y_events[i]`` (shape (m, N)) / ``direction_events[i]`` belong to
-    ``events[i]``. ``t_final``, ``y_final``: where the integration stopped (t1 on success).
+    ``events[i]``. ``t_final``, ``y_final``: where the integration stopped (t1 on success,
+    the terminal event with status 2).
     """
 
     t: np.ndarray
@@ -215,33 +218,69 @@ def module_of(system: str):
     return _LOADED[system]
 
 
+@dataclass(frozen=True)
+class Terminal:
+    """Stop the run at the ``count``-th occurrence of an event at a time >= ``after``
+    (status 2, at the event). SciPy's ``terminal`` events are ``Terminal(1)``."""
+
+    count: int = 1
+    after: float = -math.inf
+
+    def __post_init__(self):
+        if isinstance(self.count, bool) or not isinstance(self.count, (int, np.integer)) \
+                or self.count < 1:
+            raise ValueError(f"a terminal event's count must be an integer >= 1, got "
+                             f"{self.count!r}")
+        _number("a terminal event's after", self.after, allow_inf=True)
+
+
 _EVENTS: dict = {}
 
 
-def _events_record(module, spec, names):
-    """The loop's Events record for these event names (built once per system and names)."""
-    key = (spec.name, names)
-    if key not in _EVENTS:
-        unknown = [e for e in names if e not in spec.events]
-        if unknown:
-            raise ValueError(f"unknown events {unknown}; the {spec.name} system's events are "
-                             f"{tuple(spec.events)}")
-        rows = [spec.events[e] for e in names]
-        _EVENTS[key] = module.Events(np.array([r[0] for r in rows], dtype=np.int64),
-                                     np.array([r[1] for r in rows], dtype=np.float64),
-                                     np.array([r[2] for r in rows], dtype=np.float64))
-    return _EVENTS[key]
+def events_record(module, spec, names, terminal=None, seen=None):
+    """The loop's Events record for these event names of ``spec`` (a System).
+
+    ``terminal``: {name: Terminal}; ``seen``: {name: occurrences at t >= after already
+    counted} (a resumed run needs only the rest). Without terminal events the record is
+    built once per system and names.
+    """
+    if not terminal:
+        key = (spec.name, tuple(names))
+        if key not in _EVENTS:
+            _EVENTS[key] = _events(module, spec, names, {}, {})
+        return _EVENTS[key]
+    return _events(module, spec, names, terminal, seen or {})
+
+
+def _events(module, spec, names, terminal, seen):
+    unknown = [e for e in names if e not in spec.events]
+    unknown += [e for e in terminal if e not in names]
+    if unknown:
+        raise ValueError(f"unknown events {unknown}; the {spec.name} system's events are "
+                         f"{tuple(spec.events)} (a terminal event must be among `events`)")
+    rows = [spec.events[e] for e in names]
+    stops = [terminal.get(e) for e in names]
+    return module.Events(
+        np.array([r[0] for r in rows], dtype=np.int64),
+        np.array([r[1] for r in rows], dtype=np.float64),
+        np.array([r[2] for r in rows], dtype=np.float64),
+        np.array([0 if s is None else s.count - seen.get(e, 0)
+                  for e, s in zip(names, stops)], dtype=np.int64),
+        np.array([-math.inf if s is None else float(s.after) for s in stops],
+                 dtype=np.float64))
 
 
 def solve(method, y0, t_span, args, *, system="pendulum", save=None, t_eval=None,
           control=None, rtol=None, atol=None, first_step=None, max_step=None, pi_beta=None,
-          dt=None, events=(), max_steps=10_000_000, progress=False) -> Solution:
+          dt=None, events=(), terminal=None, max_steps=10_000_000,
+          progress=False) -> Solution:
     """Integrate ``system`` with parameters ``args`` from y0 over t_span by ``method``.
 
     save: a :class:`SaveAt` (or ``t_eval``, the output times; neither: every accepted step
     with t0). control: a :class:`StepControl` for the adaptive methods (or its fields as
     keywords). dt: the largest step of the fixed-step methods (the interval is cut into
-    ceil((t1 - t0)/dt) equal steps). events: names from the system's events. max_steps:
+    ceil((t1 - t0)/dt) equal steps). events: names from the system's events. terminal:
+    {event name: :class:`Terminal`}, the events that end the run (status 2). max_steps:
     the run stops with status -1 after that many accepted steps. progress: show a progress
     bar (simulated time) on the terminal.
 
@@ -267,7 +306,10 @@ def solve(method, y0, t_span, args, *, system="pendulum", save=None, t_eval=None
         raise ValueError("give save or t_eval, not both")
     save.check_within(t0, t1)
     names = tuple(events)
-    ev = _events_record(module, spec, names)
+    terminal = dict(terminal or {})
+    if not all(isinstance(v, Terminal) for v in terminal.values()):
+        raise ValueError("terminal must map event names to Terminal(count, after)")
+    ev = events_record(module, spec, names, terminal)
     max_steps = int(max_steps)
     if max_steps < 1:
         raise ValueError("max_steps must be >= 1")
@@ -280,7 +322,8 @@ def solve(method, y0, t_span, args, *, system="pendulum", save=None, t_eval=None
         control = control or StepControl(**given)
     elif dt is None or not dt > 0 or not math.isfinite(dt):
         raise ValueError(f"{method} is a fixed-step method: give dt > 0")
-    run = _Run(method, module, spec, args, y0, t0, t1, save, control, dt, ev, max_steps)
+    run = _Run(method, module, spec, args, y0, t0, t1, save, control, dt, ev, max_steps,
+               names, terminal)
     if method == "radau":
         from .radau import solve_radau
 
@@ -305,6 +348,21 @@ class _Run:
     dt: float | None
     events: object
     max_steps: int
+    names: tuple = ()
+    terminal: dict = field(default_factory=dict)
+
+    def remaining(self, parts):
+        """The Events record of a resumed segment: the terminal counts still to go."""
+        if not self.terminal or not parts:
+            return self.events
+        seen = {}
+        for k, name in enumerate(self.names):
+            stop = self.terminal.get(name)
+            if stop is not None:
+                seen[name] = sum(int(np.count_nonzero((p.ev_kind == k)
+                                                      & (p.ev_t >= stop.after)))
+                                 for p in parts)
+        return events_record(self.module, self.spec, self.names, self.terminal, seen)
 
     def compiled(self, progress):
         """Run the compiled loop, pausing PAUSES times to update a bar if asked."""
@@ -322,10 +380,11 @@ class _Run:
             stops = list(pauses) + [self.t1]
         for stop in stops:
             save = self.save.record(self.module, after=t if parts else None)
+            events = self.remaining(parts)
             if self.method in FIXED:
                 if stop <= i:
                     continue
-                res = self._fixed(y, n, i, stop, self.max_steps - steps, save)
+                res = self._fixed(y, n, i, stop, self.max_steps - steps, save, events)
                 i += res.nsteps
             else:
                 if stop <= t:
@@ -334,7 +393,7 @@ class _Run:
                 loop = (self.module.sdirk if self.method == "sdirk4"
                         else self.module.adaptive_erk)
                 res = loop(TABLEAUS[self.method], y, t, self.t1, stop, h, err_old, control,
-                           save, self.events, self.args)
+                           save, events, self.args)
                 h, err_old = res.h_next, res.err_old
             parts.append(res)
             steps += res.nsteps
@@ -347,12 +406,12 @@ class _Run:
             bar.close()
         return _merge(parts, self.save.t is None)
 
-    def _fixed(self, y, n, i, stop, budget, save):
+    def _fixed(self, y, n, i, stop, budget, save, events):
         if self.method == "rk4":
             return self.module.fixed_erk(RK4, y, self.t0, self.t1, n, i, stop, budget, save,
-                                         self.events, self.args)
+                                         events, self.args)
         return self.module.splitting(TABLEAUS[self.method], y, self.t0, self.t1, n, i, stop,
-                                     budget, save, self.events, self.args)
+                                     budget, save, events, self.args)
 
 
 def _bar(progress, t0, t1):
@@ -397,5 +456,5 @@ def _solution(res, method, system, names, message=None) -> Solution:
                     y_final=res.y_final, njev=int(res.njev), nlu=int(res.nlu), system=system)
 
 
-__all__ = ["solve", "Solution", "StepControl", "SaveAt", "METHODS", "ALIASES", "SYSTEMS",
-           "TABLEAUS", "canonical", "module_of"]
+__all__ = ["solve", "Solution", "StepControl", "SaveAt", "Terminal", "METHODS", "ALIASES",
+           "SYSTEMS", "TABLEAUS", "canonical", "module_of", "events_record"]

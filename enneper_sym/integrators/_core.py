@@ -16,7 +16,10 @@ Events (:data:`Events`, one entry per event): component ``c`` of the state cross
 the component increases. A crossing is detected from a sign change between the ends of an
 accepted step (a value exactly at the level at the end of a step counts, at its start does
 not, so a release from rest reports no event at t0, and a crossing is never reported
-twice), then located on the interpolant by Brent's method to |dx| <= 4 eps.
+twice), then located on the interpolant by Brent's method to |dx| <= 4 eps. An event is
+terminal when its ``terminal`` count N is > 0 (SciPy's terminal events, generalized): the
+run stops at its N-th occurrence at a time >= its ``t_after`` (status 2), at the event's
+time and state; nothing after it is kept (no later event, no output beyond it).
 
 Records passed to and returned by the loops (numba named tuples; built by the Python front
 in :mod:`enneper_sym.integrators`):
@@ -48,6 +51,7 @@ import numpy as np
 
 STATUS_SUCCESS = 0
 STATUS_PAUSED = 1
+STATUS_EVENT = 2
 STATUS_MAX_STEPS = -1
 STATUS_STEP_UNDERFLOW = -2
 STATUS_NONFINITE = -3
@@ -57,7 +61,7 @@ EPS = np.finfo(np.float64).eps
 
 Control = namedtuple("Control", "rtol atol first_step max_step pi_beta max_steps")
 Save = namedtuple("Save", "t_eval steps native")
-Events = namedtuple("Events", "component level period")
+Events = namedtuple("Events", "component level period terminal t_after")
 Result = namedtuple("Result", "t y status nfev nsteps nrejected njev nlu t_final y_final "
                               "h_next err_old ev_t ev_y ev_kind ev_dir")
 
@@ -253,6 +257,64 @@ def locate_events(t_old, h, y_old, y_new, F, m, ev_comp, ev_level, ev_period,
     return ev_t, ev_y, ev_kind, ev_dir, n_ev
 
 
+@numba.njit(cache=True, error_model="numpy")
+def any_terminal(ev_terminal):
+    for k in range(ev_terminal.shape[0]):
+        if ev_terminal[k] > 0:
+            return True
+    return False
+
+
+@numba.njit(cache=True, error_model="numpy")
+def terminal_stop(ev_t, ev_y, ev_kind, ev_dir, first, n_ev, ev_terminal, ev_after, ev_seen,
+                  t_eval, i_eval):
+    """Count the events a step found (records first..n_ev-1) towards the terminal ones.
+
+    Returns (n_ev, i_eval, i_stop): i_stop is the record of the occurrence that ends the run
+    (the earliest in time that completes a terminal count; then the last record), or -1.
+    When the run ends, the records after it in time and the outputs beyond its time are
+    dropped. Called only for a step with events (its arrays cost reference counting),
+    never every step.
+    """
+    i_stop = -1
+    t_stop = np.inf
+    for k in range(ev_terminal.shape[0]):
+        if ev_terminal[k] <= 0:
+            continue
+        seen = ev_seen[k]
+        for j in range(first, n_ev):  # a kind's records are in time order
+            if ev_kind[j] == k and ev_t[j] >= ev_after[k]:
+                seen += 1
+                if seen == ev_terminal[k]:
+                    if ev_t[j] < t_stop:
+                        t_stop = ev_t[j]
+                        i_stop = j
+                    break
+    if i_stop < 0:
+        for j in range(first, n_ev):
+            if ev_t[j] >= ev_after[ev_kind[j]]:
+                ev_seen[ev_kind[j]] += 1
+        return n_ev, i_eval, -1
+    stop_y = ev_y[i_stop].copy()
+    stop_kind = ev_kind[i_stop]
+    stop_dir = ev_dir[i_stop]
+    kept = first
+    for j in range(first, n_ev):  # in place (kept <= j): the records up to the stop
+        if j != i_stop and ev_t[j] <= t_stop:
+            ev_t[kept] = ev_t[j]
+            ev_y[kept] = ev_y[j]
+            ev_kind[kept] = ev_kind[j]
+            ev_dir[kept] = ev_dir[j]
+            kept += 1
+    ev_t[kept] = t_stop
+    ev_y[kept] = stop_y
+    ev_kind[kept] = stop_kind
+    ev_dir[kept] = stop_dir
+    while i_eval > 0 and t_eval[i_eval - 1] > t_stop:
+        i_eval -= 1
+    return kept + 1, i_eval, kept
+
+
 @numba.njit(cache=True, error_model="numpy", _nrt=False)
 def write_t_eval(t_old, t_new, h, y_old, y_new, F, m, t_eval, i_eval, ys):
     """Write the requested outputs in (t_old, t_new]; returns the next index into t_eval."""
@@ -323,6 +385,13 @@ def dense_step(t, t_new, h, y, y_new, F, m, t_eval, i_eval, ys, ev_comp, ev_leve
     ev_t, ev_y, ev_kind, ev_dir, n_ev = locate_events(
         t, h, y, y_new, F, m, ev_comp, ev_level, ev_period, ev_t, ev_y, ev_kind, ev_dir, n_ev)
     return i_eval, ev_t, ev_y, ev_kind, ev_dir, n_ev
+
+
+@numba.njit(cache=True, error_model="numpy", _nrt=False)
+def take_row(a, i, out):
+    """out = a[i] (a row of a 2-D array)."""
+    for c in range(out.shape[0]):
+        out[c] = a[i, c]
 
 
 @numba.njit(cache=True, error_model="numpy", _nrt=False)

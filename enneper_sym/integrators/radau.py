@@ -3,7 +3,8 @@
 The one integrator here that is not compiled: a cross-check for the stiff systems (the
 compiled implicit method is ``sdirk4``). SciPy's ``Radau`` solver is stepped one accepted
 step at a time so that ``max_steps``, the output at t_eval, the events (located on its dense
-output by Brent's method) and the progress bar work as for every other method. Statuses
+output by Brent's method; terminal ones end the run) and the progress bar work as for every
+other method. Statuses
 are honest: SciPy's own failure message is reported with status -5 (or -2 when it is a
 step-size underflow), a non-finite state with -3. Its Jacobian is SciPy's
 finite-difference one; its counters nfev, njev, nlu are SciPy's.
@@ -47,6 +48,7 @@ def solve_radau(run, bar):
             ys.append(run.y0.copy())
             i_eval += 1
     events = [], [], [], []
+    seen = np.zeros(run.events.terminal.shape[0], dtype=np.int64)
     status, message, steps = _core.STATUS_SUCCESS, None, 0
     while solver.status == "running":
         if steps >= run.max_steps:
@@ -65,23 +67,31 @@ def solve_radau(run, bar):
             status = _core.STATUS_NONFINITE
             break
         dense = solver.dense_output()
+        first = len(events[0])
         _locate(run.events, t_old, solver.t, y_old, solver.y, dense, events)
+        t_end, y_end = solver.t, solver.y.copy()
+        if len(events[0]) > first and _terminal(run.events, events, first, seen):
+            status, t_end, y_end = _core.STATUS_EVENT, events[0][-1], events[1][-1]
         if t_eval is None:
-            ts.append(solver.t)
-            ys.append(solver.y.copy())
+            ts.append(t_end)
+            ys.append(y_end)
         else:
-            while i_eval < t_eval.size and t_eval[i_eval] <= solver.t:
+            while i_eval < t_eval.size and t_eval[i_eval] <= t_end:
                 ts.append(t_eval[i_eval])
                 ys.append(dense(t_eval[i_eval]))
                 i_eval += 1
+        if status == _core.STATUS_EVENT:
+            break
         if bar is not None:
             bar.update(solver.t - run.t0 - bar.n)
     if bar is not None:
         bar.close()
+    if status != _core.STATUS_EVENT:
+        t_end, y_end = solver.t, solver.y.copy()
     ev_t, ev_y, ev_kind, ev_dir = events
     result = _core.Result(
         np.array(ts, dtype=float), np.array(ys, dtype=float).reshape(-1, n), status,
-        solver.nfev, steps, 0, solver.njev, solver.nlu, float(solver.t), solver.y.copy(), 0.0,
+        solver.nfev, steps, 0, solver.njev, solver.nlu, float(t_end), y_end, 0.0,
         0.0, np.array(ev_t, dtype=float), np.array(ev_y, dtype=float).reshape(-1, n),
         np.array(ev_kind, dtype=np.int64), np.array(ev_dir, dtype=np.int64))
     return result, message
@@ -109,3 +119,30 @@ def _locate(spec, t_old, t_new, y_old, y_new, dense, events):
             events[1].append(dense(t))
             events[2].append(k)
             events[3].append(1 if b > a else -1)
+
+
+def _terminal(spec, events, first, seen):
+    """Whether a terminal event ends the run in this step (its records from ``first``): as
+    the compiled loops' ``terminal_stop``, the stopping record is left last, nothing after
+    it in time kept."""
+    ev_t, ev_y, ev_kind, ev_dir = events
+    stop = None
+    for k in range(spec.terminal.shape[0]):
+        if spec.terminal[k] <= 0:
+            continue
+        count = seen[k]
+        for j in range(first, len(ev_t)):
+            if ev_kind[j] == k and ev_t[j] >= spec.t_after[k]:
+                count += 1
+                if count == spec.terminal[k]:
+                    if stop is None or ev_t[j] < ev_t[stop]:
+                        stop = j
+                    break
+    if stop is None:
+        for j in range(first, len(ev_t)):
+            seen[ev_kind[j]] += ev_t[j] >= spec.t_after[ev_kind[j]]
+        return False
+    keep = [j for j in range(first, len(ev_t)) if j != stop and ev_t[j] <= ev_t[stop]] + [stop]
+    for column in events:
+        column[first:] = [column[j] for j in keep]
+    return True

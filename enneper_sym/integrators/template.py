@@ -34,6 +34,9 @@ SciPy's elementary controller, Hairer's DOPRI5 default is 0.04), never growing r
 rejection; on rejection ``h * max(MIN_FACTOR, SAFETY * err^(-1/(q+1)))``. Initial step as
 Hairer's HINIT. The step is never below ``10 * spacing(t)``: that is a step-size underflow.
 
+A terminal event (see :mod:`._core`) ends a run at the event: status 2, the event's time
+and state as ``t_final``, ``y_final``, nothing after it in the outputs.
+
 Failures are statuses, never exceptions: -1 too many steps, -2 step-size underflow, -3
 non-finite state (a step whose new state, derivative or error estimate is non-finite is
 rejected and shrunk fivefold; twenty in a row, or a non-finite start, end the run), -4 the
@@ -49,11 +52,11 @@ import numpy as np
 
 # >>> library: `enneper-sym regenerate` inlines this module into each emitted module (its
 # records, Control ... Save, are what the Python front builds a loop's arguments from)
-from ._core import (STATUS_MAX_STEPS, STATUS_NEWTON, STATUS_NONFINITE,  # noqa: F401
-                    STATUS_PAUSED, STATUS_STEP_UNDERFLOW, STATUS_SUCCESS, Control, Events,
-                    Result, Save, advance, all_finite, append_step, dense_step, event_buffers,
-                    finish, hermite_F, lu_factor, lu_solve, needs_dense, outputs_init,
-                    scaled_rms)
+from ._core import (STATUS_EVENT, STATUS_MAX_STEPS, STATUS_NEWTON,  # noqa: F401
+                    STATUS_NONFINITE, STATUS_PAUSED, STATUS_STEP_UNDERFLOW, STATUS_SUCCESS,
+                    Control, Events, Result, Save, advance, all_finite, any_terminal,
+                    append_step, dense_step, event_buffers, finish, hermite_F, lu_factor,
+                    lu_solve, needs_dense, outputs_init, scaled_rms, take_row, terminal_stop)
 # <<< library
 
 # >>> system: `enneper-sym regenerate` replaces this block with each system's binding
@@ -223,6 +226,7 @@ def adaptive_erk(tab, y0, t0, t1, t_pause, h0, err_old, control, save, events, a
     atol, rtol, max_step, pi_beta = control.atol, control.rtol, control.max_step, control.pi_beta
     t_eval, native = save.t_eval, save.native
     ev_comp, ev_level, ev_period = events.component, events.level, events.period
+    ev_terminal, ev_after = events.terminal, events.t_after
     n = y0.shape[0]
     exponent = 1.0 / (tab.error_order + 1)
     alpha = exponent - 0.75 * pi_beta  # Hairer's Lund stabilization; 0: plain I
@@ -236,6 +240,8 @@ def adaptive_erk(tab, y0, t0, t1, t_pause, h0, err_old, control, save, events, a
     ys, i_eval, ts_steps, ys_steps = outputs_init(t0, y0, save)
     n_out = 1 if save.steps else 0
     ev_t, ev_y, ev_kind, ev_dir, n_ev = event_buffers(n)
+    stops = any_terminal(ev_terminal)
+    ev_seen = np.zeros(ev_comp.shape[0], dtype=np.int64)
     y, f, h, status, nfev = _start(t0, y0, t1, h0, args, atol, rtol, max_step, tab.error_order)
     nsteps = 0
     nrejected = 0
@@ -290,9 +296,18 @@ def adaptive_erk(tab, y0, t0, t1, t_pause, h0, err_old, control, save, events, a
                            F, native, work)
             if m > 3:
                 nfev += dense_stages
+            n_before = n_ev
             i_eval, ev_t, ev_y, ev_kind, ev_dir, n_ev = dense_step(
                 t, t_new, hh, y, y_new, F, m, t_eval, i_eval, ys, ev_comp, ev_level,
                 ev_period, ev_t, ev_y, ev_kind, ev_dir, n_ev)
+            if stops and n_ev > n_before:
+                n_ev, i_eval, i_event = terminal_stop(
+                    ev_t, ev_y, ev_kind, ev_dir, n_before, n_ev, ev_terminal, ev_after,
+                    ev_seen, t_eval, i_eval)
+                if i_event >= 0:  # ends here, at the event
+                    t_new = ev_t[i_event]
+                    take_row(ev_y, i_event, y_new)
+                    status = STATUS_EVENT
         advance(y, y_new, f, f_new)
         if save.steps:
             ts_steps, ys_steps = append_step(ts_steps, ys_steps, n_out, t_new, y)
@@ -318,6 +333,7 @@ def fixed_erk(tab, y0, t_grid, t1, n, i_start, i_stop, max_steps, save, events, 
     a, b, c, stages = tab.a, tab.b, tab.c, tab.stages  # read once (see _core)
     t_eval = save.t_eval
     ev_comp, ev_level, ev_period = events.component, events.level, events.period
+    ev_terminal, ev_after = events.terminal, events.t_after
     dim = y0.shape[0]
     K = np.zeros((a.shape[0], dim))
     f_new = K[stages]  # the FSAL stage: f at the step's end
@@ -331,6 +347,8 @@ def fixed_erk(tab, y0, t_grid, t1, n, i_start, i_stop, max_steps, save, events, 
     ys, i_eval, ts_steps, ys_steps = outputs_init(t, y0, save)
     n_out = 1
     ev_t, ev_y, ev_kind, ev_dir, n_ev = event_buffers(dim)
+    stops = any_terminal(ev_terminal)
+    ev_seen = np.zeros(ev_comp.shape[0], dtype=np.int64)
     status = STATUS_SUCCESS
     rhs(t, y, args, f)
     nfev = 1
@@ -358,9 +376,18 @@ def fixed_erk(tab, y0, t_grid, t1, n, i_start, i_stop, max_steps, save, events, 
             break
         if needs_dense(t_new, y, y_new, t_eval, i_eval, ev_comp, ev_level, ev_period):
             hermite_F(y, y_new, f, f_new, hh, F)
+            n_before = n_ev
             i_eval, ev_t, ev_y, ev_kind, ev_dir, n_ev = dense_step(
                 t, t_new, hh, y, y_new, F, 3, t_eval, i_eval, ys, ev_comp, ev_level,
                 ev_period, ev_t, ev_y, ev_kind, ev_dir, n_ev)
+            if stops and n_ev > n_before:
+                n_ev, i_eval, i_event = terminal_stop(
+                    ev_t, ev_y, ev_kind, ev_dir, n_before, n_ev, ev_terminal, ev_after,
+                    ev_seen, t_eval, i_eval)
+                if i_event >= 0:  # ends here, at the event
+                    t_new = ev_t[i_event]
+                    take_row(ev_y, i_event, y_new)
+                    status = STATUS_EVENT
         advance(y, y_new, f, f_new)
         if save.steps:
             ts_steps, ys_steps = append_step(ts_steps, ys_steps, n_out, t_new, y)
@@ -382,6 +409,7 @@ def splitting(scheme, y0, t_grid, t1, n, i_start, i_stop, max_steps, save, event
     drift, kick = scheme.drift, scheme.kick  # read once (see _core)
     t_eval = save.t_eval
     ev_comp, ev_level, ev_period = events.component, events.level, events.period
+    ev_terminal, ev_after = events.terminal, events.t_after
     dim = y0.shape[0]
     half = dim // 2
     s = drift.shape[0]
@@ -395,6 +423,8 @@ def splitting(scheme, y0, t_grid, t1, n, i_start, i_stop, max_steps, save, event
     ys, i_eval, ts_steps, ys_steps = outputs_init(t, y0, save)
     n_out = 1
     ev_t, ev_y, ev_kind, ev_dir, n_ev = event_buffers(dim)
+    stops = any_terminal(ev_terminal)
+    ev_seen = np.zeros(ev_comp.shape[0], dtype=np.int64)
     status = STATUS_SUCCESS
     rhs(t, y, args, f_old)
     nfev = 1
@@ -433,9 +463,18 @@ def splitting(scheme, y0, t_grid, t1, n, i_start, i_stop, max_steps, save, event
             break
         if needs_dense(t_new, y, y_new, t_eval, i_eval, ev_comp, ev_level, ev_period):
             hermite_F(y, y_new, f_old, f_new, hh, F)
+            n_before = n_ev
             i_eval, ev_t, ev_y, ev_kind, ev_dir, n_ev = dense_step(
                 t, t_new, hh, y, y_new, F, 3, t_eval, i_eval, ys, ev_comp, ev_level,
                 ev_period, ev_t, ev_y, ev_kind, ev_dir, n_ev)
+            if stops and n_ev > n_before:
+                n_ev, i_eval, i_event = terminal_stop(
+                    ev_t, ev_y, ev_kind, ev_dir, n_before, n_ev, ev_terminal, ev_after,
+                    ev_seen, t_eval, i_eval)
+                if i_event >= 0:  # ends here, at the event
+                    t_new = ev_t[i_event]
+                    take_row(ev_y, i_event, y_new)
+                    status = STATUS_EVENT
         advance(y, y_new, f_old, f_new)
         if save.steps:
             ts_steps, ys_steps = append_step(ts_steps, ys_steps, n_out, t_new, y)
@@ -512,6 +551,7 @@ def sdirk(tab, y0, t0, t1, t_pause, h0, err_old, control, save, events, args):
     atol, rtol, max_step = control.atol, control.rtol, control.max_step
     t_eval = save.t_eval
     ev_comp, ev_level, ev_period = events.component, events.level, events.period
+    ev_terminal, ev_after = events.terminal, events.t_after
     n = y0.shape[0]
     n_stages = c.shape[0]
     exponent = 1.0 / (tab.error_order + 1)
@@ -529,6 +569,8 @@ def sdirk(tab, y0, t0, t1, t_pause, h0, err_old, control, save, events, args):
     ys, i_eval, ts_steps, ys_steps = outputs_init(t0, y0, save)
     n_out = 1 if save.steps else 0
     ev_t, ev_y, ev_kind, ev_dir, n_ev = event_buffers(n)
+    stops = any_terminal(ev_terminal)
+    ev_seen = np.zeros(ev_comp.shape[0], dtype=np.int64)
     y, f, h, status, nfev = _start(t0, y0, t1, h0, args, atol, rtol, max_step, tab.error_order)
     njev = 0
     nlu = 0
@@ -603,9 +645,18 @@ def sdirk(tab, y0, t0, t1, t_pause, h0, err_old, control, save, events, args):
             break
         if needs_dense(t_new, y, y_new, t_eval, i_eval, ev_comp, ev_level, ev_period):
             hermite_F(y, y_new, f, f_new, hh, F)
+            n_before = n_ev
             i_eval, ev_t, ev_y, ev_kind, ev_dir, n_ev = dense_step(
                 t, t_new, hh, y, y_new, F, 3, t_eval, i_eval, ys, ev_comp, ev_level,
                 ev_period, ev_t, ev_y, ev_kind, ev_dir, n_ev)
+            if stops and n_ev > n_before:
+                n_ev, i_eval, i_event = terminal_stop(
+                    ev_t, ev_y, ev_kind, ev_dir, n_before, n_ev, ev_terminal, ev_after,
+                    ev_seen, t_eval, i_eval)
+                if i_event >= 0:  # ends here, at the event
+                    t_new = ev_t[i_event]
+                    take_row(ev_y, i_event, y_new)
+                    status = STATUS_EVENT
         advance(y, y_new, f, f_new)
         if save.steps:
             ts_steps, ys_steps = append_step(ts_steps, ys_steps, n_out, t_new, y)

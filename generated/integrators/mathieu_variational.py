@@ -2,7 +2,7 @@
 
 GENERATED FILE: DO NOT EDIT. Regenerate with `enneper-sym regenerate`.
 Template: enneper_sym/integrators/template.py, inlining enneper_sym/integrators/_core.py; see the template for the methods.
-Sources sha256: cdbb431820d4b030 (enneper_sym/integrators/_core.py, enneper_sym/integrators/_tableaus.py, enneper_sym/integrators/template.py, generated/mathieu.py)
+Sources sha256: d93b38bf2bfb8c74 (enneper_sym/integrators/_core.py, enneper_sym/integrators/_tableaus.py, enneper_sym/integrators/template.py, generated/mathieu.py)
 """
 
 
@@ -21,6 +21,7 @@ from enneper_sym.generated.mathieu import mathieu_variational as rhs
 # ---- inlined from enneper_sym/integrators/_core.py
 STATUS_SUCCESS = 0
 STATUS_PAUSED = 1
+STATUS_EVENT = 2
 STATUS_MAX_STEPS = -1
 STATUS_STEP_UNDERFLOW = -2
 STATUS_NONFINITE = -3
@@ -30,7 +31,7 @@ EPS = np.finfo(np.float64).eps
 
 Control = namedtuple("Control", "rtol atol first_step max_step pi_beta max_steps")
 Save = namedtuple("Save", "t_eval steps native")
-Events = namedtuple("Events", "component level period")
+Events = namedtuple("Events", "component level period terminal t_after")
 Result = namedtuple("Result", "t y status nfev nsteps nrejected njev nlu t_final y_final "
                               "h_next err_old ev_t ev_y ev_kind ev_dir")
 
@@ -226,6 +227,64 @@ def locate_events(t_old, h, y_old, y_new, F, m, ev_comp, ev_level, ev_period,
     return ev_t, ev_y, ev_kind, ev_dir, n_ev
 
 
+@numba.njit(cache=True, error_model="numpy")
+def any_terminal(ev_terminal):
+    for k in range(ev_terminal.shape[0]):
+        if ev_terminal[k] > 0:
+            return True
+    return False
+
+
+@numba.njit(cache=True, error_model="numpy")
+def terminal_stop(ev_t, ev_y, ev_kind, ev_dir, first, n_ev, ev_terminal, ev_after, ev_seen,
+                  t_eval, i_eval):
+    """Count the events a step found (records first..n_ev-1) towards the terminal ones.
+
+    Returns (n_ev, i_eval, i_stop): i_stop is the record of the occurrence that ends the run
+    (the earliest in time that completes a terminal count; then the last record), or -1.
+    When the run ends, the records after it in time and the outputs beyond its time are
+    dropped. Called only for a step with events (its arrays cost reference counting),
+    never every step.
+    """
+    i_stop = -1
+    t_stop = np.inf
+    for k in range(ev_terminal.shape[0]):
+        if ev_terminal[k] <= 0:
+            continue
+        seen = ev_seen[k]
+        for j in range(first, n_ev):  # a kind's records are in time order
+            if ev_kind[j] == k and ev_t[j] >= ev_after[k]:
+                seen += 1
+                if seen == ev_terminal[k]:
+                    if ev_t[j] < t_stop:
+                        t_stop = ev_t[j]
+                        i_stop = j
+                    break
+    if i_stop < 0:
+        for j in range(first, n_ev):
+            if ev_t[j] >= ev_after[ev_kind[j]]:
+                ev_seen[ev_kind[j]] += 1
+        return n_ev, i_eval, -1
+    stop_y = ev_y[i_stop].copy()
+    stop_kind = ev_kind[i_stop]
+    stop_dir = ev_dir[i_stop]
+    kept = first
+    for j in range(first, n_ev):  # in place (kept <= j): the records up to the stop
+        if j != i_stop and ev_t[j] <= t_stop:
+            ev_t[kept] = ev_t[j]
+            ev_y[kept] = ev_y[j]
+            ev_kind[kept] = ev_kind[j]
+            ev_dir[kept] = ev_dir[j]
+            kept += 1
+    ev_t[kept] = t_stop
+    ev_y[kept] = stop_y
+    ev_kind[kept] = stop_kind
+    ev_dir[kept] = stop_dir
+    while i_eval > 0 and t_eval[i_eval - 1] > t_stop:
+        i_eval -= 1
+    return kept + 1, i_eval, kept
+
+
 @numba.njit(cache=True, error_model="numpy", _nrt=False)
 def write_t_eval(t_old, t_new, h, y_old, y_new, F, m, t_eval, i_eval, ys):
     """Write the requested outputs in (t_old, t_new]; returns the next index into t_eval."""
@@ -296,6 +355,13 @@ def dense_step(t, t_new, h, y, y_new, F, m, t_eval, i_eval, ys, ev_comp, ev_leve
     ev_t, ev_y, ev_kind, ev_dir, n_ev = locate_events(
         t, h, y, y_new, F, m, ev_comp, ev_level, ev_period, ev_t, ev_y, ev_kind, ev_dir, n_ev)
     return i_eval, ev_t, ev_y, ev_kind, ev_dir, n_ev
+
+
+@numba.njit(cache=True, error_model="numpy", _nrt=False)
+def take_row(a, i, out):
+    """out = a[i] (a row of a 2-D array)."""
+    for c in range(out.shape[0]):
+        out[c] = a[i, c]
 
 
 @numba.njit(cache=True, error_model="numpy", _nrt=False)
@@ -543,6 +609,7 @@ def adaptive_erk(tab, y0, t0, t1, t_pause, h0, err_old, control, save, events, a
     atol, rtol, max_step, pi_beta = control.atol, control.rtol, control.max_step, control.pi_beta
     t_eval, native = save.t_eval, save.native
     ev_comp, ev_level, ev_period = events.component, events.level, events.period
+    ev_terminal, ev_after = events.terminal, events.t_after
     n = y0.shape[0]
     exponent = 1.0 / (tab.error_order + 1)
     alpha = exponent - 0.75 * pi_beta  # Hairer's Lund stabilization; 0: plain I
@@ -556,6 +623,8 @@ def adaptive_erk(tab, y0, t0, t1, t_pause, h0, err_old, control, save, events, a
     ys, i_eval, ts_steps, ys_steps = outputs_init(t0, y0, save)
     n_out = 1 if save.steps else 0
     ev_t, ev_y, ev_kind, ev_dir, n_ev = event_buffers(n)
+    stops = any_terminal(ev_terminal)
+    ev_seen = np.zeros(ev_comp.shape[0], dtype=np.int64)
     y, f, h, status, nfev = _start(t0, y0, t1, h0, args, atol, rtol, max_step, tab.error_order)
     nsteps = 0
     nrejected = 0
@@ -610,9 +679,18 @@ def adaptive_erk(tab, y0, t0, t1, t_pause, h0, err_old, control, save, events, a
                            F, native, work)
             if m > 3:
                 nfev += dense_stages
+            n_before = n_ev
             i_eval, ev_t, ev_y, ev_kind, ev_dir, n_ev = dense_step(
                 t, t_new, hh, y, y_new, F, m, t_eval, i_eval, ys, ev_comp, ev_level,
                 ev_period, ev_t, ev_y, ev_kind, ev_dir, n_ev)
+            if stops and n_ev > n_before:
+                n_ev, i_eval, i_event = terminal_stop(
+                    ev_t, ev_y, ev_kind, ev_dir, n_before, n_ev, ev_terminal, ev_after,
+                    ev_seen, t_eval, i_eval)
+                if i_event >= 0:  # ends here, at the event
+                    t_new = ev_t[i_event]
+                    take_row(ev_y, i_event, y_new)
+                    status = STATUS_EVENT
         advance(y, y_new, f, f_new)
         if save.steps:
             ts_steps, ys_steps = append_step(ts_steps, ys_steps, n_out, t_new, y)
@@ -638,6 +716,7 @@ def fixed_erk(tab, y0, t_grid, t1, n, i_start, i_stop, max_steps, save, events, 
     a, b, c, stages = tab.a, tab.b, tab.c, tab.stages  # read once (see _core)
     t_eval = save.t_eval
     ev_comp, ev_level, ev_period = events.component, events.level, events.period
+    ev_terminal, ev_after = events.terminal, events.t_after
     dim = y0.shape[0]
     K = np.zeros((a.shape[0], dim))
     f_new = K[stages]  # the FSAL stage: f at the step's end
@@ -651,6 +730,8 @@ def fixed_erk(tab, y0, t_grid, t1, n, i_start, i_stop, max_steps, save, events, 
     ys, i_eval, ts_steps, ys_steps = outputs_init(t, y0, save)
     n_out = 1
     ev_t, ev_y, ev_kind, ev_dir, n_ev = event_buffers(dim)
+    stops = any_terminal(ev_terminal)
+    ev_seen = np.zeros(ev_comp.shape[0], dtype=np.int64)
     status = STATUS_SUCCESS
     rhs(t, y, args, f)
     nfev = 1
@@ -678,9 +759,18 @@ def fixed_erk(tab, y0, t_grid, t1, n, i_start, i_stop, max_steps, save, events, 
             break
         if needs_dense(t_new, y, y_new, t_eval, i_eval, ev_comp, ev_level, ev_period):
             hermite_F(y, y_new, f, f_new, hh, F)
+            n_before = n_ev
             i_eval, ev_t, ev_y, ev_kind, ev_dir, n_ev = dense_step(
                 t, t_new, hh, y, y_new, F, 3, t_eval, i_eval, ys, ev_comp, ev_level,
                 ev_period, ev_t, ev_y, ev_kind, ev_dir, n_ev)
+            if stops and n_ev > n_before:
+                n_ev, i_eval, i_event = terminal_stop(
+                    ev_t, ev_y, ev_kind, ev_dir, n_before, n_ev, ev_terminal, ev_after,
+                    ev_seen, t_eval, i_eval)
+                if i_event >= 0:  # ends here, at the event
+                    t_new = ev_t[i_event]
+                    take_row(ev_y, i_event, y_new)
+                    status = STATUS_EVENT
         advance(y, y_new, f, f_new)
         if save.steps:
             ts_steps, ys_steps = append_step(ts_steps, ys_steps, n_out, t_new, y)
@@ -702,6 +792,7 @@ def splitting(scheme, y0, t_grid, t1, n, i_start, i_stop, max_steps, save, event
     drift, kick = scheme.drift, scheme.kick  # read once (see _core)
     t_eval = save.t_eval
     ev_comp, ev_level, ev_period = events.component, events.level, events.period
+    ev_terminal, ev_after = events.terminal, events.t_after
     dim = y0.shape[0]
     half = dim // 2
     s = drift.shape[0]
@@ -715,6 +806,8 @@ def splitting(scheme, y0, t_grid, t1, n, i_start, i_stop, max_steps, save, event
     ys, i_eval, ts_steps, ys_steps = outputs_init(t, y0, save)
     n_out = 1
     ev_t, ev_y, ev_kind, ev_dir, n_ev = event_buffers(dim)
+    stops = any_terminal(ev_terminal)
+    ev_seen = np.zeros(ev_comp.shape[0], dtype=np.int64)
     status = STATUS_SUCCESS
     rhs(t, y, args, f_old)
     nfev = 1
@@ -753,9 +846,18 @@ def splitting(scheme, y0, t_grid, t1, n, i_start, i_stop, max_steps, save, event
             break
         if needs_dense(t_new, y, y_new, t_eval, i_eval, ev_comp, ev_level, ev_period):
             hermite_F(y, y_new, f_old, f_new, hh, F)
+            n_before = n_ev
             i_eval, ev_t, ev_y, ev_kind, ev_dir, n_ev = dense_step(
                 t, t_new, hh, y, y_new, F, 3, t_eval, i_eval, ys, ev_comp, ev_level,
                 ev_period, ev_t, ev_y, ev_kind, ev_dir, n_ev)
+            if stops and n_ev > n_before:
+                n_ev, i_eval, i_event = terminal_stop(
+                    ev_t, ev_y, ev_kind, ev_dir, n_before, n_ev, ev_terminal, ev_after,
+                    ev_seen, t_eval, i_eval)
+                if i_event >= 0:  # ends here, at the event
+                    t_new = ev_t[i_event]
+                    take_row(ev_y, i_event, y_new)
+                    status = STATUS_EVENT
         advance(y, y_new, f_old, f_new)
         if save.steps:
             ts_steps, ys_steps = append_step(ts_steps, ys_steps, n_out, t_new, y)
@@ -832,6 +934,7 @@ def sdirk(tab, y0, t0, t1, t_pause, h0, err_old, control, save, events, args):
     atol, rtol, max_step = control.atol, control.rtol, control.max_step
     t_eval = save.t_eval
     ev_comp, ev_level, ev_period = events.component, events.level, events.period
+    ev_terminal, ev_after = events.terminal, events.t_after
     n = y0.shape[0]
     n_stages = c.shape[0]
     exponent = 1.0 / (tab.error_order + 1)
@@ -849,6 +952,8 @@ def sdirk(tab, y0, t0, t1, t_pause, h0, err_old, control, save, events, args):
     ys, i_eval, ts_steps, ys_steps = outputs_init(t0, y0, save)
     n_out = 1 if save.steps else 0
     ev_t, ev_y, ev_kind, ev_dir, n_ev = event_buffers(n)
+    stops = any_terminal(ev_terminal)
+    ev_seen = np.zeros(ev_comp.shape[0], dtype=np.int64)
     y, f, h, status, nfev = _start(t0, y0, t1, h0, args, atol, rtol, max_step, tab.error_order)
     njev = 0
     nlu = 0
@@ -923,9 +1028,18 @@ def sdirk(tab, y0, t0, t1, t_pause, h0, err_old, control, save, events, args):
             break
         if needs_dense(t_new, y, y_new, t_eval, i_eval, ev_comp, ev_level, ev_period):
             hermite_F(y, y_new, f, f_new, hh, F)
+            n_before = n_ev
             i_eval, ev_t, ev_y, ev_kind, ev_dir, n_ev = dense_step(
                 t, t_new, hh, y, y_new, F, 3, t_eval, i_eval, ys, ev_comp, ev_level,
                 ev_period, ev_t, ev_y, ev_kind, ev_dir, n_ev)
+            if stops and n_ev > n_before:
+                n_ev, i_eval, i_event = terminal_stop(
+                    ev_t, ev_y, ev_kind, ev_dir, n_before, n_ev, ev_terminal, ev_after,
+                    ev_seen, t_eval, i_eval)
+                if i_event >= 0:  # ends here, at the event
+                    t_new = ev_t[i_event]
+                    take_row(ev_y, i_event, y_new)
+                    status = STATUS_EVENT
         advance(y, y_new, f, f_new)
         if save.steps:
             ts_steps, ys_steps = append_step(ts_steps, ys_steps, n_out, t_new, y)
