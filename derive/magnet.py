@@ -119,6 +119,15 @@ def _unit_h(p0):
     return rho, sp.Matrix([p0[0] / rho, p0[1] / rho, 0])
 
 
+Q_COS, Q_SIN = sp.symbols("Qc Qs", real=True)  # the torque's harmonics in t (N m)
+
+
+def harmonics_torque(q_cos, q_sin):
+    """The torque from its two harmonics in t: the rotor turns at f (see the module doc)."""
+    wt = 2 * sp.pi * f * t
+    return q_cos * sp.cos(wt) + q_sin * sp.sin(wt)
+
+
 @cache  # magnet and mathieu both build on it: once per process (records are read-only)
 def model(moment: str = "normal"):
     """Position, moment direction, rotor placement and the energy of the drive.
@@ -220,9 +229,19 @@ def derive(moment: str = "normal") -> Derivation:
         f"{dname}.Q.dimensions", "Q = -dU/dtheta has the dimension of a torque (N m)",
         torque, DIMENSIONS, ENERGY))
 
+    # The torque's two harmonics in t: Q = Qc(theta) cos(2 pi f t) + Qs(theta) sin(2 pi f t)
+    # with Qc = -A', Qs = -B' (what a per-scene table of the drive in theta is built from).
+    q_cos, q_sin = -sp.diff(m["A"], theta), -sp.diff(m["B"], theta)
+    claims.append(identity(
+        f"{dname}.torque_harmonics", sec,
+        "the torque is Q = Qc(theta) cos(2 pi f t) + Qs(theta) sin(2 pi f t), Qc = -dA/dtheta, "
+        "Qs = -dB/dtheta: two functions of theta alone (2 pi periodic, as the associate "
+        "family is), for any drive frequency",
+        torque - harmonics_torque(q_cos, q_sin), 0))
     rec.expressions.update(
         magnet_position=m["P"], moment_direction=m["n"], rotor_centre=m["S"],
         energy=m["U"], energy_cos=m["A"], energy_sin=m["B"], torque=torque,
+        torque_cos=q_cos, torque_sin=q_sin,
     )
     # The drive's parameters as one vector p (its layout: the module constant DIPOLE_*_P).
     args = (theta, t, Pack("p", (f,) + PLACEMENT + (m1, m2, mu0) + PLANE))
@@ -232,6 +251,13 @@ def derive(moment: str = "normal") -> Derivation:
         Kernel("dipole_torque", args, (torque,),
                "Generalized torque Q = -dU/dtheta (N m) on the Bonnet angle.", ("Q",),
                array=True),
+        Kernel("dipole_torque_harmonics", (theta, args[2]), (q_cos, q_sin),
+               "The torque's harmonics (N m): Q(theta, t) = Qc cos(2 pi f t) + Qs sin(2 pi f "
+               "t) with Qc = -dA/dtheta, Qs = -dB/dtheta (f is not used).", ("Qc", "Qs"),
+               array=True),
+        Kernel("torque_of_harmonics", (t, f, Q_COS, Q_SIN), (harmonics_torque(Q_COS, Q_SIN),),
+               "Q (N m) at time t from the harmonics Qc, Qs at the drive frequency f.",
+               ("Q",)),
         Kernel("magnet_pose", (theta,) + PLACEMENT,
                tuple(m["P"]) + tuple(m["n"]) + tuple(m["S"]) + tuple(frame[0]),
                "Sheet magnet position and moment direction, rotor centre and e_h (lab frame).",

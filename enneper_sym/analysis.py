@@ -8,6 +8,7 @@ import math
 from dataclasses import dataclass
 from fractions import Fraction
 
+import numba
 import numpy as np
 
 from . import camera, geometry
@@ -44,21 +45,54 @@ def over_the_top_crossings(theta) -> int:
 
 
 def regime(t, theta, transient=0.0) -> str:
-    """'spinning' if theta goes over the top at least SPINNING_CROSSINGS times after the
-    transient, else 'bounded'. Raises TooFewSamples below MIN_SAMPLES samples after it."""
+    """'spinning' if the sampled theta goes over the top at least SPINNING_CROSSINGS times
+    after the transient, else 'bounded'. Raises TooFewSamples below MIN_SAMPLES samples
+    after it. (A simulation counts the crossings themselves: :func:`regime_of_crossings`.)"""
     _, theta = _after_transient(t, theta, transient, "the regime")
     return "spinning" if over_the_top_crossings(theta) >= SPINNING_CROSSINGS else "bounded"
 
 
+def regime_of_crossings(t_crossings, transient=0.0) -> str:
+    """The regime from the times theta crossed an odd multiple of pi (the integrators'
+    ``over_top`` event, located on the solution itself): no output grid can alias it."""
+    after = int(np.count_nonzero(np.asarray(t_crossings) >= transient))
+    return "spinning" if after >= SPINNING_CROSSINGS else "bounded"
+
+
+@numba.njit(cache=True, error_model="numpy")
+def least_squares_slope(t, y):
+    """The least-squares slope of y(t) (centred sums; the sweep engine and single runs
+    share it, so they agree bit for bit)."""
+    n = t.shape[0]
+    t_mean = 0.0
+    y_mean = 0.0
+    for i in range(n):
+        t_mean += t[i]
+        y_mean += y[i]
+    t_mean /= n
+    y_mean /= n
+    sty = 0.0
+    stt = 0.0
+    for i in range(n):
+        sty += (t[i] - t_mean) * (y[i] - y_mean)
+        stt += (t[i] - t_mean) ** 2
+    return sty / stt
+
+
+def locking_fraction(ratio, max_denominator=8) -> Fraction:
+    """The nearest fraction n/m with m <= max_denominator to a locking ratio."""
+    return Fraction(abs(ratio)).limit_denominator(max_denominator) * (1 if ratio >= 0 else -1)
+
+
 def locking_ratio(t, theta, drive_frequency, transient=0.0, max_denominator=8):
     """The paper's n/m in theta(t) = 2 pi (f/2) (n/m) t: the mean angular velocity of the
-    Bonnet angle after the transient over pi f, and its nearest fraction with a small
-    denominator. Returns (ratio, Fraction). Raises TooFewSamples below MIN_SAMPLES samples
-    after the transient."""
+    Bonnet angle after the transient (least squares) over pi f, and its nearest fraction
+    with a small denominator. Returns (ratio, Fraction). Raises TooFewSamples below
+    MIN_SAMPLES samples after the transient."""
     t, theta = _after_transient(t, theta, transient, "the locking ratio")
-    slope = np.polyfit(t, theta, 1)[0]
+    slope = least_squares_slope(np.ascontiguousarray(t), np.ascontiguousarray(theta))
     ratio = slope / (math.pi * drive_frequency)
-    return ratio, Fraction(abs(ratio)).limit_denominator(max_denominator) * (1 if ratio >= 0 else -1)
+    return ratio, locking_fraction(ratio, max_denominator)
 
 
 @dataclass(frozen=True)

@@ -27,6 +27,9 @@ AUTO_METHOD = "dop853"
 # fast mode is gone in a few steps; many relaxation times of an underdamped sheet are
 # oscillations an explicit method must resolve anyway). No shipped scene meets it.
 STIFF_METHOD = "sdirk4"
+# The regime counts the crossings of theta over the top (odd multiples of pi) after the
+# transient, located by the integrators on the solution (not read off the output samples).
+REGIME_EVENT = "over_top"
 STIFF_RATIO = 400.0
 STIFF_RELAXATIONS = 1e4
 
@@ -51,8 +54,10 @@ class Run:
         return self.solution.y[0]
 
     def summary(self) -> dict:
-        """What the run found. A failed run (negative status) reports its failure and no
-        regime or locking ratio; too few samples after the transient give null with the
+        """What the run found. The regime counts the crossings over the top after the
+        transient (REGIME_EVENT), the locking ratio is a least-squares slope of the samples
+        after it. A failed run (negative status) reports its failure and no regime or
+        locking ratio; too few samples after the transient give no locking ratio, with the
         reason in the notes."""
         s, t, theta, sol = self.scene, self.t, self.theta, self.solution
         magnet = s.effects.get("magnet")
@@ -78,27 +83,44 @@ class Run:
                          f"{sol.t_final:g} s of {s.time['duration']:g} s: no regime or "
                          "locking ratio")
             return out
-        try:
-            out["regime"] = analysis.regime(t, theta, transient)
-            if magnet is not None:
+        crossings = sol.t_events[sol.events.index(REGIME_EVENT)]
+        out["regime"] = analysis.regime_of_crossings(crossings, transient)
+        out["crossings_after_transient"] = int(np.count_nonzero(crossings >= transient))
+        if magnet is not None:
+            try:
                 ratio, frac = analysis.locking_ratio(t, theta, magnet["f"], transient)
                 out["locking_ratio"] = float(ratio)
                 out["locking_fraction"] = str(frac)
-        except analysis.TooFewSamples as err:
-            notes.append(f"no regime or locking ratio: {err}")
+            except analysis.TooFewSamples as err:
+                notes.append(f"no locking ratio: {err}")
         return out
 
 
-def effects_of(scene: Scene):
-    """The effects tuple for the equation of motion: only what the scene calls for."""
+def effects_of(scene: Scene, notes=None):
+    """The effects tuple for the equation of motion: only what the scene calls for (a
+    tabulated drive says how well it matches the exact one in ``notes``)."""
     sheet = scene.sheet
     called = scene.effects
     damping = (sheet.damping,) if "damping" in called else None
-    drive = None
+    drive = table = None
     if "magnet" in called:
-        drive = equation.drive_parameters(called["magnet"]["moment"], **drive_parameters(scene))
+        magnet = called["magnet"]
+        drive = equation.drive_parameters(magnet["moment"], **drive_parameters(scene))
+        if magnet["drive_model"] == "tabulated":
+            built = tabulate(drive, magnet["drive_tolerance"])
+            drive, table = None, built.array
+            if notes is not None:
+                notes.append(built.note())
     # shaking, gravity: derived not to act on theta (equation.DERIVED_ZERO); nothing to pass
-    return equation.make_effects((sheet.inertia, sheet.stiffness), damping, drive)
+    return equation.make_effects((sheet.inertia, sheet.stiffness), damping, drive, table)
+
+
+def tabulate(drive, tolerance):
+    """The drive_table of an exact drive's parameter array (equation.DRIVE_PARAMETERS)."""
+    from . import drive_table
+
+    moment = "normal" if drive[-1] == equation.MOMENTS["normal"] else "radial"
+    return drive_table.build(drive[:-1], moment, tolerance)
 
 
 def placement(scene: Scene):
@@ -177,8 +199,9 @@ def simulate(scene: Scene, progress: bool = False) -> Run:
         control = integrators.StepControl(rtol=solver["rtol"], atol=solver["atol"])
     solution = integrators.solve(
         method, (scene.state["theta"], scene.state["omega"]), (0.0, scene.time["duration"]),
-        effects_of(scene), save=integrators.SaveAt(output_times(scene)), control=control,
-        dt=solver["dt"], max_steps=solver["max_steps"], progress=progress)
+        effects_of(scene, notes), save=integrators.SaveAt(output_times(scene)), control=control,
+        dt=solver["dt"], events=(REGIME_EVENT,), max_steps=solver["max_steps"],
+        progress=progress)
     run = Run(scene, solution, method, notes)
     run.observables = observables(run)
     return run

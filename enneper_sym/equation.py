@@ -8,7 +8,7 @@ a generalized force on the right:
 Every formula is a generated kernel (``enneper_sym.generated``); this module only chooses
 which ones run. The effects are passed as one tuple
 
-    effects = (elastic, damping, drive)
+    effects = (elastic, damping, drive, drive_table)
 
 whose entries are C-contiguous float64 arrays (the effect's parameters, layouts below) or
 ``None`` (the effect is not requested). :func:`rhs` branches ``if damping is not None`` on
@@ -29,6 +29,10 @@ Layouts (SI):
   material tangent (``generated/magnet_radial.py``); see :data:`MOMENTS`. The kernels read
   their vector's entries from the start, so the whole array is passed (no slice: a slice
   costs reference counting on every evaluation).
+* ``drive_table``: the same drive from a per-scene Fourier table in theta
+  (:mod:`enneper_sym.drive_table`: its layout, its measured error), several times cheaper
+  per evaluation; a scene calls for one of ``drive`` and ``drive_table``
+  (``effects.magnet.drive_model``).
 
 Shaking and gravity have no slot: the derivation shows that their generalized force on the
 Bonnet angle vanishes identically (ledger claim ``dynamics.coupling.translations``, verdict
@@ -42,6 +46,9 @@ from __future__ import annotations
 import numba
 import numpy as np
 
+from enneper_sym.drive_table import HEAD as TABLE_HEAD
+from enneper_sym.drive_table import ROW as TABLE_ROW
+from enneper_sym.drive_table import tabulated_torque
 from enneper_sym.generated.dynamics import kinetic_energy, pendulum_rhs
 from enneper_sym.generated.energy import elastic_energy
 from enneper_sym.generated.magnet import DIPOLE_TORQUE_P, dipole_torque
@@ -51,7 +58,7 @@ from enneper_sym.generated.magnet_radial import dipole_torque as dipole_torque_r
 #: The state: the Bonnet angle away from the preferred one and its rate.
 STATE = ("theta", "omega")
 N_STATE = len(STATE)
-EFFECTS = ("elastic", "damping", "drive")
+EFFECTS = ("elastic", "damping", "drive", "drive_table")
 ELASTIC_PARAMETERS = ("I", "k")
 DAMPING_PARAMETERS = ("beta",)
 #: Effects a scene may call for whose generalized force on theta is derived to be zero.
@@ -79,7 +86,7 @@ def drive_torque(theta, t, drive):
 
 
 @numba.njit(cache=True, error_model="numpy")
-def _compose(t, theta, omega, elastic, damping, drive, out):
+def _compose(t, theta, omega, elastic, damping, drive, table, out):
     # Numba prunes `is not None` branches on arguments only: the effects arrive as such.
     beta = 0.0
     if damping is not None:
@@ -89,6 +96,8 @@ def _compose(t, theta, omega, elastic, damping, drive, out):
     if drive is not None:
         # The drive is a generalized force on theta: it adds Q / I to theta''.
         domega += drive_torque(theta, t, drive) / elastic[0]
+    if table is not None:
+        domega += tabulated_torque(theta, t, table) / elastic[0]
     out[0] = dtheta
     out[1] = domega
 
@@ -96,7 +105,7 @@ def _compose(t, theta, omega, elastic, damping, drive, out):
 @numba.njit(cache=True, error_model="numpy")
 def rhs(t, y, effects, out):
     """dy/dt at (t, y) into ``out`` (shape (2,)), for ``effects`` as in the module doc."""
-    _compose(t, y[0], y[1], effects[0], effects[1], effects[2], out)
+    _compose(t, y[0], y[1], effects[0], effects[1], effects[2], effects[3], out)
 
 
 @numba.njit(cache=True, error_model="numpy")
@@ -118,6 +127,13 @@ def _as_params(name, value):
     arr = np.ascontiguousarray(np.asarray(value, dtype=np.float64))
     if arr.ndim != 1:
         raise ValueError(f"effect {name!r}: parameters must be a 1-D array, got shape {arr.shape}")
+    if name == "drive_table":
+        if not (arr.size >= TABLE_HEAD and np.isfinite(arr[1]) and arr[1] >= 0
+                and arr.size == TABLE_HEAD + TABLE_ROW * (int(arr[1]) + 1)):
+            raise ValueError("effect 'drive_table': not a table (drive_table.build makes one)")
+        if not np.all(np.isfinite(arr)):
+            raise ValueError("effect 'drive_table': entries must be finite")
+        return arr
     expected = len(PARAMETERS[name])
     if arr.shape[0] != expected:
         raise ValueError(f"effect {name!r}: expected {expected} parameters "
@@ -130,11 +146,14 @@ def _as_params(name, value):
     return arr
 
 
-def make_effects(elastic, damping=None, drive=None):
+def make_effects(elastic, damping=None, drive=None, drive_table=None):
     """The ``effects`` tuple: each entry a C-contiguous float64 array or None.
 
-    ``elastic`` = (I, k) is required.
+    ``elastic`` = (I, k) is required; ``drive`` (exact) and ``drive_table`` (tabulated)
+    are the same drive: at most one.
     """
+    if drive is not None and drive_table is not None:
+        raise ValueError("effects 'drive' and 'drive_table' are the same drive: give one")
     if elastic is None:
         raise ValueError("effect 'elastic' is always on: give (I, k)")
     elastic = _as_params("elastic", elastic)
@@ -145,7 +164,8 @@ def make_effects(elastic, damping=None, drive=None):
         damping = _as_params("damping", damping)
         if not damping[0] >= 0:
             raise ValueError(f"effect 'damping': need beta >= 0, got {damping[0]}")
-    return (elastic, damping, _as_params("drive", drive))
+    return (elastic, damping, _as_params("drive", drive),
+            _as_params("drive_table", drive_table))
 
 
 def check_effects(effects):
@@ -165,7 +185,7 @@ def check_effects(effects):
 
 def is_conservative(effects) -> bool:
     """No damping and no drive: theta'' depends on theta alone (symplectic methods apply)."""
-    return effects[1] is None and effects[2] is None
+    return effects[1] is None and effects[2] is None and effects[3] is None
 
 
 def drive_parameters(moment="normal", **values):
@@ -199,8 +219,10 @@ def _guard_cache():
 
     from enneper_sym import _cache_guard
 
+    from enneper_sym import drive_table
+
     _cache_guard.guard("equation", _cache_guard.dispatchers_of(sys.modules[__name__]),
-                       [__file__, *_cache_guard.generated_sources()])
+                       [__file__, drive_table.__file__, *_cache_guard.generated_sources()])
 
 
 _guard_cache()

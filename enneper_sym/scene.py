@@ -17,7 +17,7 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
-from . import integrators
+from . import drive_table, integrators
 from .sheet import ParameterError, Sheet
 
 
@@ -80,6 +80,10 @@ SCHEMA: dict[str, dict[str, Field]] = {
         "plane": Q("choice", default="vertical", choices=("vertical", "axial", "horizontal")),
         # The sheet magnet's moment: along the local normal, or the material radial tangent.
         "moment": Q("choice", default="normal", choices=("normal", "tangent")),
+        # The torque from the generated kernel, or from a per-scene Fourier table in theta
+        # whose measured error relative to max |Q| is below drive_tolerance (drive_table).
+        "drive_model": Q("choice", default="exact", choices=("exact", "tabulated")),
+        "drive_tolerance": Q("quantity", "", 1e-9, *drive_table.TOLERANCE_RANGE),
         # The magnets' bodies (Methods: a disk 1.5 cm x 1 mm on the sheet, the rotor 4 cm x
         # 2.5 cm): the dipoles are points, but the bodies bound how close d can be.
         "magnet_diameter": Q("quantity", "m", 0.015, 0, None, low_open=True),

@@ -2,7 +2,7 @@
 
 GENERATED FILE: DO NOT EDIT. Regenerate with `enneper-sym regenerate`.
 Derivation: derive/magnet.py derive(moment='radial')
-Sources sha256: 20752001c561c69b (derive/__init__.py, derive/codegen.py, derive/geometry.py, derive/magnet.py, derive/phases.py, derive/record.py)
+Sources sha256: 1604c6d1b6862458 (derive/__init__.py, derive/codegen.py, derive/geometry.py, derive/magnet.py, derive/phases.py, derive/record.py)
 SymPy 1.14.0; CodegenConfig(cse=True, cancellation_free=True, fastmath=False, error_model='numpy')
 """
 
@@ -12,6 +12,7 @@ import numba
 
 DIPOLE_ENERGY_P = ('f', 'r_m', 'phi_m', 'theta_bar', 'c', 'R', 'd', 'm1', 'm2', 'mu0', 'a_h', 'a_t', 'a_z', 'b_h', 'b_t', 'b_z')
 DIPOLE_TORQUE_P = ('f', 'r_m', 'phi_m', 'theta_bar', 'c', 'R', 'd', 'm1', 'm2', 'mu0', 'a_h', 'a_t', 'a_z', 'b_h', 'b_t', 'b_z')
+DIPOLE_TORQUE_HARMONICS_P = ('f', 'r_m', 'phi_m', 'theta_bar', 'c', 'R', 'd', 'm1', 'm2', 'mu0', 'a_h', 'a_t', 'a_z', 'b_h', 'b_t', 'b_z')
 
 
 @numba.njit(cache=True, error_model="numpy")
@@ -216,6 +217,136 @@ def dipole_torque_array(theta, t, p, out):
     """dipole_torque over 1-D arrays of equal length n; out has shape (n,)."""
     for i in range(theta.shape[0]):
         out[i] = dipole_torque(theta[i], t[i], p)
+
+
+@numba.njit(cache=True, error_model="numpy")
+def _dipole_torque_harmonics_scalars(theta, f, r_m, phi_m, theta_bar, c, R, d, m1, m2, mu0, a_h, a_t, a_z, b_h, b_t, b_z):
+    """dipole_torque_harmonics on scalar arguments."""
+    t0 = (R*R)
+    t1 = (1.0/t0)
+    t2 = 2.0*phi_m + theta + theta_bar
+    t3 = math.cos(t2)
+    t4 = t1*(t3*t3)
+    t5 = (r_m*r_m*r_m*r_m)
+    t6 = (c*c)*t5
+    t7 = c*math.sin(phi_m)
+    t8 = r_m*t7
+    t9 = (0.3333333333333333)*c
+    t10 = 2.0*theta_bar
+    t11 = 3.0*phi_m + t10
+    t12 = t11 + 2.0*theta
+    t13 = math.sin(t12)
+    t14 = (r_m*r_m*r_m)
+    t15 = t1*t14
+    t16 = t13*t15
+    t17 = t15*t9
+    t18 = -t17*math.sin(t11) - t8
+    t19 = (r_m*r_m)
+    t20 = math.sqrt(9.0*(R*R*R*R) - 6.0*t0*t19*math.cos(4.0*phi_m + t10) + t5)
+    t21 = (1.0/c)
+    t22 = 3.0*t0*t21/(r_m*t20)
+    t23 = t22*(d + r_m*t1*t20*t9)
+    t24 = t16*t9 + t18*t23 + t8
+    t25 = c*math.cos(phi_m)
+    t26 = r_m*t25
+    t27 = math.cos(t12)
+    t28 = -t17*math.cos(t11) + t26
+    t29 = t17*t27 + t23*t28 - t26
+    t30 = (t24*t24) + (t29*t29) + t4*t6
+    t31 = t30**-1.5
+    t32 = (1.0/R)
+    t33 = a_z*t32
+    t34 = math.sin(t2)
+    t35 = t1*t19
+    t36 = (1.0/(t35 + 1.0))
+    t37 = m1*t36
+    t38 = 2.0*t37
+    t39 = m2*r_m*t38
+    t40 = t34*t39
+    t41 = t22*t28
+    t42 = t18*t22
+    t43 = a_h*t42 + a_t*t41
+    t44 = m2*t43
+    t45 = t27*t35*t38
+    t46 = a_h*t41 - a_t*t42
+    t47 = c*m2
+    t48 = t19*t47
+    t49 = t34*t48
+    t50 = t15*t27
+    t51 = (0.6666666666666666)*c
+    t52 = m2*t46
+    t53 = t30**-2.5
+    t54 = 6.0*t37
+    t55 = c*t35
+    t56 = t25 - t27*t55
+    t57 = t21*t37
+    t58 = t56*t57
+    t59 = -t13*t55 - t7
+    t60 = t57*t59
+    t61 = -c*t14*t4*t54 + 3.0*t24*t60 + 3.0*t29*t58
+    t62 = t53*t61
+    t63 = t3*t34
+    t64 = t1*t6*t63
+    t65 = 2.0*c
+    t66 = t24*t27
+    t67 = t15*t66
+    t68 = t16*t29
+    t69 = 3.0*t64 - t65*t67 + t65*t68
+    t70 = t3*t33
+    t71 = m2*t24
+    t72 = m2*t29
+    t73 = t43*t71 + t46*t72 - t48*t70
+    t74 = t35*t54
+    t75 = t53*(12.0*c*t15*t37*t63 + t13*t29*t74 - t16*t38*t56 + t38*t50*t59 - t66*t74)
+    t76 = (3.3333333333333335)*c
+    t77 = t61*(5.0*t64 - t67*t76 + t68*t76)/t30**3.5
+    t78 = (0.25)*mu0/math.pi
+    t79 = b_z*t32
+    t80 = b_h*t42 + b_t*t41
+    t81 = m2*t80
+    t82 = b_h*t41 - b_t*t42
+    t83 = (0.6666666666666666)*t47
+    t84 = t3*t79
+    t85 = -t48*t84 + t71*t80 + t72*t82
+    return (-t78*(t31*(2.0*m1*m2*t1*t13*t19*t36*t46 - t33*t40 - t44*t45) + t53*t69*(t39*t70 + t44*t60 + t52*t58) - t62*(-t16*t51*t52 + t33*t49 + t44*t50*t51) - t73*t75 - t73*t77), -t78*(t31*(2.0*m1*m2*t1*t13*t19*t36*t82 - t40*t79 - t45*t81) + t53*t69*(m2*t58*t82 + t39*t84 + t60*t81) - t62*(-t16*t82*t83 + t49*t79 + t50*t80*t83) - t75*t85 - t77*t85),)
+
+
+@numba.njit(cache=True, error_model="numpy", inline='always')
+def dipole_torque_harmonics(theta, p):
+    """The torque's harmonics (N m): Q(theta, t) = Qc cos(2 pi f t) + Qs sin(2 pi f t) with Qc = -dA/dtheta, Qs = -dB/dtheta (f is not used). Returns (Qc, Qs). 264 operations."""
+    f = p[0]
+    r_m = p[1]
+    phi_m = p[2]
+    theta_bar = p[3]
+    c = p[4]
+    R = p[5]
+    d = p[6]
+    m1 = p[7]
+    m2 = p[8]
+    mu0 = p[9]
+    a_h = p[10]
+    a_t = p[11]
+    a_z = p[12]
+    b_h = p[13]
+    b_t = p[14]
+    b_z = p[15]
+    return _dipole_torque_harmonics_scalars(theta, f, r_m, phi_m, theta_bar, c, R, d, m1, m2, mu0, a_h, a_t, a_z, b_h, b_t, b_z)
+
+
+@numba.njit(cache=True, error_model="numpy")
+def dipole_torque_harmonics_array(theta, p, out):
+    """dipole_torque_harmonics over 1-D arrays of equal length n; out has shape (n, 2)."""
+    for i in range(theta.shape[0]):
+        v = dipole_torque_harmonics(theta[i], p)
+        out[i, 0] = v[0]
+        out[i, 1] = v[1]
+
+
+@numba.njit(cache=True, error_model="numpy")
+def torque_of_harmonics(t, f, Qc, Qs):
+    """Q (N m) at time t from the harmonics Qc, Qs at the drive frequency f. 8 operations."""
+    t0 = 2.0*math.pi*f*t
+    return Qc*math.cos(t0) + Qs*math.sin(t0)
 
 
 @numba.njit(cache=True, error_model="numpy")

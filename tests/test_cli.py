@@ -120,14 +120,20 @@ def test_failed_run_reports_its_failure_and_no_regime(tmp_path):
     assert any("the run failed (status -1" in n for n in summary["notes"])
 
 
-def test_one_sample_after_the_transient_gives_no_regime(tmp_path):
-    """output_step 5 s with transient 9.5 s: one sample (t = 10 s) after the transient. It
-    used to say "bounded" for a spinning run; now null and the reason."""
+def test_one_sample_after_the_transient_gives_no_locking_ratio(tmp_path):
+    """output_step 5 s with transient 9.5 s: one sample (t = 10 s) after the transient. The
+    regime read off the samples used to say "bounded" for a spinning run; it now counts the
+    crossings over the top on the solution itself, whatever the output grid, so the run is
+    spinning as at 1 ms; the locking ratio (a fit to the samples) is null with the reason."""
+    fine = json.loads(cli("run", "paper-spinning", "--set", "time.transient=9.5", "--out",
+                          str(tmp_path / "fine"), "--json").stdout)
     done = cli("run", "paper-spinning", "--set", "time.output_step=5", "--set",
                "time.transient=9.5", "--out", str(tmp_path / "o"), "--json")
     assert done.returncode == 0, done.stderr
     summary = json.loads(done.stdout)
-    assert summary["regime"] is None and summary["locking_ratio"] is None
+    assert summary["regime"] == fine["regime"] == "spinning"
+    assert summary["crossings_after_transient"] == fine["crossings_after_transient"] >= 2
+    assert summary["locking_ratio"] is None and fine["locking_ratio"] is not None
     assert any("got 1: shorten time.output_step" in n for n in summary["notes"])
 
 
