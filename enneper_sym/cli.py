@@ -101,26 +101,60 @@ def quantities(args) -> int:
 
 
 def sweep(args) -> int:
+    from enneper_sym import sweep as sweeps
+
+    try:
+        return _sweep(args)
+    except sweeps.Interrupted as stop:
+        print(f"enneper-sym: sweep interrupted: {stop.finished} of {stop.total} chunks "
+              f"finished, kept in {stop.folder}; run again with --resume to finish",
+              file=sys.stderr)
+    except KeyboardInterrupt:
+        print("enneper-sym: sweep interrupted before it started: nothing computed or "
+              "written", file=sys.stderr)
+    return 130
+
+
+def _sweep(args) -> int:
+    import os
+
+    import numpy as np
+
     from enneper_sym import output, scene
     from enneper_sym import sweep as sweeps
 
     try:
-        over = args.over or list(scene.load(args.scene).sweep["over"])
+        workers, notes = sweeps.workers_for(args.workers)
+        over = args.over or list(scene.load(args.scene, args.set).sweep["over"])
         if not over:
             raise scene.SceneError(args.scene, "--over", "nothing to sweep: give --over "
                                    "KEY=START:STOP:N (the scene has no sweep.over)")
-        keys, points, built = sweeps.grid(args.scene, over, args.set)
-        out = output.check_folder(Path(args.out or f"out/{built[0].name}-sweep"))
+        if args.scheduler is not None:
+            sweeps.check_scheduler(args.scheduler)
+        plan = sweeps.plan(args.scene, over, args.set)
+        out = output.check_folder(Path(args.out or f"out/{plan.name}-sweep"))
+        store = sweeps.Store(out / "chunks", plan)
+        resumed = len(store.finished(args.resume))
+        cores = os.cpu_count() or 1
+        notes += plan.notes + ([] if args.scheduler else sweeps.check_estimate(plan, cores))
     except scene.SceneError as err:
         return _refused(err)
-    rows = sweeps.run(keys, points, built, workers=args.workers, scheduler=args.scheduler,
-                      progress=not args.quiet)
-    written = output.write_sweep(rows, keys, out, f"{built[0].name}: regimes")
-    counts = {}
-    for row in rows:
-        counts[row["regime"]] = counts.get(row["regime"], 0) + 1
-    print(f"{len(rows)} points: " + ", ".join(f"{v} {k}" for k, v in sorted(counts.items())))
+    for note in notes:
+        print(f"enneper-sym: {note}", file=sys.stderr, flush=True)
+    if args.resume:
+        print(f"enneper-sym: resuming: {resumed} of {plan.chunks} chunks already done",
+              file=sys.stderr, flush=True)
+    result = sweeps.run(plan, workers=workers, scheduler=args.scheduler, store=store,
+                        resume=args.resume, progress=not args.quiet)
+    written = output.write_sweep(result, out, f"{plan.name}: regimes")
+    names, counts = sweeps.REGIMES, np.bincount(result.regime, minlength=3)
+    print(f"{plan.size} points: " + ", ".join(f"{c} {names[k]}" for k, c in enumerate(counts)
+                                                if c))
     print(f"wrote {', '.join(written)} to {out}")
+    if result.failed:
+        print(f"enneper-sym: {result.failed} of {plan.size} points failed (their rows in "
+              "sweep.csv say why)", file=sys.stderr)
+        return 1
     return 0
 
 
@@ -405,8 +439,12 @@ def parser() -> argparse.ArgumentParser:
                    help="a swept key (repeat for a grid; default: the scene's sweep.over)")
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help=set_help)
     p.add_argument("--out", help="output folder (default out/SCENE-sweep)")
-    p.add_argument("--workers", type=int, help="local processes (default: all cores)")
-    p.add_argument("--scheduler", metavar="ADDRESS", help="run on a dask.distributed cluster")
+    p.add_argument("--workers", type=int, help="local processes (default 1: this one, its "
+                   "compiled loop on every core; at most the cores)")
+    p.add_argument("--scheduler", metavar="ADDRESS", help="run the chunks as tasks on a "
+                   "dask.distributed cluster (needs the cluster extra)")
+    p.add_argument("--resume", action="store_true", help="keep the chunks an interrupted "
+                   "sweep into the same --out finished (OUT/chunks)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(func=sweep)
     p = sub.add_parser("modes", help="normal modes of the sheet as a discrete shell: "

@@ -1,28 +1,31 @@
-"""The dipole drive as a Fourier table in theta: the same torque at a fraction of the cost,
-with a measured error.
+"""The dipole drive as a table in theta: the same torque at a fraction of the cost, with a
+measured error.
 
 The derivation writes the torque as ``Q(theta, t) = Qc(theta) cos(2 pi f t) + Qs(theta)
 sin(2 pi f t)`` (ledger ``magnet.torque_harmonics``), Qc and Qs smooth and 2 pi periodic in
-theta (the associate family is): their Fourier series converge geometrically. A table holds
-the first K harmonics of both, computed by an FFT of the generated kernel
-``dipole_torque_harmonics`` on M equispaced angles (M doubled until the top quarter of the
-spectrum is negligible against the tolerance), with K the smallest truncation whose error
+theta (the associate family is). A table holds both as piecewise polynomials of degree
+DEGREE on M equal intervals of [0, 2 pi): on each, the interpolant of the generated kernel
+``dipole_torque_harmonics`` at the DEGREE + 1 Chebyshev points of the second kind (the
+interval's ends among them, so the table is continuous), stored as monomial coefficients
+in the interval's variable x in [-1, 1]. M is the smallest power of two (from MIN_INTERVALS)
+whose error
 
     max over theta of |(Qc, Qs)_table - (Qc, Qs)_exact| / max over theta of |(Qc, Qs)_exact|
 
 (|.| the Euclidean norm of the pair: the largest error of Q over all t at that theta,
-relative to the largest |Q|) is at most the tolerance on a check grid of CHECK_POINTS
-angles halfway between FFT samples (so aliasing is measured, not hidden), at least 16 per
-wavelength of the highest harmonic the samples hold. The error a table reports is that
-maximum measured with the compiled evaluator itself.
+relative to the largest |Q|), measured with the compiled evaluator on CHECK_PER_INTERVAL
+equispaced angles per interval (at least CHECK_POINTS in all), is at most the tolerance.
+The error a table reports is that maximum. (A Fourier series in theta converges as fast,
+~2.8x per harmonic here, but its evaluation costs one sine and cosine plus ~2.5 ns a
+harmonic, 80 ns for the ~23 harmonics of 1e-9; a polynomial piece costs ~15 ns.)
 
-Evaluation (:func:`tabulated_harmonics`, the pendulum's ``drive_table`` effect): one sine
-and cosine of theta and Clenshaw's recurrence over the K harmonics, then the generated
-``torque_of_harmonics`` for the time dependence.
+Evaluation (:func:`tabulated_harmonics`, the pendulum's ``drive_table`` effect): the
+interval of theta (a power of two: a mask, whatever the turns), Horner's rule for both
+functions, then the generated ``torque_of_harmonics`` for the time dependence.
 
-Layout of a table array (the ``drive_table`` effect): ``(f, K, row_0, ..., row_K)`` with
-``row_k = (a_k, b_k, c_k, e_k)``: ``Qc = sum a_k cos k theta + b_k sin k theta``, ``Qs =
-sum c_k cos k theta + e_k sin k theta`` (N m).
+Layout of a table array (the ``drive_table`` effect): ``(f, M, DEGREE, then for each
+interval i and each of Qc, Qs the coefficients c_0 .. c_DEGREE)`` (N m) with ``x = 2 (u -
+i) - 1``, ``u = theta M / (2 pi)``.
 """
 
 from __future__ import annotations
@@ -36,14 +39,19 @@ import numpy as np
 from enneper_sym.generated import magnet as _normal
 from enneper_sym.generated import magnet_radial as _radial
 
-HEAD = 2  # f, K
-ROW = 4  # a_k, b_k, c_k, e_k
+HEAD = 3  # f, M, degree
+DEGREE = 7
+MIN_INTERVALS = 8
+MAX_INTERVALS = 2**14
+CHECK_PER_INTERVAL = 64
 CHECK_POINTS = 4096
-FIRST_SAMPLES = 64
-MAX_SAMPLES = 2**14
-#: Tolerances the scene accepts: below ~1e-13 the table's own rounding (Clenshaw over K
-#: terms, the kernel's samples) is what one measures.
+#: Tolerances the scene accepts: below ~1e-13 the table's own rounding is what one
+#: measures.
 TOLERANCE_RANGE = (1e-13, 0.1)
+
+
+def table_size(intervals: int, degree: int = DEGREE) -> int:
+    return HEAD + intervals * 2 * (degree + 1)
 
 
 class TableError(ValueError):
@@ -55,8 +63,7 @@ class Table:
     """A drive table: the effect array (frequency ``f`` in its first entry) and its error."""
 
     array: np.ndarray
-    harmonics: int
-    samples: int
+    intervals: int
     error: float  # measured, relative (see the module doc)
     tolerance: float
 
@@ -67,30 +74,32 @@ class Table:
         return out
 
     def note(self) -> str:
-        return (f"drive tabulated: {self.harmonics} harmonics in theta (from {self.samples} "
-                f"samples), measured torque error {self.error:.2g} of max |Q| (tolerance "
-                f"{self.tolerance:g})")
+        return (f"drive tabulated: {self.intervals} polynomial pieces of degree "
+                f"{int(self.array[2])} in theta, measured torque error {self.error:.2g} of "
+                f"max |Q| (tolerance {self.tolerance:g})")
 
 
-@numba.njit(cache=True, error_model="numpy")
+# Called every evaluation with the table array: compiled without reference counting (an
+# atomic operation per array per call otherwise, see enneper_sym.integrators._core), and
+# with fused multiply-adds (the error it reports is measured with this very code).
+@numba.njit(cache=True, error_model="numpy", _nrt=False, fastmath={"contract"})
 def tabulated_harmonics(theta, table):
-    """(Qc, Qs) at theta from a table (layout in the module doc): Clenshaw's recurrence."""
-    x = math.cos(theta)
-    y = math.sin(theta)
-    two_x = 2.0 * x
-    u1 = u2 = v1 = v2 = p1 = p2 = q1 = q2 = 0.0
-    for k in range(int(table[1]), 0, -1):
-        j = HEAD + ROW * k
-        u0 = table[j] + two_x * u1 - u2
-        v0 = table[j + 1] + two_x * v1 - v2
-        p0 = table[j + 2] + two_x * p1 - p2
-        q0 = table[j + 3] + two_x * q1 - q2
-        u2, u1, v2, v1, p2, p1, q2, q1 = u1, u0, v1, v0, p1, p0, q1, q0
-    return (table[HEAD] + x * u1 - u2 + y * v1,
-            table[HEAD + 2] + x * p1 - p2 + y * q1)
+    """(Qc, Qs) at theta from a table (layout in the module doc)."""
+    m = int(table[1])
+    n = int(table[2])
+    u = theta * (m / (2.0 * math.pi))
+    whole = math.floor(u)
+    x = 2.0 * (u - whole) - 1.0
+    base = HEAD + (int(whole) & (m - 1)) * 2 * (n + 1)  # m is a power of two
+    q_cos = table[base + n]
+    q_sin = table[base + 2 * n + 1]
+    for k in range(n - 1, -1, -1):
+        q_cos = q_cos * x + table[base + k]
+        q_sin = q_sin * x + table[base + n + 1 + k]
+    return q_cos, q_sin
 
 
-@numba.njit(cache=True, error_model="numpy")
+@numba.njit(cache=True, error_model="numpy", _nrt=False)
 def tabulated_torque(theta, t, table):
     """Q(theta, t) (N m) from a table."""
     q_cos, q_sin = tabulated_harmonics(theta, table)
@@ -116,16 +125,21 @@ def exact_harmonics(theta, p, moment="normal") -> np.ndarray:
     return out
 
 
-def _spectrum(values: np.ndarray) -> np.ndarray:
-    """Rows (a_k, b_k, c_k, e_k), k = 0 .. M/2 - 1, of samples (M, 2) at 2 pi j / M."""
-    m = values.shape[0]
-    coef = np.fft.rfft(values, axis=0) / m
-    rows = np.empty((m // 2, ROW))
-    rows[:, 0::2] = 2.0 * coef[: m // 2].real
-    rows[:, 1::2] = -2.0 * coef[: m // 2].imag
-    rows[0, 0::2] = coef[0].real
-    rows[0, 1::2] = 0.0
-    return rows
+def _pieces(p, moment, intervals, degree=DEGREE) -> np.ndarray:
+    """Monomial coefficients (intervals, 2, degree + 1) of the interpolants at the Chebyshev
+    points of the second kind of each interval."""
+    from numpy.polynomial import chebyshev
+
+    x = np.cos(np.pi * np.arange(degree + 1) / degree)
+    theta = (np.arange(intervals)[:, None] + 0.5 * (x[None, :] + 1)) * (2 * np.pi / intervals)
+    values = exact_harmonics(theta.ravel(), p, moment).reshape(intervals, degree + 1, 2)
+    to_monomial = np.zeros((degree + 1, degree + 1))  # column k: T_k in powers of x
+    for k in range(degree + 1):
+        power = chebyshev.cheb2poly(np.eye(degree + 1)[k])
+        to_monomial[:power.size, k] = power
+    cheb = np.linalg.solve(chebyshev.chebvander(x, degree), values.transpose(1, 0, 2)
+                           .reshape(degree + 1, -1))
+    return (to_monomial @ cheb).reshape(degree + 1, intervals, 2).transpose(1, 2, 0)
 
 
 def build(p, moment: str, tolerance: float) -> Table:
@@ -135,40 +149,24 @@ def build(p, moment: str, tolerance: float) -> Table:
     if not lo <= tolerance <= hi:
         raise TableError(f"tolerance {tolerance:g} outside [{lo:g}, {hi:g}]")
     p = np.ascontiguousarray(p, dtype=np.float64)
-    samples = FIRST_SAMPLES
-    while True:
-        values = exact_harmonics(2 * np.pi * np.arange(samples) / samples, p, moment)
-        rows = _spectrum(values)
-        scale = float(np.max(np.hypot(values[:, 0], values[:, 1])))
-        if np.max(np.abs(rows[samples // 4:])) <= 1e-2 * tolerance * scale \
-                or samples >= MAX_SAMPLES:
-            break
-        samples *= 2
-    n = max(CHECK_POINTS, 16 * (samples // 2))
-    check = 2 * np.pi * (np.arange(n) + 0.5) / n  # halfway between the samples' angles
-    exact = exact_harmonics(check, p, moment)
-    scale = float(np.max(np.hypot(exact[:, 0], exact[:, 1])))
-    if scale == 0.0:  # no moment, no torque
-        return Table(np.concatenate(([p[0], 0.0], np.zeros(ROW))), 0, samples, 0.0, tolerance)
-    # The partial sums on the check grid by inverse FFTs: g_j = Re sum_k C_k e^{i k theta_j},
-    # C_k = a_k - i b_k, theta_j = 2 pi (j + 1/2) / n (irfft's weights: n for k = 0, n/2).
-    weights = np.full(rows.shape[0], n / 2)
-    weights[0] = n
-    spectrum = np.zeros((n // 2 + 1, 2), dtype=complex)
-    best = np.inf
-    for K in range(rows.shape[0]):
-        spectrum[K] = (weights[K] * np.exp(1j * np.pi * K / n)
-                       * (rows[K, 0::2] - 1j * rows[K, 1::2]))
-        partial = np.fft.irfft(spectrum, n=n, axis=0)
-        error = float(np.max(np.hypot(*(partial - exact).T))) / scale
-        best = min(best, error)
+    intervals, best, n = MIN_INTERVALS, np.inf, 0
+    while intervals <= MAX_INTERVALS:
+        if n < CHECK_PER_INTERVAL * intervals or n == 0:  # a finer check grid
+            n = max(CHECK_POINTS, CHECK_PER_INTERVAL * intervals)
+            check = 2 * np.pi * (np.arange(n) + 0.5) / n
+            exact = exact_harmonics(check, p, moment)
+            scale = float(np.max(np.hypot(exact[:, 0], exact[:, 1])))
+        array = np.concatenate(([p[0], float(intervals), float(DEGREE)],
+                                _pieces(p, moment, intervals).ravel()))
+        if scale == 0.0:  # no moment, no torque
+            return Table(array, intervals, 0.0, tolerance)
+        error = measured_error(array, exact, scale, check)
         if error <= tolerance:
-            array = np.concatenate(([p[0], float(K)], rows[:K + 1].ravel()))
-            error = measured_error(array, exact, scale, check)
-            if error <= tolerance:
-                return Table(array, K, samples, error, tolerance)
+            return Table(array, intervals, error, tolerance)
+        best = min(best, error)
+        intervals *= 2
     raise TableError(f"the drive's torque cannot be tabulated to {tolerance:g} with "
-                     f"{samples} samples in theta (best {best:.2g})")
+                     f"{MAX_INTERVALS} pieces in theta (best {best:.2g})")
 
 
 def measured_error(array, exact, scale, check) -> float:

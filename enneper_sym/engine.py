@@ -145,10 +145,15 @@ def output_count(scene: Scene) -> int:
 
 
 def output_times(scene: Scene) -> np.ndarray:
-    duration, step = scene.time["duration"], scene.time["output_step"]
+    return times_of(scene.time["duration"], scene.time["output_step"],
+                    scene.observables["snapshots"])
+
+
+def times_of(duration: float, step: float, snapshots=()) -> np.ndarray:
+    """The output times of a run: every ``step`` from 0, the snapshots, the end."""
     n = int(math.floor(duration / step * (1 + 1e-12)))
     times = np.arange(n + 1) * step
-    extra = [t for t in scene.observables["snapshots"] if 0 <= t <= duration]
+    extra = [t for t in snapshots if 0 <= t <= duration]
     return np.unique(np.concatenate([times, extra, [duration]]))
 
 
@@ -171,24 +176,30 @@ def is_stiff(scene: Scene) -> bool:
     return stiffness_ratio(scene) > STIFF_RATIO and relaxations > STIFF_RELAXATIONS
 
 
-def simulate(scene: Scene, progress: bool = False) -> Run:
-    """Integrate the scene's equation of motion (a progress bar on the terminal if asked)."""
-    notes = []
+def method_of(scene: Scene, notes=None) -> str:
+    """The integration method a scene runs with ("auto" resolved; why, in ``notes``)."""
     method = scene.solver["method"]
     if method == "auto":
         if is_stiff(scene):
             method = STIFF_METHOD
             relaxations = scene.time["duration"] / scene.sheet.relaxation_time
-            notes.append(
-                f"solver: auto switched to {STIFF_METHOD} (implicit, L-stable SDIRK 4(3), "
-                f"compiled): stiff, (2 beta)^2/(k I) = {stiffness_ratio(scene):.3g} > "
-                f"{STIFF_RATIO:g} over {relaxations:.3g} relaxation times I/beta "
-                f"(> {STIFF_RELAXATIONS:g}); {AUTO_METHOD} would be held to steps of "
-                f"~t_relax by stability")
+            why = (f"solver: auto switched to {STIFF_METHOD} (implicit, L-stable SDIRK 4(3), "
+                   f"compiled): stiff, (2 beta)^2/(k I) = {stiffness_ratio(scene):.3g} > "
+                   f"{STIFF_RATIO:g} over {relaxations:.3g} relaxation times I/beta "
+                   f"(> {STIFF_RELAXATIONS:g}); {AUTO_METHOD} would be held to steps of "
+                   f"~t_relax by stability")
         else:
             method = AUTO_METHOD
-            notes.append(f"solver: auto chose {AUTO_METHOD} (adaptive, error-controlled)")
-    method = integrators.canonical(method)
+            why = f"solver: auto chose {AUTO_METHOD} (adaptive, error-controlled)"
+        if notes is not None:
+            notes.append(why)
+    return integrators.canonical(method)
+
+
+def simulate(scene: Scene, progress: bool = False) -> Run:
+    """Integrate the scene's equation of motion (a progress bar on the terminal if asked)."""
+    notes = []
+    method = method_of(scene, notes)
     for name, claim in equation.DERIVED_ZERO.items():
         if name in scene.effects:
             notes.append(f"{name}: its generalized force on theta is derived to vanish "

@@ -43,12 +43,13 @@ nothing for them (:data:`DERIVED_ZERO`).
 
 from __future__ import annotations
 
+import math
+
 import numba
 import numpy as np
 
 from enneper_sym.drive_table import HEAD as TABLE_HEAD
-from enneper_sym.drive_table import ROW as TABLE_ROW
-from enneper_sym.drive_table import tabulated_torque
+from enneper_sym.drive_table import table_size, tabulated_torque
 from enneper_sym.generated.dynamics import kinetic_energy, pendulum_rhs
 from enneper_sym.generated.energy import elastic_energy
 from enneper_sym.generated.magnet import DIPOLE_TORQUE_P, dipole_torque
@@ -77,7 +78,7 @@ PARAMETERS = {"elastic": ELASTIC_PARAMETERS, "damping": DAMPING_PARAMETERS,
               "drive": DRIVE_PARAMETERS}
 
 
-@numba.njit(cache=True, error_model="numpy")
+@numba.njit(cache=True, error_model="numpy", _nrt=False)
 def drive_torque(theta, t, drive):
     """Q_drive from the generated kernel, ``drive`` laid out as DRIVE_PARAMETERS."""
     if drive[_MOMENT] == 0.0:
@@ -85,7 +86,7 @@ def drive_torque(theta, t, drive):
     return dipole_torque_radial(theta, t, drive)
 
 
-@numba.njit(cache=True, error_model="numpy")
+@numba.njit(cache=True, error_model="numpy", _nrt=False)
 def _compose(t, theta, omega, elastic, damping, drive, table, out):
     # Numba prunes `is not None` branches on arguments only: the effects arrive as such.
     beta = 0.0
@@ -102,7 +103,7 @@ def _compose(t, theta, omega, elastic, damping, drive, table, out):
     out[1] = domega
 
 
-@numba.njit(cache=True, error_model="numpy")
+@numba.njit(cache=True, error_model="numpy", _nrt=False)
 def rhs(t, y, effects, out):
     """dy/dt at (t, y) into ``out`` (shape (2,)), for ``effects`` as in the module doc."""
     _compose(t, y[0], y[1], effects[0], effects[1], effects[2], effects[3], out)
@@ -128,8 +129,9 @@ def _as_params(name, value):
     if arr.ndim != 1:
         raise ValueError(f"effect {name!r}: parameters must be a 1-D array, got shape {arr.shape}")
     if name == "drive_table":
-        if not (arr.size >= TABLE_HEAD and np.isfinite(arr[1]) and arr[1] >= 0
-                and arr.size == TABLE_HEAD + TABLE_ROW * (int(arr[1]) + 1)):
+        m, n = (arr[1], arr[2]) if arr.size >= TABLE_HEAD else (0.0, -1.0)
+        if not (m >= 1 and m == 2 ** round(math.log2(m)) and n >= 0 and n == round(n)
+                and arr.size == table_size(int(m), int(n))):
             raise ValueError("effect 'drive_table': not a table (drive_table.build makes one)")
         if not np.all(np.isfinite(arr)):
             raise ValueError("effect 'drive_table': entries must be finite")

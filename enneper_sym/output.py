@@ -181,39 +181,75 @@ def plot_run(run, path: Path):
     fig.savefig(path, dpi=110)
 
 
-def write_sweep(rows: list[dict], keys: list[str], directory: Path, title: str) -> list[str]:
-    """sweep.csv (one row a point) and phase_diagram.png (the first two swept keys)."""
+def write_sweep(result, directory: Path, title: str) -> list[str]:
+    """sweep.csv (one row a point, written in blocks) and phase_diagram.png (the first two
+    swept keys; further axes at their first value)."""
+    from .sweep import CSV_BLOCK
+
+    size = result.plan.size
     with staged(directory) as tmp:
         with open(tmp / "sweep.csv", "w", newline="") as handle:
-            writer = csv.DictWriter(handle, fieldnames=list(rows[0]))
-            writer.writeheader()
-            writer.writerows(rows)
-        plot_phase_diagram(rows, keys, tmp / "phase_diagram.png", title)
+            writer = None
+            for start in range(0, size, CSV_BLOCK):
+                rows = result.rows(start, min(size, start + CSV_BLOCK))
+                if writer is None:
+                    writer = csv.DictWriter(handle, fieldnames=list(rows[0]))
+                    writer.writeheader()
+                writer.writerows(rows)
+        plot_phase_diagram(result, tmp / "phase_diagram.png", title)
         names = sorted(p.name for p in tmp.iterdir())
     return names
 
 
-def plot_phase_diagram(rows, keys, path, title):
-    fig = figure(figsize=(5.5, 4.2))
+REGIME_COLOURS = {"failed": "tab:red", "bounded": "tab:green", "spinning": "tab:blue"}
+
+
+def plot_phase_diagram(result, path, title):
+    """The regime of every point as an image over the first two swept keys (SI units)."""
+    from matplotlib.colors import ListedColormap
+    from matplotlib.patches import Patch
+
+    from .sweep import REGIMES
+
+    plan = result.plan
+    shape = plan.shape
+    codes = result.regime.reshape(shape)
+    codes = codes[(slice(None),) * min(2, len(shape)) + (0,) * max(0, len(shape) - 2)]
+    axes = plan.axes[:2]
+    if codes.ndim == 1:
+        codes = codes[:, None]
+    fig = figure(figsize=(6.5, 4.2))
     ax = fig.subplots()
-    x_key = keys[0]
-    y_key = keys[1] if len(keys) > 1 else None
-    styles = {"spinning": dict(marker="o", color="tab:blue", label="spinning"),
-              "bounded": dict(marker="s", color="tab:green", label="bounded oscillation"),
-              "failed": dict(marker="x", color="tab:red", label="solver failed")}
-    for regime, style in styles.items():
-        pts = [r for r in rows if r["regime"] == regime]
-        if not pts:
-            continue
-        xs = [r[x_key] for r in pts]
-        ys = [r[y_key] for r in pts] if y_key else [0.0] * len(pts)
-        ax.scatter(xs, ys, s=14, linestyle="None", **style)
-    ax.set_xlabel(x_key)
-    ax.set_ylabel(y_key or "")
-    ax.set_title(title)
-    ax.legend(fontsize=8, loc="best")
+
+    def extent(values):  # the swept values are equispaced: a cell around each
+        half = 0.5 * (values[-1] - values[0]) / (values.size - 1) if values.size > 1 else 0.5
+        return values[0] - half, values[-1] + half
+
+    x = extent(axes[0].values)
+    y = extent(axes[1].values) if len(axes) > 1 else (-0.5, 0.5)
+    colours = ListedColormap([REGIME_COLOURS[r] for r in REGIMES])
+    ax.imshow(codes.T, origin="lower", extent=(*x, *y), aspect="auto", interpolation="nearest",
+              cmap=colours, vmin=-0.5, vmax=len(REGIMES) - 0.5)
+    ax.set_xlabel(_axis_label(axes[0].key))
+    ax.set_ylabel(_axis_label(axes[1].key) if len(axes) > 1 else "")
+    ax.set_title(title + ("" if len(shape) <= 2 else
+                          f" ({', '.join(f'{a.key} = {a.values[0]:g}' for a in plan.axes[2:])})"),
+                 fontsize=9)
+    present = sorted(set(np.unique(codes).tolist()))
+    ax.legend(handles=[Patch(color=REGIME_COLOURS[REGIMES[c]], label=REGIMES[c])
+                       for c in present], fontsize=8, loc="upper left",
+              bbox_to_anchor=(1.01, 1.0))
     fig.tight_layout()
     fig.savefig(path, dpi=110)
+
+
+def _axis_label(key: str) -> str:
+    from .scene import SCHEMA
+
+    path = key.split(".")
+    section = path[1] if path[0] == "effects" and len(path) == 3 else path[0]
+    unit = SCHEMA[section][path[-1]].unit
+    return f"{key} ({unit})" if unit else key
 
 
 def write_modes(spectrum, summary: dict, directory: Path) -> list[str]:

@@ -98,12 +98,12 @@ def check(scene: Scene) -> list[str]:
             seconds = min(seconds, per_second / steps_per_second * scene.solver["max_steps"]
                           + samples * SECONDS_PER_SAMPLE)
     if seconds > LONG_RUN_S:
-        notes.insert(0, f"estimated {_duration(seconds)} ({samples:.3g} output samples, "
+        notes.insert(0, f"estimated {duration_text(seconds)} ({samples:.3g} output samples, "
                         f"~{machine.gigabytes(need)})")
     return notes
 
 
-def _duration(seconds: float) -> str:
+def duration_text(seconds: float) -> str:
     for unit, size in (("years", 3.15e7), ("days", 86400), ("hours", 3600), ("min", 60)):
         if seconds >= 2 * size:
             return f"~{seconds / size:.3g} {unit}"

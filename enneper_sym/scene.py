@@ -120,6 +120,10 @@ SCHEMA: dict[str, dict[str, Field]] = {
     },
     "sweep": {
         "over": Q("str_list", default=()),
+        # Also the locking ratio (then every point runs its whole duration); without it a
+        # point stops once its regime is decided (the second crossing over the top after
+        # the transient).
+        "locking": Q("bool", default=False),
     },
     # Normal modes of the discrete shell of the scene's sheet (`enneper-sym modes`).
     "modes": {
@@ -203,6 +207,9 @@ def _read_quantity(text: str, where: str, source: str):
     return quantity
 
 
+_SI: dict = {}  # (string, unit) -> its SI value, for the strings read so far
+
+
 def to_si(value, unit: str, where: str, source: str) -> float:
     """A number (already SI) or a string with units, as an SI float in ``unit``.
 
@@ -214,7 +221,10 @@ def to_si(value, unit: str, where: str, source: str) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float, str)):
         raise SceneError(source, where, f"expected a number or a string with units, "
                          f"got {type(value).__name__}")
-    if isinstance(value, str):
+    if isinstance(value, str) and (value, unit) in _SI:
+        value = _SI[value, unit]  # read before: what a string means does not change
+    elif isinstance(value, str):
+        text = value
         quantity = _read_quantity(value, where, source)
         ureg = _units()
         target = ureg.Quantity(1, unit or "dimensionless")
@@ -237,6 +247,8 @@ def to_si(value, unit: str, where: str, source: str) -> float:
             kind = "an angle" if given else "not an angle"
             raise SceneError(source, where, f"{value!r} is {kind}: {where} takes "
                              f"{unit or 'a pure number'}")
+        if len(_SI) < 4096:
+            _SI[text, unit] = value
     try:
         value = float(value)
     except OverflowError:

@@ -1,20 +1,73 @@
-"""Sweeps of a scene over a grid of parameter values, in parallel.
+"""Sweeps of a scene over a grid of parameter values, with no Python per point.
 
-Every point's scene is built and validated before anything runs. Points are cut into
-chunks; chunks run in local processes, or as tasks on a dask.distributed cluster with
-``scheduler``. Rows come back in point order whatever finishes first, so a table does not
-depend on how it was computed.
+A :class:`Plan` is built once from one validated scene: every value of every axis is
+validated (the scene with that value; the grid's corners too), and a point's inputs (its
+initial state, effects, solver and time settings: one row of numbers, :data:`COLUMNS`) are
+the base row with each axis's columns replaced. That composition is exact when each axis
+changes its own columns: a key that is copied into one column (:data:`DIRECT`: the state,
+the magnet's placement and frequency, tolerances, times) may be swept with any number of
+others and with at most one key whose effect is derived (a sheet parameter: its inertia,
+stiffness, damping); any other grid builds and validates each point's scene (slow, still
+correct). The points are cut into chunks (:func:`chunk_size`, from the number of points
+only, so that a resumed sweep finds the same chunks), and a chunk is integrated and
+classified in one compiled parallel loop (:mod:`enneper_sym.sweep_kernel`): its tables of
+the drive (one per distinct drive geometry and tolerance) and its output times are built
+per chunk. Chunks run in this process (``workers = 1``, the loop using every core), in
+local processes, or as tasks on a dask.distributed cluster; each finished chunk goes into a
+:class:`Store`, so an interrupted sweep keeps what finished and ``resume`` picks it up.
+Results come back in point order whatever finishes first.
 """
 
 from __future__ import annotations
 
+import hashlib
 import itertools
+import json
+import math
 import os
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
 
 import numpy as np
 
+from . import analysis, engine, equation, integrators, machine, preflight
 from . import scene as scenes
 from .scene import SceneError
+
+# The row of numbers a point is run from.
+_LAYOUT = (("y0", 2), ("elastic", 2), ("damping", 1), ("drive", len(equation.DRIVE_PARAMETERS)),
+           ("drive_tolerance", 1), ("rtol", 1), ("atol", 1), ("max_steps", 1),
+           ("duration", 1), ("transient", 1), ("output_step", 1), ("dt", 1))
+COLUMNS: dict[str, slice] = {}
+for _name, _width in _LAYOUT:
+    _start = sum(s.stop - s.start for s in COLUMNS.values())
+    COLUMNS[_name] = slice(_start, _start + _width)
+WIDTH = sum(w for _, w in _LAYOUT)
+_DRIVE = COLUMNS["drive"].start
+#: Keys whose value is copied into one column of a point's row, and nothing else.
+DIRECT = {"state.theta": COLUMNS["y0"].start, "state.omega": COLUMNS["y0"].start + 1,
+          **{f"effects.magnet.{n}": _DRIVE + i for i, n in enumerate(equation.TORQUE_PARAMETERS)
+             if n in scenes.SCHEMA["magnet"]},
+          **{f"{section}.{key}": COLUMNS[key].start for section, key in (
+              ("effects.magnet", "drive_tolerance"), ("solver", "rtol"), ("solver", "atol"),
+              ("solver", "dt"), ("time", "duration"), ("time", "transient"),
+              ("time", "output_step"))}}
+#: What the table of a tabulated drive depends on: the drive's entries but f, the tolerance.
+_GEOMETRY = np.r_[_DRIVE + 1:COLUMNS["drive"].stop, COLUMNS["drive_tolerance"].start]
+# Chunks: at least MIN_CHUNKS of them (a progress bar, Ctrl-C between them), at most
+# MAX_CHUNK points each (~0.1-1 s of work).
+MIN_CHUNKS = 16
+MAX_CHUNK = 256
+# Points integrated to estimate a long sweep's time, and below which nothing is estimated.
+CALIBRATION_POINTS = 8
+ESTIMATE_FROM = 512
+# Bytes the parent holds per point: the results (6 words), the phase diagram's image (1),
+# the CSV rows in flight (streamed in blocks), the plan's rows for a grid that builds every
+# point (WIDTH words, counted apart).
+BYTES_PER_POINT = 8 * 16
+CSV_BLOCK = 65536
+REGIMES = ("failed", "bounded", "spinning")
 
 
 def parse_over(spec: str, source: str = "--over") -> tuple[str, np.ndarray]:
@@ -25,8 +78,8 @@ def parse_over(spec: str, source: str = "--over") -> tuple[str, np.ndarray]:
     parts = span.split(":")
     if len(parts) != 3:
         raise SceneError(source, key, f"expected START:STOP:N, got {span!r}")
-    field = _field(key, source)
-    start, stop = (_number(p, field, key, source) for p in parts[:2])
+    field_ = _field(key, source)
+    start, stop = (_number(p, field_, key, source) for p in parts[:2])
     try:
         n = int(parts[2])
     except ValueError:
@@ -54,89 +107,598 @@ def _field(key: str, source: str):
     schema = scenes.SCHEMA.get(section)
     if schema is None or path[-1] not in schema or len(path) not in (2, 3):
         raise SceneError(source, key, "not a scene key that takes a number")
-    field = schema[path[-1]]
-    if field.kind != "quantity":
+    field_ = schema[path[-1]]
+    if field_.kind != "quantity":
         raise SceneError(source, key, "not a scene key that takes a number")
-    return field
+    return field_
 
 
-def _number(text, field, key, source):
+def _number(text, field_, key, source):
     text = text.strip()
     try:
         return float(text)
     except ValueError:
-        return scenes.to_si(text, field.unit, key, source)
+        return scenes.to_si(text, field_.unit, key, source)
 
 
-def grid(base: str, over: list[str], overrides=()) -> tuple[list[str], list[dict], list]:
-    """(swept keys, one dict of values a point, one validated Scene a point)."""
-    axes = [parse_over(spec) for spec in over]
-    keys = [k for k, _ in axes]
+def row_of(sc: scenes.Scene) -> np.ndarray:
+    """A scene's row of numbers (:data:`COLUMNS`): what its run is computed from."""
+    row = np.zeros(WIDTH)
+    row[COLUMNS["y0"]] = sc.state["theta"], sc.state["omega"]
+    row[COLUMNS["elastic"]] = sc.sheet.inertia, sc.sheet.stiffness
+    if "damping" in sc.effects:
+        row[COLUMNS["damping"]] = sc.sheet.damping
+    magnet = sc.effects.get("magnet")
+    if magnet is not None:
+        row[COLUMNS["drive"]] = equation.drive_parameters(magnet["moment"],
+                                                          **engine.drive_parameters(sc))
+        row[COLUMNS["drive_tolerance"]] = magnet["drive_tolerance"]
+    for key in ("rtol", "atol", "max_steps"):
+        row[COLUMNS[key]] = sc.solver[key]
+    row[COLUMNS["dt"]] = np.nan if sc.solver["dt"] is None else sc.solver["dt"]
+    for key in ("duration", "transient", "output_step"):
+        row[COLUMNS[key]] = sc.time[key]
+    return row
+
+
+@dataclass(frozen=True)
+class Axis:
+    key: str
+    values: np.ndarray
+    columns: np.ndarray  # the columns of a point's row this axis sets
+    rows: np.ndarray     # their values, one row per axis value
+
+
+@dataclass
+class Plan:
+    """A validated grid: what each chunk of points is run from (picklable, small)."""
+
+    name: str
+    over: tuple
+    overrides: tuple
+    axes: list
+    base: np.ndarray     # the base scene's row
+    method: str
+    locking: bool        # the locking ratio asked for: every point runs to its end
+    damping: bool
+    drive: bool
+    tabulated: bool
+    snapshots: tuple
+    rows: np.ndarray | None = None  # every point's row, for a grid that is not composed
+    notes: list = field(default_factory=list)
+
+    @property
+    def shape(self) -> tuple:
+        return tuple(a.values.size for a in self.axes)
+
+    @property
+    def size(self) -> int:
+        return int(np.prod(self.shape))
+
+    @property
+    def keys(self) -> list:
+        return [a.key for a in self.axes]
+
+    @property
+    def chunk(self) -> int:
+        return chunk_size(self.size)
+
+    @property
+    def chunks(self) -> int:
+        return -(-self.size // self.chunk)
+
+    def span(self, k: int) -> tuple[int, int]:
+        return k * self.chunk, min(self.size, (k + 1) * self.chunk)
+
+    def point_rows(self, index: np.ndarray) -> np.ndarray:
+        """The rows of the points ``index`` (flat, in grid order)."""
+        if self.rows is not None:
+            return self.rows[index]
+        rows = np.tile(self.base, (index.size, 1))
+        for axis, sub in zip(self.axes, np.unravel_index(index, self.shape)):
+            rows[:, axis.columns] = axis.rows[sub]
+        return rows
+
+    def values(self, index: np.ndarray) -> list[np.ndarray]:
+        """The swept values of the points ``index``, one array per axis."""
+        return [a.values[s] for a, s in zip(self.axes, np.unravel_index(index, self.shape))]
+
+    def digest(self) -> str:
+        """What a chunk's results depend on: the grid, the inputs, the compiled code."""
+        from . import drive_table, sweep_kernel
+
+        h = hashlib.sha256(json.dumps([self.name, self.over, self.overrides, self.method,
+                                       self.locking, self.chunk, self.snapshots]).encode())
+        for array in [self.base] + [a.rows for a in self.axes] + (
+                [] if self.rows is None else [self.rows]):
+            h.update(np.ascontiguousarray(array).tobytes())
+        for module in (sweep_kernel, drive_table, equation, analysis):
+            h.update(Path(module.__file__).read_bytes())
+        h.update(Path(integrators.module_of("pendulum").__file__).read_bytes())
+        return h.hexdigest()[:32]
+
+
+def chunk_size(points: int) -> int:
+    return max(1, min(MAX_CHUNK, -(-points // MIN_CHUNKS)))
+
+
+def plan(base: str, over, overrides=(), source: str = "--over") -> Plan:
+    """Validate the grid: every axis value (and the corners) as a scene, before anything
+    runs. Refusals are SceneErrors naming the key and the value."""
+    specs = [parse_over(spec, source) for spec in over]
+    keys = [k for k, _ in specs]
     if len(set(keys)) != len(keys):
-        raise SceneError("--over", keys[0], "a key is swept twice")
-    points, built = [], []
-    source, text = scenes.locate(base)
-    for values in itertools.product(*(v for _, v in axes)):
-        point = dict(zip(keys, (float(v) for v in values)))
-        sets = list(overrides) + [f"{k}={v!r}" for k, v in point.items()]
-        points.append(point)
-        built.append(scenes.load(base, sets))
-    return keys, points, built
+        raise SceneError(source, keys[0], "a key is swept twice")
+    label, text = scenes.locate(base)
+    import tomllib
+
+    try:
+        raw = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as err:
+        raise SceneError(label, "(syntax)", str(err))
+    overrides = tuple(overrides)
+
+    def load(sets):
+        return scenes.validate(scenes.apply_overrides(raw, overrides + tuple(sets)), label)
+
+    base_scene = load(())
+    method = engine.method_of(base_scene)
+    _check_method(base_scene, method, label)
+    row0 = row_of(base_scene)
+    axes, derived = [], []
+    for key, values in specs:
+        rows = np.empty((values.size, WIDTH))
+        for j, value in enumerate(values):
+            sc = _point(load, {key: value}, method)
+            rows[j] = row_of(sc)
+        changed = np.flatnonzero(np.any(_differs(rows, row0), axis=0))
+        direct = DIRECT.get(key)
+        if direct is None or not set(changed) <= {direct} \
+                or not np.array_equal(rows[:, direct], values):
+            derived.append(key)
+        axes.append(Axis(key, values, changed, rows[:, changed]))
+    name = base_scene.name
+    p = Plan(name, tuple(over), overrides, axes, row0, method,
+             bool(base_scene.sweep["locking"]) and "magnet" in base_scene.effects,
+             "damping" in base_scene.effects, "magnet" in base_scene.effects,
+             "magnet" in base_scene.effects
+             and base_scene.effects["magnet"]["drive_model"] == "tabulated",
+             tuple(base_scene.observables["snapshots"]))
+    columns = [set(a.columns) for a in axes]
+    overlap = any(columns[i] & columns[j] for i in range(len(axes))
+                  for j in range(i + 1, len(axes)))
+    if len(derived) > 1 or overlap:
+        p.notes.append(f"the swept keys {', '.join(derived or keys)} act on the same inputs: "
+                       f"each of the {p.size} points is built and validated as a scene")
+        p.rows = np.empty((p.size, WIDTH))
+        for i, point in enumerate(itertools.product(*(a.values for a in axes))):
+            p.rows[i] = row_of(_point(load, dict(zip(keys, point)), method))
+    else:  # cross-key constraints (ranges, the magnets apart, ...) at the extremes
+        for corner in itertools.product(*({a.values[0], a.values[-1]} for a in axes)):
+            _point(load, dict(zip(keys, corner)), method)
+    return p
 
 
-def run_chunk(chunk):
-    """Simulate a list of (index, Scene); return [(index, result fields)]."""
-    from . import engine
-
-    rows = []
-    for index, scene in chunk:
-        run = engine.simulate(scene)
-        summary = run.summary()
-        rows.append((index, {
-            "regime": summary["regime"] if run.solution.success else "failed",
-            "locking_ratio": summary["locking_ratio"],
-            "max_abs_theta": summary["max_abs_theta"],
-            "final_theta": summary["final_theta"],
-            "status": run.solution.status,
-        }))
-    return rows
+def _differs(rows, row0):
+    both_nan = np.isnan(rows) & np.isnan(row0)
+    return (rows != row0) & ~both_nan
 
 
-def _chunks(built, size):
-    indexed = list(enumerate(built))
-    return [indexed[i:i + size] for i in range(0, len(indexed), size)]
+def _point(load, values: dict, method: str):
+    """The scene at one grid point, validated; refusals name the point."""
+    sets = [f"{k}={float(v)!r}" for k, v in values.items()]
+    try:
+        sc = load(sets)
+    except SceneError as err:
+        at = ", ".join(f"{k} = {v:g}" for k, v in values.items())
+        raise SceneError(err.source, err.key, f"{err.reason} (at the grid point {at})") \
+            from None
+    if engine.method_of(sc) != method:
+        raise SceneError(sc.source, "solver.method", f"auto chooses {engine.method_of(sc)} "
+                         f"at {', '.join(sets)} but {method} elsewhere: one grid runs one "
+                         "method, set solver.method")
+    return sc
 
 
-def run(keys, points, built, *, workers=None, scheduler=None, progress=True):
-    """Rows (swept values + results) in point order."""
+def _check_method(sc, method, label):
+    from . import sweep_kernel
+
+    if method not in sweep_kernel.KERNELS:
+        raise SceneError(label, "solver.method", f"{method}: SciPy's Radau is stepped from "
+                         "Python, not in the sweep's compiled loop: use sdirk4 (compiled, "
+                         "L-stable) for a stiff grid")
+
+
+# ---- running chunks -------------------------------------------------------------------
+
+_TABLES: dict = {}  # drive tables built in this process, by geometry and tolerance
+
+
+def _tables(plan: Plan, rows: np.ndarray):
+    """(flat tables, starts, table of each point) for the tabulated drive of ``rows``."""
+    keys, table_of = np.unique(rows[:, _GEOMETRY], axis=0, return_inverse=True)
+    parts = []
+    for key in keys:
+        tag = key.tobytes()
+        if tag not in _TABLES:
+            drive = np.r_[0.0, key[:-1]]
+            _TABLES[tag] = engine.tabulate(drive, float(key[-1])).array
+        parts.append(_TABLES[tag])
+    starts = np.cumsum([0] + [t.size for t in parts]).astype(np.int64)
+    return np.concatenate(parts), starts, table_of.astype(np.int64).ravel()
+
+
+def _output_times(plan: Plan, rows: np.ndarray):
+    """(flat output times after the transient, starts, set of each point) for the
+    locking ratio: each point's are those of its single run (engine.output_times)."""
+    cols = [COLUMNS["duration"].start, COLUMNS["output_step"].start,
+            COLUMNS["transient"].start]
+    keys, which = np.unique(rows[:, cols], axis=0, return_inverse=True)
+    parts = []
+    for duration, step, transient in keys:
+        t = engine.times_of(duration, step, plan.snapshots)
+        parts.append(t[t >= transient])
+    starts = np.cumsum([0] + [t.size for t in parts]).astype(np.int64)
+    return np.concatenate(parts), starts, which.astype(np.int64).ravel()
+
+
+def integrate(plan: Plan, index: np.ndarray) -> dict:
+    """Results (RESULTS_INT, RESULTS_FLOAT arrays) of the points ``index``, in one call of
+    the compiled parallel loop."""
+    from . import sweep_kernel
+
+    rows = plan.point_rows(np.asarray(index))
+    n = rows.shape[0]
+
+    def col(name, dtype=np.float64):
+        return np.ascontiguousarray(rows[:, COLUMNS[name]], dtype=dtype)
+
+    drive = col("drive") if plan.drive and not plan.tabulated else None
+    f = rows[:, _DRIVE].copy() if plan.drive else np.full(n, np.nan)
+    tables, starts, table_of = (_tables(plan, rows) if plan.tabulated
+                                else (None, np.empty(0, np.int64), np.empty(0, np.int64)))
+    t_evals, t_starts, t_of = (_output_times(plan, rows) if plan.locking
+                               else (np.empty(0), np.empty(0, np.int64),
+                                     np.empty(0, np.int64)))
+    spec = integrators.SYSTEMS["pendulum"].events[engine.REGIME_EVENT]
+    ev = np.array(spec, dtype=np.float64).reshape(3, 1)
+    stop = 0 if plan.locking else analysis.SPINNING_CROSSINGS
+    out_i = np.zeros((n, len(sweep_kernel.RESULTS_INT)), dtype=np.int64)
+    out_f = np.zeros((n, len(sweep_kernel.RESULTS_FLOAT)))
+    kernel = sweep_kernel.KERNELS[plan.method]
+    kernel(integrators.TABLEAUS[plan.method], col("y0"), col("elastic"),
+           col("damping") if plan.damping else None, drive, tables, starts, table_of, f,
+           col("rtol").ravel(), col("atol").ravel(), col("max_steps", np.int64).ravel(),
+           col("duration").ravel(), col("transient").ravel(), col("dt").ravel(), stop, ev,
+           t_evals, t_starts, t_of, plan.locking, out_i, out_f)
+    out = {name: out_i[:, k] for k, name in enumerate(sweep_kernel.RESULTS_INT)}
+    out.update({name: out_f[:, k] for k, name in enumerate(sweep_kernel.RESULTS_FLOAT)})
+    return out
+
+
+def run_chunk(plan: Plan, k: int) -> tuple[int, dict]:
+    """Chunk k's results; a failure of its inputs (a drive table) is recorded in its rows,
+    not raised, so the sweep goes on."""
+    start, stop = plan.span(k)
+    try:
+        return k, integrate(plan, np.arange(start, stop))
+    except Exception as err:  # noqa: BLE001 (any failure of one chunk is its rows' failure)
+        return k, {"error": f"{type(err).__name__}: {err}", "points": stop - start}
+
+
+class Interrupted(Exception):
+    """Ctrl-C: the finished chunks are in the store's folder."""
+
+    def __init__(self, finished: int, total: int, folder=None):
+        super().__init__(f"{finished} of {total} chunks finished")
+        self.finished, self.total, self.folder = finished, total, folder
+
+
+class Store:
+    """Finished chunks in a folder (``OUTPUT/chunks``): a manifest naming the sweep (its
+    digest) and one ``chunk-K.npz`` per finished chunk, each written whole (a temporary
+    file renamed)."""
+
+    def __init__(self, folder: Path, plan: Plan):
+        self.folder, self.plan = Path(folder), plan
+        self.digest = plan.digest()
+
+    def finished(self, resume: bool) -> set[int]:
+        """The chunks already done (``resume``), or none; refuses chunks of another sweep.
+        Reads only: nothing is written before :meth:`start`."""
+        if not resume:
+            return set()
+        manifest = self.folder / "manifest.json"
+        if not manifest.exists():
+            return set()
+        try:
+            digest = json.loads(manifest.read_text())["digest"]
+        except (OSError, ValueError, KeyError):
+            digest = None
+        if digest != self.digest:
+            raise SceneError("--resume", str(self.folder), "these chunks are of another "
+                             "sweep (scene, grid, settings or code differ): run without "
+                             "--resume to start again")
+        done = set()
+        for path in self.folder.glob("chunk-*.npz"):
+            try:
+                done.add(int(path.stem.split("-")[1]))
+            except ValueError:
+                continue
+        return {k for k in done if k < self.plan.chunks}
+
+    def start(self, resume: bool):
+        import shutil
+
+        if not resume and self.folder.exists():
+            shutil.rmtree(self.folder)
+        self.folder.mkdir(parents=True, exist_ok=True)
+        (self.folder / "manifest.json").write_text(json.dumps(
+            {"digest": self.digest, "scene": self.plan.name, "over": self.plan.over,
+             "chunks": self.plan.chunks, "points": self.plan.size}) + "\n")
+
+    def save(self, k: int, part: dict):
+        path = self.folder / f"chunk-{k:06d}.npz"
+        tmp = path.with_suffix(".tmp.npz")
+        np.savez(tmp, **{name: np.asarray(v) for name, v in part.items()})
+        os.replace(tmp, path)
+
+    def load(self, k: int) -> dict:
+        with np.load(self.folder / f"chunk-{k:06d}.npz") as data:
+            part = {name: data[name] for name in data.files}
+        if "error" in part:
+            part = {"error": str(part["error"]), "points": int(part["points"])}
+        return part
+
+
+def run(plan: Plan, *, workers: int = 1, scheduler: str | None = None,
+        store: Store | None = None, resume: bool = False, progress: bool = True) -> "Result":
+    """Run every chunk not already in the store; Ctrl-C raises :class:`Interrupted` after
+    stopping the workers (what finished is in the store)."""
     from tqdm import tqdm
 
-    workers = workers or os.cpu_count() or 1
-    chunks = _chunks(built, max(1, len(built) // (8 * workers)))
-    results = {}
-    bar = tqdm(total=len(built), disable=not progress, unit="point", desc="sweep")
-    if scheduler is not None:
-        from distributed import Client, as_completed
+    finished = store.finished(resume) if store is not None else set()
+    parts = {}
+    try:
+        if store is not None:
+            store.start(resume)
+        parts.update({k: store.load(k) for k in finished})
+    except KeyboardInterrupt:
+        raise Interrupted(len(parts), plan.chunks, store.folder) from None
+    pending = [k for k in range(plan.chunks) if k not in finished]
+    bar = tqdm(total=plan.size, disable=not progress, unit="point", desc="sweep",
+               initial=sum(np.subtract(*plan.span(k)[::-1]) for k in finished))
 
-        with Client(scheduler) as client:
-            for future in as_completed(client.map(run_chunk, chunks, pure=False)):
-                part = future.result()
-                results.update(part)
-                bar.update(len(part))
-    elif workers == 1:
-        for chunk in chunks:
-            part = run_chunk(chunk)
-            results.update(part)
-            bar.update(len(part))
-    else:
-        import multiprocessing
-        from concurrent.futures import ProcessPoolExecutor, as_completed
+    def done(k, part):
+        parts[k] = part
+        if store is not None:
+            store.save(k, part)
+        bar.update(np.subtract(*plan.span(k)[::-1]))
 
-        context = multiprocessing.get_context("spawn")
-        with ProcessPoolExecutor(workers, mp_context=context) as pool:
-            for future in as_completed([pool.submit(run_chunk, c) for c in chunks]):
-                part = future.result()
-                results.update(part)
-                bar.update(len(part))
-    bar.close()
-    return [{**points[i], **results[i]} for i in range(len(points))]
+    try:
+        if scheduler is not None:
+            _on_cluster(plan, pending, scheduler, done)
+        elif workers == 1:
+            for k in pending:
+                done(*run_chunk(plan, k))
+        else:
+            _in_processes(plan, pending, workers, done)
+    except KeyboardInterrupt:
+        raise Interrupted(len(parts), plan.chunks, store and store.folder) from None
+    finally:
+        bar.close()
+    return Result.of(plan, parts)
+
+
+_PLAN = None
+
+
+def _worker_init(plan: Plan, threads: int):
+    """A local worker: Ctrl-C is the parent's to handle; its share of the cores."""
+    import signal
+
+    import numba
+
+    global _PLAN
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    numba.set_num_threads(threads)
+    _PLAN = plan
+
+
+def _worker_chunk(k: int):
+    return run_chunk(_PLAN, k)
+
+
+def _in_processes(plan, pending, workers, done):
+    import multiprocessing
+
+    threads = max(1, (os.cpu_count() or 1) // workers)
+    pool = multiprocessing.get_context("spawn").Pool(workers, _worker_init, (plan, threads))
+    try:
+        for k, part in pool.imap_unordered(_worker_chunk, pending):
+            done(k, part)
+        pool.close()
+    except BaseException:
+        pool.terminate()
+        raise
+    finally:
+        pool.join()
+
+
+_LOCK = None
+
+
+def _cluster_chunk(plan: Plan, k: int):
+    """A chunk as a dask task: one parallel loop at a time per worker process (numba's
+    threading layers need not be reentrant)."""
+    import threading
+
+    global _LOCK
+    if _LOCK is None:
+        _LOCK = threading.Lock()
+    with _LOCK:
+        return run_chunk(plan, k)
+
+
+CONNECT_TIMEOUT = "5s"
+
+
+def check_scheduler(address: str):
+    """Refuse (SceneError naming --scheduler) a scheduler this machine cannot use: no
+    distributed package (the cluster extra), an address that does not parse or does not
+    answer."""
+    try:
+        import distributed
+    except ImportError:
+        raise SceneError("--scheduler", address, "needs the dask.distributed package: "
+                         "pip install 'enneper-sym[cluster]'") from None
+    try:
+        with distributed.Client(address, timeout=CONNECT_TIMEOUT):
+            pass
+    except Exception as err:  # noqa: BLE001 (whatever the reason, it cannot be used)
+        reason = str(err).strip().splitlines()[0] if str(err).strip() else type(err).__name__
+        raise SceneError("--scheduler", address, f"cannot connect ({reason})") from None
+
+
+def _on_cluster(plan, pending, address, done):
+    from distributed import Client, as_completed
+
+    with Client(address, timeout=CONNECT_TIMEOUT) as client:
+        shared = client.scatter(plan, broadcast=True)
+        futures = [client.submit(_cluster_chunk, shared, k, pure=False) for k in pending]
+        try:
+            for future in as_completed(futures):
+                done(*future.result())
+        except BaseException:
+            client.cancel(futures)
+            raise
+
+
+def workers_for(asked: int | None) -> tuple[int, list[str]]:
+    """Local processes: at least 1, at most the cores (more cannot help a CPU-bound loop).
+    The default is this process alone, its compiled loop on every core."""
+    cores = os.cpu_count() or 1
+    if asked is None:
+        return 1, []
+    if asked < 1:
+        raise SceneError("--workers", str(asked), "must be at least 1")
+    if asked > cores:
+        return cores, [f"--workers {asked}: capped at {cores}, the cores of this machine "
+                       "(more processes do not make a compiled loop faster)"]
+    return asked, []
+
+
+def estimate(plan: Plan, cores: int) -> tuple[float, int]:
+    """(seconds, bytes) of the sweep: a few points spread over the grid timed on one core
+    (compiling or loading the loop first); memory of the parent."""
+    need = plan.size * BYTES_PER_POINT + (0 if plan.rows is None else plan.rows.nbytes)
+    if plan.size < ESTIMATE_FROM:
+        return 0.0, need
+    import numba
+
+    sample = np.unique(np.linspace(0, plan.size - 1, CALIBRATION_POINTS).astype(np.int64))
+    integrate(plan, sample[:1])  # compile, or load from the cache
+    threads = numba.get_num_threads()
+    numba.set_num_threads(1)
+    try:
+        start = time.perf_counter()
+        integrate(plan, sample)
+        per_point = (time.perf_counter() - start) / sample.size
+    finally:
+        numba.set_num_threads(threads)
+    return plan.size * per_point / max(1, cores), need
+
+
+def check_estimate(plan: Plan, cores: int) -> list[str]:
+    """Refuse a sweep the machine cannot hold; a note with the time of a long one."""
+    seconds, need = estimate(plan, cores)
+    limit = machine.memory_limit()
+    if need > limit:
+        raise SceneError("--over", " ".join(plan.over), f"{plan.size:.3g} points, "
+                         f"~{machine.gigabytes(need)} to hold, above the limit "
+                         f"{machine.gigabytes(limit)} (half the memory available now): "
+                         "fewer points")
+    if seconds > preflight.LONG_RUN_S:
+        return [f"estimated {preflight.duration_text(seconds)} for {plan.size:.3g} points "
+                f"on {cores} core{'s' * (cores > 1)} (~{machine.gigabytes(need)}); Ctrl-C "
+                "keeps the finished chunks, --resume continues"]
+    return []
+
+
+@dataclass
+class Result:
+    """Every point's results, in grid order."""
+
+    plan: Plan
+    status: np.ndarray
+    nfev: np.ndarray
+    nsteps: np.ndarray
+    crossings: np.ndarray
+    t_end: np.ndarray
+    locking_ratio: np.ndarray
+    errors: dict  # point index where a chunk's failure starts -> (points, message)
+
+    @classmethod
+    def of(cls, plan: Plan, parts: dict) -> "Result":
+        n = plan.size
+        out = dict(status=np.zeros(n, np.int64), nfev=np.zeros(n, np.int64),
+                   nsteps=np.zeros(n, np.int64), crossings=np.zeros(n, np.int64),
+                   t_end=np.full(n, np.nan), locking_ratio=np.full(n, np.nan))
+        errors = {}
+        for k, part in parts.items():
+            start, stop = plan.span(k)
+            if "error" in part:
+                out["status"][start:stop] = CHUNK_FAILED
+                errors[start] = (stop - start, part["error"])
+                continue
+            for name, values in out.items():
+                values[start:stop] = part[name]
+        return cls(plan, errors=errors, **out)
+
+    @property
+    def regime(self) -> np.ndarray:
+        """0 failed, 1 bounded, 2 spinning (names in REGIMES)."""
+        spinning = self.crossings >= analysis.SPINNING_CROSSINGS
+        return np.where(self.status < 0, 0, np.where(spinning, 2, 1))
+
+    @property
+    def failed(self) -> int:
+        return int(np.count_nonzero(self.status < 0))
+
+    def note(self, i: int) -> str:
+        status = int(self.status[i])
+        if status == CHUNK_FAILED:
+            start = max(s for s in self.errors if s <= i)
+            return self.errors[start][1]
+        if status < 0:
+            return integrators.MESSAGES[status]
+        if self.plan.locking and np.isnan(self.locking_ratio[i]):
+            return (f"no locking ratio: fewer than {analysis.MIN_SAMPLES} samples after the "
+                    "transient")
+        return ""
+
+    FIELDS = ("regime", "locking_ratio", "locking_fraction", "crossings", "t_end", "status",
+              "nfev", "note")
+
+    def rows(self, start: int = 0, stop: int | None = None) -> list[dict]:
+        """Table rows (swept values, then FIELDS) of the points start..stop."""
+        stop = self.plan.size if stop is None else stop
+        index = np.arange(start, stop)
+        values = self.plan.values(index)
+        regime = self.regime
+        out = []
+        for j, i in enumerate(index):
+            ratio = self.locking_ratio[i]
+            row = {key: float(v[j]) for key, v in zip(self.plan.keys, values)}
+            row.update(regime=REGIMES[regime[i]],
+                       locking_ratio=None if np.isnan(ratio) else float(ratio),
+                       locking_fraction=(None if np.isnan(ratio)
+                                         else str(analysis.locking_fraction(ratio))),
+                       crossings=int(self.crossings[i]), t_end=float(self.t_end[i]),
+                       status=int(self.status[i]), nfev=int(self.nfev[i]), note=self.note(i))
+            out.append(row)
+        return out
+
+
+#: The status of the points of a chunk whose inputs failed (see run_chunk).
+CHUNK_FAILED = -100

@@ -1,0 +1,174 @@
+"""The sweep's compiled loop: the points of a chunk in one parallel loop (numba prange),
+each integrated by the emitted pendulum module's loops called from compiled code and
+classified there, with no Python per point.
+
+A point is what :func:`enneper_sym.engine.simulate` runs for its scene, with the same
+records (``Control``, ``Save``, ``Events``: the same steps, bit for bit) and the same
+classification: the regime counts the ``over_top`` events after the transient (terminal
+at the SPINNING_CROSSINGS-th when only the label is asked for: the label is then decided),
+the locking ratio is :func:`enneper_sym.analysis.least_squares_slope` of the samples at the
+scene's output times after the transient, over pi f.
+
+Inputs, one row a point: ``y0`` (n, 2), the effects' parameter arrays ``elastic`` (n, 2),
+``damping`` (n, 1) or None, ``drive`` (n, 17) or None, the tabulated drive as
+``tables`` (flat; table j is ``tables[table_start[j]:table_start[j + 1]]``) with
+``table_of`` (n,) or None, the drive frequency ``f`` (n,) (NaN without a drive) and the
+solver and time settings (n,). The output times of the locking ratio are ragged the same
+way (``t_evals``, ``t_eval_start``, ``t_eval_of``; empty without it). Results: ``out_i``
+(n, 4) = status, nfev, nsteps, crossings after the transient; ``out_f`` (n, 2) = where the
+run ended, locking ratio (NaN when not asked, failed, or fewer than MIN_SAMPLES samples).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numba
+import numpy as np
+
+from enneper_sym import integrators
+from enneper_sym.analysis import MIN_SAMPLES, least_squares_slope
+
+_pendulum = integrators.module_of("pendulum")
+RESULTS_INT = ("status", "nfev", "nsteps", "crossings")
+RESULTS_FLOAT = ("t_end", "locking_ratio")
+
+
+@numba.njit(cache=True, error_model="numpy")
+def _row(a, i):
+    """Row i of an effect's parameters, or None for an effect not called for (compiled
+    out, as in a single run)."""
+    if a is None:
+        return None
+    return a[i]
+
+
+@numba.njit(cache=True, error_model="numpy")
+def _table(tables, table_start, table_of, f, i):
+    """Point i's tabulated drive (its table, at its frequency), or None."""
+    if tables is None:
+        return None
+    j = table_of[i]
+    out = tables[table_start[j]:table_start[j + 1]].copy()
+    out[0] = f[i]
+    return out
+
+
+@numba.njit(cache=True, error_model="numpy")
+def _records(i, rtol, atol, max_steps, transient, stop, ev, t_evals, t_eval_start,
+             t_eval_of):
+    """(Control, Save, Events) of point i, as the Python front builds them for a scene."""
+    control = _pendulum.Control(rtol[i], atol[i], 0.0, np.inf, 0.0, max_steps[i])
+    if t_eval_of.shape[0] == 0:
+        t_eval = np.empty(0)
+    else:
+        j = t_eval_of[i]
+        t_eval = t_evals[t_eval_start[j]:t_eval_start[j + 1]].copy()
+    save = _pendulum.Save(t_eval, False, True)
+    events = _pendulum.Events(ev[0].astype(np.int64), ev[1].copy(), ev[2].copy(),
+                              np.full(1, stop, dtype=np.int64), np.full(1, transient[i]))
+    return control, save, events
+
+
+@numba.njit(cache=True, error_model="numpy")
+def _classify(res, i, transient, f, locking, out_i, out_f):
+    out_i[i, 0] = res.status
+    out_i[i, 1] = res.nfev
+    out_i[i, 2] = res.nsteps
+    count = 0
+    for j in range(res.ev_t.shape[0]):
+        if res.ev_kind[j] == 0 and res.ev_t[j] >= transient[i]:
+            count += 1
+    out_i[i, 3] = count
+    out_f[i, 0] = res.t_final
+    ratio = np.nan
+    if locking and res.status >= 0 and res.t.shape[0] >= MIN_SAMPLES:
+        theta = np.ascontiguousarray(res.y[:, 0])
+        ratio = least_squares_slope(res.t, theta) / (math.pi * f[i])
+    out_f[i, 1] = ratio
+
+
+@numba.njit(cache=True, error_model="numpy", parallel=True)
+def adaptive(tab, y0, elastic, damping, drive, tables, table_start, table_of, f, rtol, atol,
+             max_steps, duration, transient, dt, stop, ev, t_evals, t_eval_start, t_eval_of,
+             locking, out_i, out_f):
+    """The explicit embedded pairs (dopri5, dop853): adaptive_erk per point."""
+    for i in numba.prange(y0.shape[0]):
+        effects = (elastic[i], _row(damping, i), _row(drive, i),
+                   _table(tables, table_start, table_of, f, i))
+        control, save, events = _records(i, rtol, atol, max_steps, transient, stop, ev,
+                                         t_evals, t_eval_start, t_eval_of)
+        res = _pendulum.adaptive_erk(tab, y0[i], 0.0, duration[i], np.inf, 0.0, 1e-4,
+                                     control, save, events, effects)
+        _classify(res, i, transient, f, locking, out_i, out_f)
+
+
+@numba.njit(cache=True, error_model="numpy", parallel=True)
+def implicit(tab, y0, elastic, damping, drive, tables, table_start, table_of, f, rtol, atol,
+             max_steps, duration, transient, dt, stop, ev, t_evals, t_eval_start, t_eval_of,
+             locking, out_i, out_f):
+    """The L-stable SDIRK pair (sdirk4): sdirk per point."""
+    for i in numba.prange(y0.shape[0]):
+        effects = (elastic[i], _row(damping, i), _row(drive, i),
+                   _table(tables, table_start, table_of, f, i))
+        control, save, events = _records(i, rtol, atol, max_steps, transient, stop, ev,
+                                         t_evals, t_eval_start, t_eval_of)
+        res = _pendulum.sdirk(tab, y0[i], 0.0, duration[i], np.inf, 0.0, 1e-4, control,
+                              save, events, effects)
+        _classify(res, i, transient, f, locking, out_i, out_f)
+
+
+@numba.njit(cache=True, error_model="numpy")
+def _steps(duration, dt):
+    """The fixed-step methods' equal steps: ceil(duration / dt), as the Python front."""
+    return max(1, int(math.ceil(duration / dt * (1 - 1e-12))))
+
+
+@numba.njit(cache=True, error_model="numpy", parallel=True)
+def fixed(tab, y0, elastic, damping, drive, tables, table_start, table_of, f, rtol, atol,
+          max_steps, duration, transient, dt, stop, ev, t_evals, t_eval_start, t_eval_of,
+          locking, out_i, out_f):
+    """Classical RK4 with fixed steps dt: fixed_erk per point."""
+    for i in numba.prange(y0.shape[0]):
+        effects = (elastic[i], _row(damping, i), _row(drive, i),
+                   _table(tables, table_start, table_of, f, i))
+        _, save, events = _records(i, rtol, atol, max_steps, transient, stop, ev, t_evals,
+                                   t_eval_start, t_eval_of)
+        n = _steps(duration[i], dt[i])
+        res = _pendulum.fixed_erk(tab, y0[i], 0.0, duration[i], n, 0, n, max_steps[i], save,
+                                  events, effects)
+        _classify(res, i, transient, f, locking, out_i, out_f)
+
+
+@numba.njit(cache=True, error_model="numpy", parallel=True)
+def symplectic(tab, y0, elastic, damping, drive, tables, table_start, table_of, f, rtol,
+               atol, max_steps, duration, transient, dt, stop, ev, t_evals, t_eval_start,
+               t_eval_of, locking, out_i, out_f):
+    """The splittings (verlet, yoshida4) of a conservative scene: splitting per point."""
+    for i in numba.prange(y0.shape[0]):
+        effects = (elastic[i], _row(damping, i), _row(drive, i),
+                   _table(tables, table_start, table_of, f, i))
+        _, save, events = _records(i, rtol, atol, max_steps, transient, stop, ev, t_evals,
+                                   t_eval_start, t_eval_of)
+        n = _steps(duration[i], dt[i])
+        res = _pendulum.splitting(tab, y0[i], 0.0, duration[i], n, 0, n, max_steps[i], save,
+                                  events, effects)
+        _classify(res, i, transient, f, locking, out_i, out_f)
+
+
+#: The kernel of each compiled method.
+KERNELS = {"dopri5": adaptive, "dop853": adaptive, "sdirk4": implicit, "rk4": fixed,
+           "verlet": symplectic, "yoshida4": symplectic}
+
+
+def _guard():
+    import sys
+
+    from enneper_sym import _cache_guard, analysis, drive_table, equation
+
+    _cache_guard.guard("sweep_kernel", _cache_guard.dispatchers_of(sys.modules[__name__]),
+                       [__file__, _pendulum.__file__, analysis.__file__, equation.__file__,
+                        drive_table.__file__, *_cache_guard.generated_sources()])
+
+
+_guard()
