@@ -8,8 +8,9 @@ our experiments is twice the Bonnet angle".
 
 A derivation does not run the model, so the model's numbers are stated here as data: from
 the shipped scenes paper-spinning (d = 5 cm, 10 s, transient 3 s) and paper-phase-diagram
-(its 13 x 11 sweep, d = 4-7 cm, f = 1-6 Hz), classified by enneper_sym.analysis, and the
-damped Floquet regions of enneper_sym.floquet. tests/test_figure_claims.py recomputes every
+(its 13 x 11 sweep, d = 4-7 cm, f = 1-6 Hz, at rtol 1e-8, atol 1e-10 with the exact
+drive), classified by enneper_sym.analysis, and the damped Floquet regions of
+enneper_sym.floquet. tests/test_figure_claims.py recomputes every
 number with the runtime and fails when the model no longer says what is written here.
 """
 

@@ -418,6 +418,8 @@ def bench(args) -> int:
 
 
 def parser() -> argparse.ArgumentParser:
+    from enneper_sym.bench.report import PARTS
+
     top = argparse.ArgumentParser(prog="enneper-sym", description=__doc__)
     sub = top.add_subparsers(dest="command", required=True)
     scene_help = "a scene file or a shipped scene's name (default: paper-free-aged)"
@@ -530,8 +532,7 @@ def parser() -> argparse.ArgumentParser:
                    help="shortened scenes, fewer tolerances and repeats (a few minutes)")
     p.add_argument("--out", help="output folder (default out/bench or out/bench-quick)")
     p.add_argument("--only", nargs="+", metavar="PART",
-                   choices=("workprecision", "alternatives", "hierarchy", "codegen", "kernels",
-                            "sweep", "regenerate", "import", "memory"),
+                   choices=PARTS,
                    help="run only these parts")
     p.add_argument("--kernels-only", action="store_true",
                    help="the old quick print: kernels vs lambdify and the cost of each effect")

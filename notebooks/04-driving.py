@@ -84,7 +84,7 @@ fig.savefig("04-mathieu-tongue.png", dpi=90, bbox_inches="tight")
 # ## The d-f phase diagram (Fig. 3b, coarse)
 #
 # The scene `paper-phase-diagram` swept on a coarse 7 x 6 grid with a 6 s run (transient
-# 3 s), each point classified by `analysis.regime` (spinning: over the top at least twice
+# 3 s), each point classified by the sweep engine (spinning: over the top at least twice
 # after the transient), on top of the linear instability regions of the same Mathieu
 # coefficients (damped Floquet, `floquet.instability_regions`): each region is drawn
 # between its refined edges, labelled by the resonance it is born from (2:n at w = 2/n)
@@ -100,12 +100,12 @@ fig.savefig("04-mathieu-tongue.png", dpi=90, bbox_inches="tight")
 # %%
 from dataclasses import replace
 
-keys, points, built = sweep.grid("paper-phase-diagram",
-                                 ["effects.magnet.d=4 cm:7 cm:7", "effects.magnet.f=1 Hz:6 Hz:6"],
-                                 ["time.duration=6.0"])
-rows = sweep.run(keys, points, built, workers=1, progress=False)
-d_key, f_key = keys
-diagram_scene = built[0]
+plan = sweep.plan("paper-phase-diagram",
+                  ["effects.magnet.d=4 cm:7 cm:7", "effects.magnet.f=1 Hz:6 Hz:6"],
+                  ["time.duration=6.0"])
+rows = sweep.run(plan, progress=False).rows()
+d_key, f_key = plan.keys
+diagram_scene = scene.load("paper-phase-diagram", ["time.duration=6.0"])
 placement = engine.placement(diagram_scene)
 orders = range(1, 11)
 ds = np.linspace(0.035, 0.075, 17)

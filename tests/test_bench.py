@@ -123,3 +123,25 @@ def test_shipped_driven_scene_runs_well_under_a_gigabyte():
     assert row["peak_rss_mb"] < 512, row
     floor = memory.baseline()["peak_rss_mb"]
     assert 50 < floor < row["peak_rss_mb"]
+
+
+def test_phase_diagram_and_drive_parts_on_a_tiny_grid(tmp_path, monkeypatch):
+    """bench --only phasediagram drive on 4 x 4 points and one tolerance: every setting is a
+    row, the reference agrees with itself, chaotic points are counted, the sections and the
+    figure are written; the tabulated drive meets its tolerances and gives nearly the exact
+    trajectory."""
+    from enneper_sym.bench import drive, phasediagram
+
+    res = phasediagram.run(n=4, rtols=(1e-5,))
+    assert [(r["model"], r["rtol"]) for r in res["rows"]] == [("exact", 1e-5),
+                                                            ("tabulated", 1e-5)]
+    assert res["points"] == 16 and 0 <= res["chaotic"] <= res["points"]
+    assert all(0 <= r["differ_share"] <= 1 and r["failed"] == 0 for r in res["rows"])
+    monkeypatch.setattr(drive, "EVALUATIONS", 1000)
+    dr = drive.run(quick=True, repeats=1)
+    assert all(r["error"] <= r["tolerance"] for r in dr["rows"])
+    assert dr["rows"][-1]["dtheta_paper-bounded"] < 1e-7
+    text = report.markdown(dict(machine=report.machine(), quick=True, phasediagram=res,
+                                phasediagram_png=phasediagram.plot(res, tmp_path), drive=dr))
+    assert "## Phase diagram: what accuracy costs" in text and "## Tabulated drive" in text
+    assert (tmp_path / "phasediagram.png").exists()

@@ -43,7 +43,7 @@ def test_the_harmonics_make_the_torque(moment):
 @pytest.mark.parametrize("moment", ["normal", "radial"])
 def test_the_table_meets_its_tolerance_where_it_was_not_built(d, moment):
     """Off the sample and check grids, at random (theta, t), |Q_table - Q| / max |Q| stays
-    within the tolerance and agrees with the error the table reports; more harmonics for a
+    within the tolerance and agrees with the error the table reports; more pieces for a
     tighter tolerance."""
     drive = _drive(d, moment)
     p, kernel = drive[:-1], KERNELS[moment]
@@ -52,26 +52,35 @@ def test_the_table_meets_its_tolerance_where_it_was_not_built(d, moment):
     kernel.dipole_torque_array(theta, t, p, exact)
     scale = np.max(np.hypot(*drive_table.exact_harmonics(np.linspace(0, 2 * np.pi, 4001), p,
                                                          moment).T))
-    harmonics = []
+    pieces = []
     for tol in (1e-4, 1e-7, 1e-10):
         table = drive_table.build(p, moment, tol)
         got = np.array([drive_table.tabulated_torque(a, b, table.array) for a, b in zip(theta, t)])
         error = np.max(np.abs(got - exact)) / scale
         assert error <= tol and error <= 1.01 * table.error + 1e-15
-        assert table.error > 1e-3 * tol  # not more harmonics than the tolerance needs
-        harmonics.append(table.harmonics)
-    assert harmonics[0] < harmonics[1] < harmonics[2] < 64
+        pieces.append(table.intervals)
+        half = table.intervals // 2  # fewer pieces would not do: the smallest that meets it
+        assert half < drive_table.MIN_INTERVALS or _error(p, moment, half) > tol
+    assert pieces[0] < pieces[1] < pieces[2] <= 256
 
 
-def test_geometric_convergence_of_the_series():
-    """The error falls by a constant factor per harmonic (analytic and periodic in theta):
-    observed ~2.6 per harmonic at d = 5 cm."""
+def _error(p, moment, intervals):
+    """The relative error of M pieces on a check grid of 16384 angles."""
+    check = 2 * np.pi * (np.arange(16384) + 0.5) / 16384
+    exact = drive_table.exact_harmonics(check, p, moment)
+    array = np.concatenate(([p[0], intervals, drive_table.DEGREE],
+                            drive_table._pieces(p, moment, intervals).ravel()))
+    return drive_table.measured_error(array, exact, np.max(np.hypot(*exact.T)), check)
+
+
+def test_the_pieces_converge_at_their_order():
+    """Degree-7 interpolants: the error falls as (2 pi / M)^8 when the pieces halve
+    (observed order ~8.1 at d = 5 cm)."""
     p = _drive()[:-1]
-    tables = [drive_table.build(p, "normal", tol) for tol in (1e-5, 1e-8, 1e-11)]
-    K = np.array([tb.harmonics for tb in tables])
-    err = np.array([tb.error for tb in tables])
-    rate = np.exp(-np.polyfit(K, np.log(err), 1)[0])  # error factor per harmonic
-    assert 1.8 < rate < 4.0, (K, err, rate)
+    m = np.array([16, 32, 64])
+    err = [_error(p, "normal", intervals) for intervals in m]
+    order = -np.polyfit(np.log(m), np.log(err), 1)[0]
+    assert 7.5 < order < 9.0, (err, order)
 
 
 def test_the_effect_in_the_equation_of_motion():

@@ -1,6 +1,6 @@
 """The figure-level claims of the ledger (derive/figures.py states the model's numbers as
 data, since a derivation may not run the model) recomputed with the runtime: if the model
-no longer says what the ledger says, this fails. ~15 s (143 runs of 10 s, Floquet
+no longer says what the ledger says, this fails. ~10 s (the 143-point sweep, the Floquet
 classification of the spinning points)."""
 
 from __future__ import annotations
@@ -25,13 +25,16 @@ def locking(f, angle="theta"):
     return abs(ratio), abs(frac)
 
 
+#: The settings the ledger's phase-diagram numbers were computed at (derive/figures.py).
+CLAIMS_SETTINGS = ["solver.rtol=1e-8", "solver.atol=1e-10", 'effects.magnet.drive_model="exact"']
+
+
 @functools.cache
 def phase_diagram():
-    """The shipped paper-phase-diagram sweep (13 x 11 points), one process."""
-    keys, points, built = sweep.grid("paper-phase-diagram", list(
-        scene.load("paper-phase-diagram").sweep["over"]))
-    rows = sweep.run(keys, points, built, workers=1, progress=False)
-    return keys, rows, built[0]
+    """The shipped paper-phase-diagram sweep (13 x 11 points) at the claims' settings."""
+    base = scene.load("paper-phase-diagram", CLAIMS_SETTINGS)
+    plan = sweep.plan("paper-phase-diagram", list(base.sweep["over"]), CLAIMS_SETTINGS)
+    return plan.keys, sweep.run(plan, progress=False).rows(), base
 
 
 def test_locking_ratio_of_the_bonnet_angle():

@@ -4,8 +4,9 @@
   (:mod:`enneper_sym.bench.kernels`);
 * one trajectory at rtol 1e-8 against ``solve_ivp(DOP853)`` with the lambdified right-hand
   side (:mod:`enneper_sym.bench.alternatives`);
-* the ``paper-phase-diagram`` sweep at N x N points (subprocess, wall time), and where the
-  time of one point goes (scene load and validation, simulate, summary);
+* the ``paper-phase-diagram`` sweep at N x N points (subprocess, wall time, the shipped
+  settings), and where its time goes (planning, loading the compiled loop, integration,
+  writing);
 * ``enneper-sym regenerate --check`` from a cold process (the derivations and the emission,
   nothing written), wall time;
 * import plus the first call of a cached kernel, in a fresh interpreter.
@@ -51,42 +52,40 @@ def sweep(n=100, workers=None):
                 stderr=proc.stderr[-500:] if proc.returncode else "")
 
 
-def sweep_breakdown(points=40):
-    """Seconds per point spent in each stage of a sweep point, in this process (1 core)."""
+def sweep_breakdown(n=100):
+    """Where the time of the shipped ``paper-phase-diagram`` sweep over n x n goes, in this
+    process: planning (every axis value validated), loading the compiled loop, the
+    integration (wall and process time of the threads), writing; evaluations per point."""
     import numpy as np
 
-    from enneper_sym import engine
-    from enneper_sym import scene as scenes
+    from enneper_sym import output, sweep as sweeps
 
-    ds = np.linspace(0.04, 0.07, points)
-    fs = np.linspace(1.0, 6.0, points)
-    engine.simulate(scenes.load("paper-phase-diagram"))  # compile / cache load
-    load = sim = summ = 0.0
-    nfev = 0
-    for d, f in zip(ds, fs):
-        t0 = time.perf_counter()
-        s = scenes.load("paper-phase-diagram", [f"effects.magnet.d={float(d)!r}",
-                                                f"effects.magnet.f={float(f)!r}"])
-        t1 = time.perf_counter()
-        run = engine.simulate(s)
-        t2 = time.perf_counter()
-        nfev += run.solution.nfev
-        run.summary()
-        t3 = time.perf_counter()
-        load, sim, summ = load + t1 - t0, sim + t2 - t1, summ + t3 - t2
-    # simulate = integrate + observables; split off the integration itself
-    s = scenes.load("paper-phase-diagram")
-    effects, t_eval = engine.effects_of(s), engine.output_times(s)
-    from enneper_sym.integrators import solve
-
+    over = [f"effects.magnet.d=4cm:7cm:{n}", f"effects.magnet.f=1:6:{n}"]
     t0 = time.perf_counter()
-    for _ in range(points):
-        solve("dop853", (0.0, 0.0), (0.0, s.time["duration"]), t_eval=t_eval, args=effects,
-              rtol=s.solver["rtol"], atol=s.solver["atol"])
-    integ = time.perf_counter() - t0
-    return dict(points=points, load_ms=1e3 * load / points, simulate_ms=1e3 * sim / points,
-                integrate_ms=1e3 * integ / points, summary_ms=1e3 * summ / points,
-                nfev=nfev / points, ns_per_rhs=1e9 * sim / nfev)
+    plan = sweeps.plan("paper-phase-diagram", over)
+    t1 = time.perf_counter()
+    sweeps.integrate(plan, np.arange(1))
+    t2 = time.perf_counter()
+    cpu = time.process_time()
+    result = sweeps.run(plan, progress=False)
+    t3, cpu = time.perf_counter(), time.process_time() - cpu
+    out = tempfile.mkdtemp(prefix="enneper-bench-sweep-")
+    try:
+        output.write_sweep(result, Path(out) / "sweep", "breakdown")
+    finally:
+        shutil.rmtree(out, ignore_errors=True)
+    t4 = time.perf_counter()
+    nfev = float(np.mean(result.nfev))
+    return dict(points=plan.size, plan_s=t1 - t0, load_s=t2 - t1, run_s=t3 - t2, cpu_s=cpu,
+                write_s=t4 - t3, nfev=nfev, ns_per_rhs=1e9 * cpu / (nfev * plan.size),
+                threads=_threads(), method=plan.method,
+                stopped=int(np.count_nonzero(result.status == 2)))
+
+
+def _threads():
+    import numba
+
+    return numba.get_num_threads()
 
 
 def regenerate_cold():

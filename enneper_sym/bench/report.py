@@ -12,7 +12,7 @@ import time
 from pathlib import Path
 
 PARTS = ("workprecision", "alternatives", "hierarchy", "codegen", "kernels", "sweep",
-         "regenerate", "import", "memory")
+         "regenerate", "import", "memory", "drive", "phasediagram")
 WP_FIELDS = ("case", "solver", "method", "setting", "value", "status", "message", "nfev",
              "first_s", "time_s", "compile_s", "err_final", "err_dense")
 
@@ -123,8 +123,8 @@ def _table(rows, cols, headers=None):
 
 def run(out: Path, quick=False, log=print, command=None, parts=None) -> dict:
     """Run the measurements; write DIR/*.csv, DIR/*.png, DIR/BENCHMARKS.md. Returns results."""
-    from enneper_sym.bench import (alternatives, codegen_options, hierarchy, kernels, memory,
-                                   performance, workprecision)
+    from enneper_sym.bench import (alternatives, codegen_options, drive, hierarchy, kernels,
+                                   memory, performance, phasediagram, workprecision)
 
     parts = set(parts or PARTS)
     out = Path(out)
@@ -174,13 +174,22 @@ def run(out: Path, quick=False, log=print, command=None, parts=None) -> dict:
         n = 30 if quick else 100
         log(f"sweep {n}x{n} ...")
         res["sweep"] = performance.sweep(n)
-        res["sweep_breakdown"] = performance.sweep_breakdown(20 if quick else 40)
+        res["sweep_breakdown"] = performance.sweep_breakdown(n)
     if "regenerate" in parts and not quick:
         log("regenerate --check, cold ...")
         res["regenerate"] = performance.regenerate_cold()
     if "import" in parts:
         log("import + first call ...")
         res["import"] = performance.import_first_call(2 if quick else 3)
+    if "drive" in parts:
+        log("tabulated drive: error, cost, trajectories ...")
+        res["drive"] = drive.run(quick=quick, repeats=repeats)
+        write_csv(out / "drive.csv", res["drive"]["rows"])
+    if "phasediagram" in parts:
+        log("phase diagram: labels against tolerance and drive ...")
+        res["phasediagram"] = phasediagram.run(quick=quick, log=log)
+        write_csv(out / "phasediagram.csv", res["phasediagram"]["rows"])
+        res["phasediagram_png"] = phasediagram.plot(res["phasediagram"], out)
     if "memory" in parts:
         log("peak memory of the shipped scenes ...")
         res["memory"] = memory.run(log=log)
@@ -219,23 +228,44 @@ def _targets(res) -> list[str]:
     sw = res.get("sweep")
     if sw:
         extrap = sw["seconds"] * 10000 / sw["points"]
-        line = (f"- `{sw['command']}`: {sw['seconds']:.1f} s wall for {sw['grid']} points on "
-                f"{sw['workers']} workers ({sw['per_point_ms']:.1f} ms/point")
+        line = (f"- `{sw['command']}` (the shipped settings): {sw['seconds']:.1f} s wall for "
+                f"{sw['grid']} points ({sw['per_point_ms']:.2f} ms/point")
         if sw["points"] != 10000:
             line += f"; 100x100 extrapolated linearly: ~{extrap:.0f} s"
         total = sw["seconds"] if sw["points"] == 10000 else extrap
-        line += (f"). Target 100x100 < 60 s: {'met' if total < 60 else f'MISSED by ~{total - 60:.0f} s'}"
+        line += (f"). Target 100x100 <= 10 s: "
+                 f"{'met' if total <= 10 else f'MISSED by ~{total - 10:.1f} s'}"
                  + ("" if sw["returncode"] == 0 else f" (exit {sw['returncode']})") + ".")
         lines.append(line)
         b = res.get("sweep_breakdown")
         if b:
             lines.append(
-                f"  Where one point's time goes (1 process, {b['points']} points along the "
-                f"d-f diagonal): scene load + validation {b['load_ms']:.1f} ms, simulate "
-                f"{b['simulate_ms']:.1f} ms ({b['nfev']:.0f} rhs evaluations, "
-                f"{b['ns_per_rhs']:.0f} ns each), summary {b['summary_ms']:.1f} ms; the bare "
-                f"integration of the base point (d = 5 cm, f = 4 Hz, spinning) "
-                f"{b['integrate_ms']:.1f} ms.")
+                f"  Where its time goes (in one process, {b['threads']} threads, "
+                f"{b['points']} points, {b['method']}): planning (every axis value validated) "
+                f"{b['plan_s']:.2f} s, loading the compiled loop {b['load_s']:.2f} s, "
+                f"integration {b['run_s']:.2f} s wall ({b['cpu_s']:.2f} s of the threads; "
+                f"{b['nfev']:.0f} evaluations a point, {b['ns_per_rhs']:.0f} ns each with the "
+                f"loop's work; {b['stopped']} points stopped once their label was decided), "
+                f"writing {b['write_s']:.2f} s; the rest of the command's wall time is the "
+                "interpreter and imports.")
+    pd = res.get("phasediagram")
+    if pd:
+        shipped = pd["shipped"]
+        row = next((r for r in pd["rows"] if r["model"] == shipped["model"]
+                    and r["rtol"] == shipped["rtol"]), None)
+        if row is None:
+            lines.append(f"- phase-diagram labels at the shipped settings (rtol "
+                         f"{shipped['rtol']:g}, {shipped['model']} drive): not in the "
+                         "measured ladder.")
+        else:
+            share = 1 - row["differ_share"]
+            lines.append(
+                f"- phase-diagram labels at the shipped settings (rtol {shipped['rtol']:g}, "
+                f"{shipped['model']} drive), {pd['grid']}: {100 * share:.2f} % of the "
+                f"{pd['points'] - pd['chaotic']} non-chaotic points as the reference (rtol "
+                f"1e-11, exact) labels them (target >= 99 %: "
+                f"{'met' if share >= 0.99 else 'MISSED'}), in {row['seconds']:.1f} s of "
+                "sweep (in one process, compile excluded); see the phase-diagram section.")
     rg = res.get("regenerate")
     if rg:
         lines.append(f"- `enneper-sym regenerate --check` from a cold process (every derivation "
@@ -347,6 +377,10 @@ def markdown(res) -> str:
                                          "seconds", "exit"],
                          ["scene", "output samples", "orientation", "peak RSS (MB)",
                           "wall (s)", "exit"]), ""]
+    if res.get("drive"):
+        parts += _drive_section(res["drive"])
+    if res.get("phasediagram"):
+        parts += _phasediagram_section(res["phasediagram"], res.get("phasediagram_png"))
     if res.get("codegen"):
         parts += ["## Code generator options", "",
                   "The geometry derivation (order 1) emitted with "
@@ -362,3 +396,50 @@ def hierarchy_doc():
     from enneper_sym.bench import hierarchy
 
     return " ".join(hierarchy.__doc__.split("\n\n", 1)[1].split())
+
+
+def _drive_section(dr) -> list[str]:
+    from enneper_sym.bench import drive
+
+    return ["## Tabulated drive", "", " ".join(drive.__doc__.split("\n\n", 1)[1].split()), "",
+            f"One evaluation of the right-hand side: {dr['exact_ns']:.0f} ns with the "
+            f"generated exact torque, {dr['free_ns']:.0f} ns without a drive.", "",
+            _table(dr["rows"], ["tolerance", "pieces", "error", "build_ms", "table_kb", "ns",
+                                "dtheta_paper-bounded", "dtheta_paper-spinning"],
+                   ["drive_tolerance", "pieces", "measured error / max Q", "build (ms)",
+                    "table (KiB)", "ns per rhs", "max dtheta paper-bounded 10 s (rad)",
+                    "max dtheta paper-spinning 3 s (rad)"]), ""]
+
+
+def _phasediagram_section(pd, png) -> list[str]:
+    from enneper_sym.bench import phasediagram
+
+    choice, shipped = pd["choice"], pd["shipped"]
+    lines = ["## Phase diagram: what accuracy costs", "",
+             " ".join(phasediagram.__doc__.split("\n\n", 1)[1].split()), "",
+             f"Grid {pd['grid']}: {pd['spinning']} points spin in the reference (rtol 1e-11, "
+             f"exact drive, {pd['reference_seconds']:.1f} s); chaotic: {pd['chaotic']} "
+             f"({pd['chaotic_tolerance']} by tolerance, rtol 1e-11 against 1e-12; "
+             f"{pd['chaotic_perturbation']} by a 1e-10 rad perturbation of the start). "
+             f"Locking ratios on {pd['locking_grid']}: {pd['locking_chaotic']} chaotic.", ""]
+    if png:
+        lines += [f"![{png}]({png})", ""]
+    lines += [_table(pd["rows"], ["model", "rtol", "seconds", "nfev", "differ",
+                                  "differ_share", "differ_strict_share", "failed",
+                                  "locking_seconds", "locking_differ_share"],
+                     ["drive", "rtol", "wall (s)", "evaluations a point",
+                      "labels differing (non-chaotic)", "share", "share, chaotic by "
+                      "tolerance only", "failed", "locking: wall (s)",
+                      "locking: n/m differing (non-chaotic)"]), ""]
+    if choice:
+        lines.append(f"The cheapest setting with >= {100 * phasediagram.AGREEMENT:g} % of the "
+                     f"non-chaotic labels right: rtol {choice['rtol']:g} with the "
+                     f"{choice['model']} drive ({choice['seconds']:.1f} s, "
+                     f"{100 * (1 - choice['differ_share']):.2f} %).")
+    else:
+        lines.append(f"No measured setting has >= {100 * phasediagram.AGREEMENT:g} % of the "
+                     "non-chaotic labels right.")
+    lines += [f"Shipped in paper-phase-diagram.toml: rtol {shipped['rtol']:g}, atol "
+              f"{shipped['atol']:g}, the {shipped['model']} drive (drive_tolerance "
+              f"{shipped['drive_tolerance']:g}).", ""]
+    return lines
