@@ -101,11 +101,11 @@ def quantities(args) -> int:
 
 
 def sweep(args) -> int:
-    from enneper_sym import sweep as sweeps
+    from enneper_sym import chunks
 
     try:
         return _sweep(args)
-    except sweeps.Interrupted as stop:
+    except chunks.Interrupted as stop:
         print(f"enneper-sym: sweep interrupted: {stop.finished} of {stop.total} chunks "
               f"finished, kept in {stop.folder}; run again with --resume to finish",
               file=sys.stderr)
@@ -120,20 +120,20 @@ def _sweep(args) -> int:
 
     import numpy as np
 
-    from enneper_sym import output, scene
+    from enneper_sym import chunks, output, scene
     from enneper_sym import sweep as sweeps
 
     try:
-        workers, notes = sweeps.workers_for(args.workers)
+        workers, notes = chunks.workers_for(args.workers)
         over = args.over or list(scene.load(args.scene, args.set).sweep["over"])
         if not over:
             raise scene.SceneError(args.scene, "--over", "nothing to sweep: give --over "
                                    "KEY=START:STOP:N (the scene has no sweep.over)")
         if args.scheduler is not None:
-            sweeps.check_scheduler(args.scheduler)
+            chunks.check_scheduler(args.scheduler)
         plan = sweeps.plan(args.scene, over, args.set)
         out = output.check_folder(Path(args.out or f"out/{plan.name}-sweep"))
-        store = sweeps.Store(out / "chunks", plan)
+        store = chunks.Store(out / "chunks", plan)
         resumed = len(store.finished(args.resume))
         cores = os.cpu_count() or 1
         notes += plan.notes + ([] if args.scheduler else sweeps.check_estimate(plan, cores))

@@ -14,7 +14,8 @@ classified in one compiled parallel loop (:mod:`enneper_sym.sweep_kernel`): its 
 the drive (one per distinct drive geometry and tolerance) and its output times are built
 per chunk. Chunks run in this process (``workers = 1``, the loop using every core), in
 local processes, or as tasks on a dask.distributed cluster; each finished chunk goes into a
-:class:`Store`, so an interrupted sweep keeps what finished and ``resume`` picks it up.
+:class:`chunks.Store`, so an interrupted sweep keeps what finished and ``resume`` picks it
+up.
 Results come back in point order whatever finishes first.
 """
 
@@ -23,15 +24,13 @@ from __future__ import annotations
 import hashlib
 import itertools
 import json
-import math
-import os
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
-from . import analysis, engine, equation, integrators, machine, preflight
+from . import analysis, chunks, engine, equation, integrators, machine, preflight
 from . import scene as scenes
 from .scene import SceneError
 
@@ -386,75 +385,11 @@ def run_chunk(plan: Plan, k: int) -> tuple[int, dict]:
         return k, {"error": f"{type(err).__name__}: {err}", "points": stop - start}
 
 
-class Interrupted(Exception):
-    """Ctrl-C: the finished chunks are in the store's folder."""
-
-    def __init__(self, finished: int, total: int, folder=None):
-        super().__init__(f"{finished} of {total} chunks finished")
-        self.finished, self.total, self.folder = finished, total, folder
-
-
-class Store:
-    """Finished chunks in a folder (``OUTPUT/chunks``): a manifest naming the sweep (its
-    digest) and one ``chunk-K.npz`` per finished chunk, each written whole (a temporary
-    file renamed)."""
-
-    def __init__(self, folder: Path, plan: Plan):
-        self.folder, self.plan = Path(folder), plan
-        self.digest = plan.digest()
-
-    def finished(self, resume: bool) -> set[int]:
-        """The chunks already done (``resume``), or none; refuses chunks of another sweep.
-        Reads only: nothing is written before :meth:`start`."""
-        if not resume:
-            return set()
-        manifest = self.folder / "manifest.json"
-        if not manifest.exists():
-            return set()
-        try:
-            digest = json.loads(manifest.read_text())["digest"]
-        except (OSError, ValueError, KeyError):
-            digest = None
-        if digest != self.digest:
-            raise SceneError("--resume", str(self.folder), "these chunks are of another "
-                             "sweep (scene, grid, settings or code differ): run without "
-                             "--resume to start again")
-        done = set()
-        for path in self.folder.glob("chunk-*.npz"):
-            try:
-                done.add(int(path.stem.split("-")[1]))
-            except ValueError:
-                continue
-        return {k for k in done if k < self.plan.chunks}
-
-    def start(self, resume: bool):
-        import shutil
-
-        if not resume and self.folder.exists():
-            shutil.rmtree(self.folder)
-        self.folder.mkdir(parents=True, exist_ok=True)
-        (self.folder / "manifest.json").write_text(json.dumps(
-            {"digest": self.digest, "scene": self.plan.name, "over": self.plan.over,
-             "chunks": self.plan.chunks, "points": self.plan.size}) + "\n")
-
-    def save(self, k: int, part: dict):
-        path = self.folder / f"chunk-{k:06d}.npz"
-        tmp = path.with_suffix(".tmp.npz")
-        np.savez(tmp, **{name: np.asarray(v) for name, v in part.items()})
-        os.replace(tmp, path)
-
-    def load(self, k: int) -> dict:
-        with np.load(self.folder / f"chunk-{k:06d}.npz") as data:
-            part = {name: data[name] for name in data.files}
-        if "error" in part:
-            part = {"error": str(part["error"]), "points": int(part["points"])}
-        return part
-
-
 def run(plan: Plan, *, workers: int = 1, scheduler: str | None = None,
-        store: Store | None = None, resume: bool = False, progress: bool = True) -> "Result":
-    """Run every chunk not already in the store; Ctrl-C raises :class:`Interrupted` after
-    stopping the workers (what finished is in the store)."""
+        store=None, resume: bool = False, progress: bool = True) -> "Result":
+    """Run every chunk not already in the store (a :class:`chunks.Store`), in this process
+    (``workers = 1``), in local processes or on a dask cluster; Ctrl-C raises
+    :class:`chunks.Interrupted` after stopping the workers (what finished is in the store)."""
     from tqdm import tqdm
 
     finished = store.finished(resume) if store is not None else set()
@@ -464,7 +399,7 @@ def run(plan: Plan, *, workers: int = 1, scheduler: str | None = None,
             store.start(resume)
         parts.update({k: store.load(k) for k in finished})
     except KeyboardInterrupt:
-        raise Interrupted(len(parts), plan.chunks, store.folder) from None
+        raise chunks.Interrupted(len(parts), plan.chunks, store.folder) from None
     pending = [k for k in range(plan.chunks) if k not in finished]
     bar = tqdm(total=plan.size, disable=not progress, unit="point", desc="sweep",
                initial=sum(np.subtract(*plan.span(k)[::-1]) for k in finished))
@@ -476,116 +411,12 @@ def run(plan: Plan, *, workers: int = 1, scheduler: str | None = None,
         bar.update(np.subtract(*plan.span(k)[::-1]))
 
     try:
-        if scheduler is not None:
-            _on_cluster(plan, pending, scheduler, done)
-        elif workers == 1:
-            for k in pending:
-                done(*run_chunk(plan, k))
-        else:
-            _in_processes(plan, pending, workers, done)
+        chunks.execute(run_chunk, plan, pending, done, workers, scheduler)
     except KeyboardInterrupt:
-        raise Interrupted(len(parts), plan.chunks, store and store.folder) from None
+        raise chunks.Interrupted(len(parts), plan.chunks, store and store.folder) from None
     finally:
         bar.close()
     return Result.of(plan, parts)
-
-
-_PLAN = None
-
-
-def _worker_init(plan: Plan, threads: int):
-    """A local worker: Ctrl-C is the parent's to handle; its share of the cores."""
-    import signal
-
-    import numba
-
-    global _PLAN
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
-    numba.set_num_threads(threads)
-    _PLAN = plan
-
-
-def _worker_chunk(k: int):
-    return run_chunk(_PLAN, k)
-
-
-def _in_processes(plan, pending, workers, done):
-    import multiprocessing
-
-    threads = max(1, (os.cpu_count() or 1) // workers)
-    pool = multiprocessing.get_context("spawn").Pool(workers, _worker_init, (plan, threads))
-    try:
-        for k, part in pool.imap_unordered(_worker_chunk, pending):
-            done(k, part)
-        pool.close()
-    except BaseException:
-        pool.terminate()
-        raise
-    finally:
-        pool.join()
-
-
-_LOCK = None
-
-
-def _cluster_chunk(plan: Plan, k: int):
-    """A chunk as a dask task: one parallel loop at a time per worker process (numba's
-    threading layers need not be reentrant)."""
-    import threading
-
-    global _LOCK
-    if _LOCK is None:
-        _LOCK = threading.Lock()
-    with _LOCK:
-        return run_chunk(plan, k)
-
-
-CONNECT_TIMEOUT = "5s"
-
-
-def check_scheduler(address: str):
-    """Refuse (SceneError naming --scheduler) a scheduler this machine cannot use: no
-    distributed package (the cluster extra), an address that does not parse or does not
-    answer."""
-    try:
-        import distributed
-    except ImportError:
-        raise SceneError("--scheduler", address, "needs the dask.distributed package: "
-                         "pip install 'enneper-sym[cluster]'") from None
-    try:
-        with distributed.Client(address, timeout=CONNECT_TIMEOUT):
-            pass
-    except Exception as err:  # noqa: BLE001 (whatever the reason, it cannot be used)
-        reason = str(err).strip().splitlines()[0] if str(err).strip() else type(err).__name__
-        raise SceneError("--scheduler", address, f"cannot connect ({reason})") from None
-
-
-def _on_cluster(plan, pending, address, done):
-    from distributed import Client, as_completed
-
-    with Client(address, timeout=CONNECT_TIMEOUT) as client:
-        shared = client.scatter(plan, broadcast=True)
-        futures = [client.submit(_cluster_chunk, shared, k, pure=False) for k in pending]
-        try:
-            for future in as_completed(futures):
-                done(*future.result())
-        except BaseException:
-            client.cancel(futures)
-            raise
-
-
-def workers_for(asked: int | None) -> tuple[int, list[str]]:
-    """Local processes: at least 1, at most the cores (more cannot help a CPU-bound loop).
-    The default is this process alone, its compiled loop on every core."""
-    cores = os.cpu_count() or 1
-    if asked is None:
-        return 1, []
-    if asked < 1:
-        raise SceneError("--workers", str(asked), "must be at least 1")
-    if asked > cores:
-        return cores, [f"--workers {asked}: capped at {cores}, the cores of this machine "
-                       "(more processes do not make a compiled loop faster)"]
-    return asked, []
 
 
 def estimate(plan: Plan, cores: int) -> tuple[float, int]:
