@@ -10,6 +10,8 @@ from __future__ import annotations
 
 import json
 import os
+import shutil
+import threading
 from pathlib import Path
 
 import numpy as np
@@ -70,8 +72,6 @@ class Store:
         return {k for k in done if k < self.plan.chunks}
 
     def start(self, resume: bool):
-        import shutil
-
         if not resume and self.folder.exists():
             shutil.rmtree(self.folder)
         self.folder.mkdir(parents=True, exist_ok=True)
@@ -130,17 +130,12 @@ def _in_processes(run_chunk, plan, pending, workers, done):
         pool.join()
 
 
-_LOCK = None
+_LOCK = threading.Lock()
 
 
 def _cluster_chunk(run_chunk, plan, k: int):
     """A chunk as a dask task: one parallel loop at a time per worker process (numba's
     threading layers need not be reentrant)."""
-    import threading
-
-    global _LOCK
-    if _LOCK is None:
-        _LOCK = threading.Lock()
     with _LOCK:
         return run_chunk(plan, k)
 

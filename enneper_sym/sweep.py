@@ -364,12 +364,13 @@ def integrate(plan: Plan, index: np.ndarray) -> dict:
     stop = 0 if plan.locking else analysis.SPINNING_CROSSINGS
     out_i = np.zeros((n, len(sweep_kernel.RESULTS_INT)), dtype=np.int64)
     out_f = np.zeros((n, len(sweep_kernel.RESULTS_FLOAT)))
-    kernel = sweep_kernel.KERNELS[plan.method]
-    kernel(integrators.TABLEAUS[plan.method], col("y0"), col("elastic"),
-           col("damping") if plan.damping else None, drive, tables, starts, table_of, f,
-           col("rtol").ravel(), col("atol").ravel(), col("max_steps", np.int64).ravel(),
-           col("duration").ravel(), col("transient").ravel(), col("dt").ravel(), stop, ev,
-           t_evals, t_starts, t_of, plan.locking, out_i, out_f)
+    points = (col("y0"), col("elastic"), col("damping") if plan.damping else None, drive,
+              tables, starts, table_of, f, col("rtol").ravel(), col("atol").ravel(),
+              col("max_steps", np.int64).ravel(), col("duration").ravel(),
+              col("transient").ravel(), col("dt").ravel())
+    setup = (stop, ev, t_evals, t_starts, t_of, plan.locking)
+    sweep_kernel.KERNELS[plan.method](integrators.TABLEAUS[plan.method], points, setup, out_i,
+                                      out_f)
     out = {name: out_i[:, k] for k, name in enumerate(sweep_kernel.RESULTS_INT)}
     out.update({name: out_f[:, k] for k, name in enumerate(sweep_kernel.RESULTS_FLOAT)})
     return out

@@ -9,14 +9,17 @@ at the SPINNING_CROSSINGS-th when only the label is asked for: the label is then
 the locking ratio is :func:`enneper_sym.analysis.least_squares_slope` of the samples at the
 scene's output times after the transient, over pi f.
 
-Inputs, one row a point: ``y0`` (n, 2), the effects' parameter arrays ``elastic`` (n, 2),
-``damping`` (n, 1) or None, ``drive`` (n, 17) or None, the tabulated drive as
-``tables`` (flat; table j is ``tables[table_start[j]:table_start[j + 1]]``) with
-``table_of`` (n,) or None, the drive frequency ``f`` (n,) (NaN without a drive) and the
-solver and time settings (n,). The output times of the locking ratio are ragged the same
-way (``t_evals``, ``t_eval_start``, ``t_eval_of``; empty without it). Results: ``out_i``
-(n, 4) = status, nfev, nsteps, crossings after the transient; ``out_f`` (n, 2) = where the
-run ended, locking ratio (NaN when not asked, failed, or fewer than MIN_SAMPLES samples).
+Inputs: ``points`` = (``y0`` (n, 2), the effects' parameter arrays ``elastic`` (n, 2),
+``damping`` (n, 1) or None, ``drive`` (n, 17) or None, the tabulated drive as ``tables``
+(flat; table j is ``tables[table_start[j]:table_start[j + 1]]``, or None) with
+``table_start``, ``table_of`` (n,), the drive frequency ``f`` (n,) (NaN without a drive),
+``rtol``, ``atol``, ``max_steps``, ``duration``, ``transient``, ``dt`` (n,)); ``setup`` =
+(the terminal count, 0 or SPINNING_CROSSINGS; the over_top event as (component, level,
+period) rows; the output times of the locking ratio, ragged the same way: ``t_evals``,
+``t_eval_start``, ``t_eval_of``, empty without it; whether to compute it). Results:
+``out_i`` (n, 4) = status, nfev, nsteps, crossings after the transient; ``out_f`` (n, 2) =
+where the run ended, locking ratio (NaN when not asked, failed, or fewer than MIN_SAMPLES
+samples).
 """
 
 from __future__ import annotations
@@ -55,9 +58,14 @@ def _table(tables, table_start, table_of, f, i):
 
 
 @numba.njit(cache=True, error_model="numpy")
-def _records(i, rtol, atol, max_steps, transient, stop, ev, t_evals, t_eval_start,
-             t_eval_of):
-    """(Control, Save, Events) of point i, as the Python front builds them for a scene."""
+def _inputs(i, points, setup):
+    """(y0, effects, Control, Save, Events, n fixed steps) of point i, as the Python front
+    builds them for its scene."""
+    (y0, elastic, damping, drive, tables, table_start, table_of, f, rtol, atol, max_steps,
+     duration, transient, dt) = points
+    stop, ev, t_evals, t_eval_start, t_eval_of, _ = setup
+    effects = (elastic[i], _row(damping, i), _row(drive, i),
+               _table(tables, table_start, table_of, f, i))
     control = _pendulum.Control(rtol[i], atol[i], 0.0, np.inf, 0.0, max_steps[i])
     if t_eval_of.shape[0] == 0:
         t_eval = np.empty(0)
@@ -67,11 +75,14 @@ def _records(i, rtol, atol, max_steps, transient, stop, ev, t_evals, t_eval_star
     save = _pendulum.Save(t_eval, False, True)
     events = _pendulum.Events(ev[0].astype(np.int64), ev[1].copy(), ev[2].copy(),
                               np.full(1, stop, dtype=np.int64), np.full(1, transient[i]))
-    return control, save, events
+    # the fixed-step methods' equal steps, as the Python front cuts them
+    steps = max(1, int(math.ceil(duration[i] / dt[i] * (1 - 1e-12)))) if dt[i] > 0 else 0
+    return y0[i], effects, control, save, events, steps
 
 
 @numba.njit(cache=True, error_model="numpy")
-def _classify(res, i, transient, f, locking, out_i, out_f):
+def _classify(res, i, points, setup, out_i, out_f):
+    f, transient, locking = points[7], points[12], setup[5]
     out_i[i, 0] = res.status
     out_i[i, 1] = res.nfev
     out_i[i, 2] = res.nsteps
@@ -89,71 +100,43 @@ def _classify(res, i, transient, f, locking, out_i, out_f):
 
 
 @numba.njit(cache=True, error_model="numpy", parallel=True)
-def adaptive(tab, y0, elastic, damping, drive, tables, table_start, table_of, f, rtol, atol,
-             max_steps, duration, transient, dt, stop, ev, t_evals, t_eval_start, t_eval_of,
-             locking, out_i, out_f):
+def adaptive(tab, points, setup, out_i, out_f):
     """The explicit embedded pairs (dopri5, dop853): adaptive_erk per point."""
-    for i in numba.prange(y0.shape[0]):
-        effects = (elastic[i], _row(damping, i), _row(drive, i),
-                   _table(tables, table_start, table_of, f, i))
-        control, save, events = _records(i, rtol, atol, max_steps, transient, stop, ev,
-                                         t_evals, t_eval_start, t_eval_of)
-        res = _pendulum.adaptive_erk(tab, y0[i], 0.0, duration[i], np.inf, 0.0, 1e-4,
-                                     control, save, events, effects)
-        _classify(res, i, transient, f, locking, out_i, out_f)
+    for i in numba.prange(out_i.shape[0]):
+        y0, effects, control, save, events, _ = _inputs(i, points, setup)
+        res = _pendulum.adaptive_erk(tab, y0, 0.0, points[11][i], np.inf, 0.0, 1e-4, control,
+                                     save, events, effects)
+        _classify(res, i, points, setup, out_i, out_f)
 
 
 @numba.njit(cache=True, error_model="numpy", parallel=True)
-def implicit(tab, y0, elastic, damping, drive, tables, table_start, table_of, f, rtol, atol,
-             max_steps, duration, transient, dt, stop, ev, t_evals, t_eval_start, t_eval_of,
-             locking, out_i, out_f):
+def implicit(tab, points, setup, out_i, out_f):
     """The L-stable SDIRK pair (sdirk4): sdirk per point."""
-    for i in numba.prange(y0.shape[0]):
-        effects = (elastic[i], _row(damping, i), _row(drive, i),
-                   _table(tables, table_start, table_of, f, i))
-        control, save, events = _records(i, rtol, atol, max_steps, transient, stop, ev,
-                                         t_evals, t_eval_start, t_eval_of)
-        res = _pendulum.sdirk(tab, y0[i], 0.0, duration[i], np.inf, 0.0, 1e-4, control,
-                              save, events, effects)
-        _classify(res, i, transient, f, locking, out_i, out_f)
-
-
-@numba.njit(cache=True, error_model="numpy")
-def _steps(duration, dt):
-    """The fixed-step methods' equal steps: ceil(duration / dt), as the Python front."""
-    return max(1, int(math.ceil(duration / dt * (1 - 1e-12))))
+    for i in numba.prange(out_i.shape[0]):
+        y0, effects, control, save, events, _ = _inputs(i, points, setup)
+        res = _pendulum.sdirk(tab, y0, 0.0, points[11][i], np.inf, 0.0, 1e-4, control, save,
+                              events, effects)
+        _classify(res, i, points, setup, out_i, out_f)
 
 
 @numba.njit(cache=True, error_model="numpy", parallel=True)
-def fixed(tab, y0, elastic, damping, drive, tables, table_start, table_of, f, rtol, atol,
-          max_steps, duration, transient, dt, stop, ev, t_evals, t_eval_start, t_eval_of,
-          locking, out_i, out_f):
+def fixed(tab, points, setup, out_i, out_f):
     """Classical RK4 with fixed steps dt: fixed_erk per point."""
-    for i in numba.prange(y0.shape[0]):
-        effects = (elastic[i], _row(damping, i), _row(drive, i),
-                   _table(tables, table_start, table_of, f, i))
-        _, save, events = _records(i, rtol, atol, max_steps, transient, stop, ev, t_evals,
-                                   t_eval_start, t_eval_of)
-        n = _steps(duration[i], dt[i])
-        res = _pendulum.fixed_erk(tab, y0[i], 0.0, duration[i], n, 0, n, max_steps[i], save,
+    for i in numba.prange(out_i.shape[0]):
+        y0, effects, _, save, events, n = _inputs(i, points, setup)
+        res = _pendulum.fixed_erk(tab, y0, 0.0, points[11][i], n, 0, n, points[10][i], save,
                                   events, effects)
-        _classify(res, i, transient, f, locking, out_i, out_f)
+        _classify(res, i, points, setup, out_i, out_f)
 
 
 @numba.njit(cache=True, error_model="numpy", parallel=True)
-def symplectic(tab, y0, elastic, damping, drive, tables, table_start, table_of, f, rtol,
-               atol, max_steps, duration, transient, dt, stop, ev, t_evals, t_eval_start,
-               t_eval_of, locking, out_i, out_f):
+def symplectic(tab, points, setup, out_i, out_f):
     """The splittings (verlet, yoshida4) of a conservative scene: splitting per point."""
-    for i in numba.prange(y0.shape[0]):
-        effects = (elastic[i], _row(damping, i), _row(drive, i),
-                   _table(tables, table_start, table_of, f, i))
-        _, save, events = _records(i, rtol, atol, max_steps, transient, stop, ev, t_evals,
-                                   t_eval_start, t_eval_of)
-        n = _steps(duration[i], dt[i])
-        res = _pendulum.splitting(tab, y0[i], 0.0, duration[i], n, 0, n, max_steps[i], save,
+    for i in numba.prange(out_i.shape[0]):
+        y0, effects, _, save, events, n = _inputs(i, points, setup)
+        res = _pendulum.splitting(tab, y0, 0.0, points[11][i], n, 0, n, points[10][i], save,
                                   events, effects)
-        _classify(res, i, transient, f, locking, out_i, out_f)
+        _classify(res, i, points, setup, out_i, out_f)
 
 
 #: The kernel of each compiled method.

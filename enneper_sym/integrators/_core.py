@@ -267,14 +267,14 @@ def any_terminal(ev_terminal):
 
 @numba.njit(cache=True, error_model="numpy")
 def terminal_stop(ev_t, ev_y, ev_kind, ev_dir, first, n_ev, ev_terminal, ev_after, ev_seen,
-                  t_eval, i_eval):
+                  t_eval, i_eval, t_new, y_new):
     """Count the events a step found (records first..n_ev-1) towards the terminal ones.
 
-    Returns (n_ev, i_eval, i_stop): i_stop is the record of the occurrence that ends the run
-    (the earliest in time that completes a terminal count; then the last record), or -1.
-    When the run ends, the records after it in time and the outputs beyond its time are
-    dropped. Called only for a step with events (its arrays cost reference counting),
-    never every step.
+    Returns (n_ev, i_eval, t_new, stopped). When an occurrence completes a terminal count
+    (the earliest in time that does), the run ends there: its time is returned as t_new,
+    its state written into y_new, it stays the last record, and the records after it in
+    time and the outputs beyond it are dropped. Called only for a step with events (its
+    arrays cost reference counting), never every step.
     """
     i_stop = -1
     t_stop = np.inf
@@ -294,7 +294,7 @@ def terminal_stop(ev_t, ev_y, ev_kind, ev_dir, first, n_ev, ev_terminal, ev_afte
         for j in range(first, n_ev):
             if ev_t[j] >= ev_after[ev_kind[j]]:
                 ev_seen[ev_kind[j]] += 1
-        return n_ev, i_eval, -1
+        return n_ev, i_eval, t_new, False
     stop_y = ev_y[i_stop].copy()
     stop_kind = ev_kind[i_stop]
     stop_dir = ev_dir[i_stop]
@@ -312,7 +312,9 @@ def terminal_stop(ev_t, ev_y, ev_kind, ev_dir, first, n_ev, ev_terminal, ev_afte
     ev_dir[kept] = stop_dir
     while i_eval > 0 and t_eval[i_eval - 1] > t_stop:
         i_eval -= 1
-    return kept + 1, i_eval, kept
+    for c in range(y_new.shape[0]):
+        y_new[c] = stop_y[c]
+    return kept + 1, i_eval, t_stop, True
 
 
 @numba.njit(cache=True, error_model="numpy", _nrt=False)
@@ -385,13 +387,6 @@ def dense_step(t, t_new, h, y, y_new, F, m, t_eval, i_eval, ys, ev_comp, ev_leve
     ev_t, ev_y, ev_kind, ev_dir, n_ev = locate_events(
         t, h, y, y_new, F, m, ev_comp, ev_level, ev_period, ev_t, ev_y, ev_kind, ev_dir, n_ev)
     return i_eval, ev_t, ev_y, ev_kind, ev_dir, n_ev
-
-
-@numba.njit(cache=True, error_model="numpy", _nrt=False)
-def take_row(a, i, out):
-    """out = a[i] (a row of a 2-D array)."""
-    for c in range(out.shape[0]):
-        out[c] = a[i, c]
 
 
 @numba.njit(cache=True, error_model="numpy", _nrt=False)

@@ -56,7 +56,7 @@ from ._core import (STATUS_EVENT, STATUS_MAX_STEPS, STATUS_NEWTON,  # noqa: F401
                     STATUS_NONFINITE, STATUS_PAUSED, STATUS_STEP_UNDERFLOW, STATUS_SUCCESS,
                     Control, Events, Result, Save, advance, all_finite, any_terminal,
                     append_step, dense_step, event_buffers, finish, hermite_F, lu_factor,
-                    lu_solve, needs_dense, outputs_init, scaled_rms, take_row, terminal_stop)
+                    lu_solve, needs_dense, outputs_init, scaled_rms, terminal_stop)
 # <<< library
 
 # >>> system: `enneper-sym regenerate` replaces this block with each system's binding
@@ -301,13 +301,10 @@ def adaptive_erk(tab, y0, t0, t1, t_pause, h0, err_old, control, save, events, a
                 t, t_new, hh, y, y_new, F, m, t_eval, i_eval, ys, ev_comp, ev_level,
                 ev_period, ev_t, ev_y, ev_kind, ev_dir, n_ev)
             if stops and n_ev > n_before:
-                n_ev, i_eval, i_event = terminal_stop(
+                n_ev, i_eval, t_new, stopped = terminal_stop(
                     ev_t, ev_y, ev_kind, ev_dir, n_before, n_ev, ev_terminal, ev_after,
-                    ev_seen, t_eval, i_eval)
-                if i_event >= 0:  # ends here, at the event
-                    t_new = ev_t[i_event]
-                    take_row(ev_y, i_event, y_new)
-                    status = STATUS_EVENT
+                    ev_seen, t_eval, i_eval, t_new, y_new)
+                status = STATUS_EVENT if stopped else status
         advance(y, y_new, f, f_new)
         if save.steps:
             ts_steps, ys_steps = append_step(ts_steps, ys_steps, n_out, t_new, y)
@@ -381,13 +378,10 @@ def fixed_erk(tab, y0, t_grid, t1, n, i_start, i_stop, max_steps, save, events, 
                 t, t_new, hh, y, y_new, F, 3, t_eval, i_eval, ys, ev_comp, ev_level,
                 ev_period, ev_t, ev_y, ev_kind, ev_dir, n_ev)
             if stops and n_ev > n_before:
-                n_ev, i_eval, i_event = terminal_stop(
+                n_ev, i_eval, t_new, stopped = terminal_stop(
                     ev_t, ev_y, ev_kind, ev_dir, n_before, n_ev, ev_terminal, ev_after,
-                    ev_seen, t_eval, i_eval)
-                if i_event >= 0:  # ends here, at the event
-                    t_new = ev_t[i_event]
-                    take_row(ev_y, i_event, y_new)
-                    status = STATUS_EVENT
+                    ev_seen, t_eval, i_eval, t_new, y_new)
+                status = STATUS_EVENT if stopped else status
         advance(y, y_new, f, f_new)
         if save.steps:
             ts_steps, ys_steps = append_step(ts_steps, ys_steps, n_out, t_new, y)
@@ -468,13 +462,10 @@ def splitting(scheme, y0, t_grid, t1, n, i_start, i_stop, max_steps, save, event
                 t, t_new, hh, y, y_new, F, 3, t_eval, i_eval, ys, ev_comp, ev_level,
                 ev_period, ev_t, ev_y, ev_kind, ev_dir, n_ev)
             if stops and n_ev > n_before:
-                n_ev, i_eval, i_event = terminal_stop(
+                n_ev, i_eval, t_new, stopped = terminal_stop(
                     ev_t, ev_y, ev_kind, ev_dir, n_before, n_ev, ev_terminal, ev_after,
-                    ev_seen, t_eval, i_eval)
-                if i_event >= 0:  # ends here, at the event
-                    t_new = ev_t[i_event]
-                    take_row(ev_y, i_event, y_new)
-                    status = STATUS_EVENT
+                    ev_seen, t_eval, i_eval, t_new, y_new)
+                status = STATUS_EVENT if stopped else status
         advance(y, y_new, f_old, f_new)
         if save.steps:
             ts_steps, ys_steps = append_step(ts_steps, ys_steps, n_out, t_new, y)
@@ -650,13 +641,10 @@ def sdirk(tab, y0, t0, t1, t_pause, h0, err_old, control, save, events, args):
                 t, t_new, hh, y, y_new, F, 3, t_eval, i_eval, ys, ev_comp, ev_level,
                 ev_period, ev_t, ev_y, ev_kind, ev_dir, n_ev)
             if stops and n_ev > n_before:
-                n_ev, i_eval, i_event = terminal_stop(
+                n_ev, i_eval, t_new, stopped = terminal_stop(
                     ev_t, ev_y, ev_kind, ev_dir, n_before, n_ev, ev_terminal, ev_after,
-                    ev_seen, t_eval, i_eval)
-                if i_event >= 0:  # ends here, at the event
-                    t_new = ev_t[i_event]
-                    take_row(ev_y, i_event, y_new)
-                    status = STATUS_EVENT
+                    ev_seen, t_eval, i_eval, t_new, y_new)
+                status = STATUS_EVENT if stopped else status
         advance(y, y_new, f, f_new)
         if save.steps:
             ts_steps, ys_steps = append_step(ts_steps, ys_steps, n_out, t_new, y)
