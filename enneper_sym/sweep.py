@@ -15,8 +15,7 @@ the drive (one per distinct drive geometry and tolerance) and its output times a
 per chunk. Chunks run in this process (``workers = 1``, the loop using every core), in
 local processes, or as tasks on a dask.distributed cluster; each finished chunk goes into a
 :class:`chunks.Store`, so an interrupted sweep keeps what finished and ``resume`` picks it
-up.
-Results come back in point order whatever finishes first.
+up. Results come back in point order whatever finishes first.
 """
 
 from __future__ import annotations
@@ -422,14 +421,15 @@ def run(plan: Plan, *, workers: int = 1, scheduler: str | None = None,
 
 def estimate(plan: Plan, cores: int) -> tuple[float, int]:
     """(seconds, bytes) of the sweep: a few points spread over the grid timed on one core
-    (compiling or loading the loop first); memory of the parent."""
+    (after a first untimed pass: compiling or loading the loop, their drive tables), the
+    drive tables the grid needs, the memory of the parent."""
     need = plan.size * BYTES_PER_POINT + (0 if plan.rows is None else plan.rows.nbytes)
     if plan.size < ESTIMATE_FROM:
         return 0.0, need
     import numba
 
     sample = np.unique(np.linspace(0, plan.size - 1, CALIBRATION_POINTS).astype(np.int64))
-    integrate(plan, sample[:1])  # compile, or load from the cache
+    integrate(plan, sample)
     threads = numba.get_num_threads()
     numba.set_num_threads(1)
     try:
@@ -438,7 +438,14 @@ def estimate(plan: Plan, cores: int) -> tuple[float, int]:
         per_point = (time.perf_counter() - start) / sample.size
     finally:
         numba.set_num_threads(threads)
-    return plan.size * per_point / max(1, cores), need
+    seconds = plan.size * per_point / max(1, cores)
+    if plan.tabulated:  # one table per distinct geometry, built serially in each chunk
+        tables = int(np.prod([a.values.size for a in plan.axes
+                              if set(a.columns) & set(_GEOMETRY.tolist())]))
+        start = time.perf_counter()
+        engine.tabulate(plan.base[COLUMNS["drive"]], plan.base[COLUMNS["drive_tolerance"]][0])
+        seconds += tables * (time.perf_counter() - start)
+    return seconds, need
 
 
 def check_estimate(plan: Plan, cores: int) -> list[str]:

@@ -69,7 +69,7 @@ def _fractions(result) -> np.ndarray:
 
 
 def run(quick=False, log=print, n=None, rtols=None) -> dict:
-    n = n or (20 if quick else 100)
+    n = n or (12 if quick else 100)
     rtols = rtols or (QUICK_RTOLS if quick else RTOLS)
     labels, locking = _over(n), _over(n, 2)
     log(f"  phase diagram {n}x{n}: references ...")
