@@ -27,6 +27,9 @@ AUTO_METHOD = "dop853"
 # fast mode is gone in a few steps; many relaxation times of an underdamped sheet are
 # oscillations an explicit method must resolve anyway). No shipped scene meets it.
 STIFF_METHOD = "sdirk4"
+# The regime counts the crossings of theta over the top (odd multiples of pi) after the
+# transient, located by the integrators on the solution (not read off the output samples).
+REGIME_EVENT = "over_top"
 STIFF_RATIO = 400.0
 STIFF_RELAXATIONS = 1e4
 
@@ -51,8 +54,10 @@ class Run:
         return self.solution.y[0]
 
     def summary(self) -> dict:
-        """What the run found. A failed run (negative status) reports its failure and no
-        regime or locking ratio; too few samples after the transient give null with the
+        """What the run found. The regime counts the crossings over the top after the
+        transient (REGIME_EVENT), the locking ratio is a least-squares slope of the samples
+        after it. A failed run (negative status) reports its failure and no regime or
+        locking ratio; too few samples after the transient give no locking ratio, with the
         reason in the notes."""
         s, t, theta, sol = self.scene, self.t, self.theta, self.solution
         magnet = s.effects.get("magnet")
@@ -78,27 +83,44 @@ class Run:
                          f"{sol.t_final:g} s of {s.time['duration']:g} s: no regime or "
                          "locking ratio")
             return out
-        try:
-            out["regime"] = analysis.regime(t, theta, transient)
-            if magnet is not None:
+        crossings = sol.t_events[sol.events.index(REGIME_EVENT)]
+        out["regime"] = analysis.regime_of_crossings(crossings, transient)
+        out["crossings_after_transient"] = int(np.count_nonzero(crossings >= transient))
+        if magnet is not None:
+            try:
                 ratio, frac = analysis.locking_ratio(t, theta, magnet["f"], transient)
                 out["locking_ratio"] = float(ratio)
                 out["locking_fraction"] = str(frac)
-        except analysis.TooFewSamples as err:
-            notes.append(f"no regime or locking ratio: {err}")
+            except analysis.TooFewSamples as err:
+                notes.append(f"no locking ratio: {err}")
         return out
 
 
-def effects_of(scene: Scene):
-    """The effects tuple for the equation of motion: only what the scene calls for."""
+def effects_of(scene: Scene, notes=None):
+    """The effects tuple for the equation of motion: only what the scene calls for (a
+    tabulated drive says how well it matches the exact one in ``notes``)."""
     sheet = scene.sheet
     called = scene.effects
     damping = (sheet.damping,) if "damping" in called else None
-    drive = None
+    drive = table = None
     if "magnet" in called:
-        drive = equation.drive_parameters(called["magnet"]["moment"], **drive_parameters(scene))
+        magnet = called["magnet"]
+        drive = equation.drive_parameters(magnet["moment"], **drive_parameters(scene))
+        if magnet["drive_model"] == "tabulated":
+            built = tabulate(drive, magnet["drive_tolerance"])
+            drive, table = None, built.array
+            if notes is not None:
+                notes.append(built.note())
     # shaking, gravity: derived not to act on theta (equation.DERIVED_ZERO); nothing to pass
-    return equation.make_effects((sheet.inertia, sheet.stiffness), damping, drive)
+    return equation.make_effects((sheet.inertia, sheet.stiffness), damping, drive, table)
+
+
+def tabulate(drive, tolerance):
+    """The drive_table of an exact drive's parameter array (equation.DRIVE_PARAMETERS)."""
+    from . import drive_table
+
+    moment = "normal" if drive[-1] == equation.MOMENTS["normal"] else "radial"
+    return drive_table.build(drive[:-1], moment, tolerance)
 
 
 def placement(scene: Scene):
@@ -123,10 +145,15 @@ def output_count(scene: Scene) -> int:
 
 
 def output_times(scene: Scene) -> np.ndarray:
-    duration, step = scene.time["duration"], scene.time["output_step"]
+    return times_of(scene.time["duration"], scene.time["output_step"],
+                    scene.observables["snapshots"])
+
+
+def times_of(duration: float, step: float, snapshots=()) -> np.ndarray:
+    """The output times of a run: every ``step`` from 0, the snapshots, the end."""
     n = int(math.floor(duration / step * (1 + 1e-12)))
     times = np.arange(n + 1) * step
-    extra = [t for t in scene.observables["snapshots"] if 0 <= t <= duration]
+    extra = [t for t in snapshots if 0 <= t <= duration]
     return np.unique(np.concatenate([times, extra, [duration]]))
 
 
@@ -149,24 +176,30 @@ def is_stiff(scene: Scene) -> bool:
     return stiffness_ratio(scene) > STIFF_RATIO and relaxations > STIFF_RELAXATIONS
 
 
-def simulate(scene: Scene, progress: bool = False) -> Run:
-    """Integrate the scene's equation of motion (a progress bar on the terminal if asked)."""
-    notes = []
+def method_of(scene: Scene, notes=None) -> str:
+    """The integration method a scene runs with ("auto" resolved; why, in ``notes``)."""
     method = scene.solver["method"]
     if method == "auto":
         if is_stiff(scene):
             method = STIFF_METHOD
             relaxations = scene.time["duration"] / scene.sheet.relaxation_time
-            notes.append(
-                f"solver: auto switched to {STIFF_METHOD} (implicit, L-stable SDIRK 4(3), "
-                f"compiled): stiff, (2 beta)^2/(k I) = {stiffness_ratio(scene):.3g} > "
-                f"{STIFF_RATIO:g} over {relaxations:.3g} relaxation times I/beta "
-                f"(> {STIFF_RELAXATIONS:g}); {AUTO_METHOD} would be held to steps of "
-                f"~t_relax by stability")
+            why = (f"solver: auto switched to {STIFF_METHOD} (implicit, L-stable SDIRK 4(3), "
+                   f"compiled): stiff, (2 beta)^2/(k I) = {stiffness_ratio(scene):.3g} > "
+                   f"{STIFF_RATIO:g} over {relaxations:.3g} relaxation times I/beta "
+                   f"(> {STIFF_RELAXATIONS:g}); {AUTO_METHOD} would be held to steps of "
+                   f"~t_relax by stability")
         else:
             method = AUTO_METHOD
-            notes.append(f"solver: auto chose {AUTO_METHOD} (adaptive, error-controlled)")
-    method = integrators.canonical(method)
+            why = f"solver: auto chose {AUTO_METHOD} (adaptive, error-controlled)"
+        if notes is not None:
+            notes.append(why)
+    return integrators.canonical(method)
+
+
+def simulate(scene: Scene, progress: bool = False) -> Run:
+    """Integrate the scene's equation of motion (a progress bar on the terminal if asked)."""
+    notes = []
+    method = method_of(scene, notes)
     for name, claim in equation.DERIVED_ZERO.items():
         if name in scene.effects:
             notes.append(f"{name}: its generalized force on theta is derived to vanish "
@@ -177,8 +210,9 @@ def simulate(scene: Scene, progress: bool = False) -> Run:
         control = integrators.StepControl(rtol=solver["rtol"], atol=solver["atol"])
     solution = integrators.solve(
         method, (scene.state["theta"], scene.state["omega"]), (0.0, scene.time["duration"]),
-        effects_of(scene), save=integrators.SaveAt(output_times(scene)), control=control,
-        dt=solver["dt"], max_steps=solver["max_steps"], progress=progress)
+        effects_of(scene, notes), save=integrators.SaveAt(output_times(scene)), control=control,
+        dt=solver["dt"], events=(REGIME_EVENT,), max_steps=solver["max_steps"],
+        progress=progress)
     run = Run(scene, solution, method, notes)
     drift = energy_drift(run)
     if drift is not None and drift > ENERGY_DRIFT:

@@ -110,7 +110,7 @@ def check(scene: Scene) -> list[str]:
             seconds = min(seconds, per_second / steps_per_second * scene.solver["max_steps"]
                           + samples * SECONDS_PER_SAMPLE)
     if seconds > LONG_RUN_S:
-        notes.insert(0, f"estimated {_duration(seconds)} ({samples:.3g} output samples, "
+        notes.insert(0, f"estimated {duration_text(seconds)} ({samples:.3g} output samples, "
                         f"~{machine.gigabytes(need)})")
     return notes
 
@@ -158,7 +158,8 @@ def _check_fixed_step(scene: Scene) -> list[str]:
     lo = 0.0
     for _ in range(60):  # the largest stable step, by bisection on the step
         mid = 0.5 * (lo + hi)
-        lo, hi = (mid, hi) if all(stability.stable(record, mid * z) for z in rates) else             (lo, mid)
+        stable = all(stability.stable(record, mid * z) for z in rates)
+        lo, hi = (mid, hi) if stable else (lo, mid)
     fastest = max(abs(z) for z in rates)
     raise SceneError(scene.source, "solver.dt", f"{dt:g} s is beyond {name}'s linear stability "
                      f"limit at this scene's fastest rate |lambda| = {fastest:.3g} /s "
@@ -167,7 +168,7 @@ def _check_fixed_step(scene: Scene) -> list[str]:
                      f"would grow without bound; take dt < {lo:.3g} s")
 
 
-def _duration(seconds: float) -> str:
+def duration_text(seconds: float) -> str:
     for unit, size in (("years", 3.15e7), ("days", 86400), ("hours", 3600), ("min", 60)):
         if seconds >= 2 * size:
             return f"~{seconds / size:.3g} {unit}"

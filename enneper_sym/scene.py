@@ -17,7 +17,7 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
-from . import integrators
+from . import drive_table, integrators
 from .sheet import ParameterError, Sheet
 
 
@@ -80,6 +80,10 @@ SCHEMA: dict[str, dict[str, Field]] = {
         "plane": Q("choice", default="vertical", choices=("vertical", "axial", "horizontal")),
         # The sheet magnet's moment: along the local normal, or the material radial tangent.
         "moment": Q("choice", default="normal", choices=("normal", "tangent")),
+        # The torque from the generated kernel, or from a per-scene Fourier table in theta
+        # whose measured error relative to max |Q| is below drive_tolerance (drive_table).
+        "drive_model": Q("choice", default="exact", choices=("exact", "tabulated")),
+        "drive_tolerance": Q("quantity", "", 1e-9, *drive_table.TOLERANCE_RANGE),
         # The magnets' bodies (Methods: a disk 1.5 cm x 1 mm on the sheet, the rotor 4 cm x
         # 2.5 cm): the dipoles are points, but the bodies bound how close d can be.
         "magnet_diameter": Q("quantity", "m", 0.015, 0, None, low_open=True),
@@ -116,6 +120,10 @@ SCHEMA: dict[str, dict[str, Field]] = {
     },
     "sweep": {
         "over": Q("str_list", default=()),
+        # Also the locking ratio (then every point runs its whole duration); without it a
+        # point stops once its regime is decided (the second crossing over the top after
+        # the transient).
+        "locking": Q("bool", default=False),
     },
     # Normal modes of the discrete shell of the scene's sheet (`enneper-sym modes`).
     "modes": {
@@ -200,6 +208,9 @@ def _read_quantity(text: str, where: str, source: str):
     return quantity
 
 
+_SI: dict = {}  # (string, unit) -> its SI value, for the strings read so far
+
+
 def to_si(value, unit: str, where: str, source: str) -> float:
     """A number (already SI) or a string with units, as an SI float in ``unit``.
 
@@ -211,7 +222,10 @@ def to_si(value, unit: str, where: str, source: str) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float, str)):
         raise SceneError(source, where, f"expected a number or a string with units, "
                          f"got {type(value).__name__}")
-    if isinstance(value, str):
+    if isinstance(value, str) and (value, unit) in _SI:
+        value = _SI[value, unit]  # read before: what a string means does not change
+    elif isinstance(value, str):
+        text = value
         quantity = _read_quantity(value, where, source)
         ureg = _units()
         target = ureg.Quantity(1, unit or "dimensionless")
@@ -234,6 +248,8 @@ def to_si(value, unit: str, where: str, source: str) -> float:
             kind = "an angle" if given else "not an angle"
             raise SceneError(source, where, f"{value!r} is {kind}: {where} takes "
                              f"{unit or 'a pure number'}")
+        if len(_SI) < 4096:
+            _SI[text, unit] = value
     try:
         value = float(value)
     except OverflowError:
