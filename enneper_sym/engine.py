@@ -153,6 +153,8 @@ def times_of(duration: float, step: float, snapshots=()) -> np.ndarray:
     """The output times of a run: every ``step`` from 0, the snapshots, the end."""
     n = int(math.floor(duration / step * (1 + 1e-12)))
     times = np.arange(n + 1) * step
+    # n step may round to just past the end, or to within roundoff of it: the end itself
+    times = times[times < duration - 1e-12 * duration]
     extra = [t for t in snapshots if 0 <= t <= duration]
     return np.unique(np.concatenate([times, extra, [duration]]))
 

@@ -6,6 +6,8 @@ import sys
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from enneper_sym import analysis, engine, scene
 
@@ -82,3 +84,15 @@ def test_paper_driven_scenes_through_the_cli(tmp_path, name, regime):
     summary = json.loads(done.stdout)
     assert summary["regime"] == regime
     assert summary["locking_ratio"] is not None
+
+
+@settings(max_examples=300, deadline=None)
+@given(duration=st.floats(1e-3, 1e3), per_step=st.integers(1, 10**5))
+def test_output_times_end_at_the_duration_and_never_pass_it(duration, per_step):
+    """n steps of duration / n can round to just past the end or to within roundoff of it:
+    the grid still ends exactly at the duration, with no sample beyond it or next to it."""
+    step = duration / per_step * (1 + 1e-15)
+    times = engine.times_of(duration, step)
+    assert times[0] == 0.0 and times[-1] == duration
+    gaps = np.diff(times)
+    assert np.allclose(gaps[:-1], step, rtol=1e-9) and gaps[-1] > 1e-9 * step
