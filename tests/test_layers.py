@@ -164,12 +164,37 @@ def test_the_guard_check_catches_an_unguarded_caller(tmp_path, monkeypatch):
     assert uncovered_cross_file_calls([caller]) == []
 
 
+def _guarded_imports(tree):
+    """Modules imported inside a ``try`` whose handlers catch ImportError."""
+    out = []
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Try) and any(
+                h.type is not None and "ImportError" in ast.unparse(h.type)
+                for h in node.handlers):
+            for inner in node.body:
+                for sub in ast.walk(inner):
+                    if isinstance(sub, ast.Import):
+                        out += [a.name for a in sub.names]
+                    elif isinstance(sub, ast.ImportFrom):
+                        out += [("." * sub.level) + (sub.module or "") + "." + a.name
+                                for a in sub.names]
+    return out
+
+
 @pytest.mark.parametrize("folder", ["enneper_sym", "derive", "generated"])
 def test_no_fallback_for_a_missing_generated_module(folder):
-    """Generated modules are part of the package: nothing guards their import."""
+    """Generated modules are part of the package: nothing guards their import (an optional
+    extra, such as dask.distributed for --scheduler, may be guarded)."""
     for path in sorted((ROOT / folder).rglob("*.py")):
         text = path.read_text()
-        assert "except ImportError" not in text and "HAVE_DRIVE" not in text, path
+        guarded = [m for m in _guarded_imports(ast.parse(text)) if "generated" in m]
+        assert not guarded and "HAVE_DRIVE" not in text, (path, guarded)
+
+
+def test_the_fallback_check_sees_a_guarded_generated_import():
+    tree = ast.parse("try:\n    from .generated import magnet\nexcept ImportError:\n"
+                     "    magnet = None\n")
+    assert _guarded_imports(tree) == [".generated.magnet"]
 
 
 CACHE_SCRIPT = """
