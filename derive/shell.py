@@ -54,7 +54,7 @@ from dataclasses import dataclass
 import sympy as sp
 
 from . import dimensions as dim
-from . import energy
+from . import energy, magnet
 from .energy import Y, delta, h, nu, plate_form
 from .record import Derivation, Kernel, identity, paper_claim
 
@@ -67,6 +67,14 @@ BBAR = sp.symbols("bbar_11 bbar_12 bbar_22", real=True)
 CLAMP = sp.symbols("dx dy dz", real=True)  # a clamped boundary edge's director
 FREE = sp.Symbol("free", real=True)  # 1: boundary edge 0 is free, 0: clamped
 L0, L1, L2 = sp.symbols("l0 l1 l2", positive=True)  # reference lengths of the edges
+TAU = sp.Symbol("tau", positive=True)  # shear viscosity of the Kelvin–Voigt solid (dynamics)
+RATES = sp.symbols("a_11_dot a_12_dot a_22_dot II_11_dot II_12_dot II_22_dot", real=True)
+VELOCITIES = tuple(tuple(sp.Symbol(f"{axis}{v}_dot", real=True) for axis in "xyz")
+                   for v in range(SLOTS))
+ANGLE_RATES = sp.symbols("phi0_dot phi1_dot phi2_dot", real=True)
+BARYCENTRIC = sp.symbols("w0 w1 w2", real=True)  # the magnet's point in its face
+ROTOR = sp.symbols("Sx Sy Sz", real=True)  # the rotor magnet's centre
+HORIZONTAL = sp.symbols("ehx ehy ehz", real=True)  # e_h of derive/magnet.py
 PARAMETERS = ABAR + BBAR + (h, Y, nu)
 # Element kinds: which slots exist. "boundary": edge 0 (v1 v2) lies on the plate's edge.
 KINDS = {"interior": (0, 1, 2, 3, 4, 5), "boundary": (0, 1, 2, 4, 5)}
@@ -124,7 +132,7 @@ def energy_of_forms(forms):
     return sp.Matrix([area * (stretching + bending)])
 
 
-def formulation(kind, leaf, step):
+def formulation(kind, leaf, step, *, with_energy=True):
     """The element's (forms, energy) as a dataflow of small steps.
 
     ``leaf(symbols)`` makes an input vector, ``step(name, function, inputs)`` applies a
@@ -146,7 +154,7 @@ def formulation(kind, leaf, step):
         average = step(f"m{i}", midedge_average, [face, normal(f"o{i}", a, b, c)])
         directors.append(step(f"d{i}", director, [phi[i], average, tangent]))
     forms = step("F", fundamental_forms, directors + x[:3])
-    return forms, step("E", energy_of_forms, [forms])
+    return forms, (step("E", energy_of_forms, [forms]) if with_energy else None)
 
 
 def _vectors(inputs):
@@ -182,10 +190,12 @@ class Jet:
 
 
 class Chain:
-    """Stages of named intermediates: a chain rule written one small step at a time."""
+    """Stages of named intermediates: a chain rule written one small step at a time
+    (``order=1``: gradients only)."""
 
-    def __init__(self):
+    def __init__(self, order: int = 2):
         self.groups: list[tuple] = []
+        self.order = order
 
     def name(self, prefix, expressions):
         out, group = [], []
@@ -208,11 +218,14 @@ class Chain:
         values = self.name(f"{prefix}v", [f.xreplace(at) for f in outer])
         local = [[sp.diff(f, y) for y in placeholders] for f in outer]
         first = self.name(f"{prefix}d", [d.xreplace(at) for row in local for d in row])
+        dofs = sorted(set().union(*(j.grad for j in inner)))
+        if self.order == 1:
+            return [self._first(prefix, k, values[k], first[k * n:(k + 1) * n], inner, dofs)
+                    for k in range(len(outer))]
         pairs = [(l, p) for l in range(n) for p in range(l, n)]
         second = self.name(f"{prefix}dd", [
             sp.diff(local[k][l], placeholders[p]).xreplace(at)
             for k in range(len(outer)) for l, p in pairs])
-        dofs = sorted(set().union(*(j.grad for j in inner)))
         jets = []
         for k in range(len(outer)):
             d1 = first[k * n:(k + 1) * n]
@@ -243,6 +256,12 @@ class Chain:
             jets.append(Jet(values[k], dict(zip(grad_keys, grad_values)),
                             dict(zip(hess_keys, hess_values))))
         return jets
+
+    def _first(self, prefix, k, value, d1, inner, dofs):
+        grad = {i: sp.Add(*(d1[l] * inner[l].grad[i] for l in range(len(inner))
+                            if i in inner[l].grad)) for i in dofs}
+        keys = [i for i in dofs if grad[i] != 0]
+        return Jet(value, dict(zip(keys, self.name(f"{prefix}g{k}", [grad[i] for i in keys]))), {})
 
     def step(self, name, function, inputs):
         """Jets of ``function`` (of column vectors) at input nodes (lists of jets)."""
@@ -343,6 +362,97 @@ def _membrane_kernel():
                   "unit u squared): Abar (h/4) A(a', a'), a' = da/dt.", ("membrane",), array=True)
 
 
+def dissipation_of_rates(rates):
+    """The Rayleigh function D = (1/2) int eps_dot : V : eps_dot dV of one face from the rates
+    of its forms, through the thickness like the energy: Abar [(h/8) A_V(a') + (h^3/24) A_V(II')].
+
+    V is the viscosity of :mod:`dynamics`' Kelvin–Voigt solid: shear viscosity tau (the
+    pendulum's beta), and a bulk viscosity the pendulum does not see (its rates are
+    traceless) fixed here by one retardation time, V = (tau/mu) C: A_V is the plate tensor
+    with Y -> 2 (1 + nu) tau, so (1/2) A_V(e, e) = tau e:e for a traceless rate e."""
+    abar = sym2(ABAR)
+    inverse = abar.adjugate() / abar.det()
+    area = sp.sqrt(abar.det()) / 2
+
+    def viscous(rate):
+        return plate_form(rate, inverse).xreplace({Y: 2 * (1 + nu) * TAU})
+
+    return sp.Matrix([area * (h / 8 * viscous(sym2(rates[:3]))
+                              + h**3 / 24 * viscous(sym2(rates[3:])))])
+
+
+def _dissipation_kernel(kind):
+    """D, its velocity gradient C u and the damping matrix C = J^T W J of an element, with J
+    the Jacobian of the forms (a first-order chain) and W the Hessian of D in the rates."""
+    dofs, parameters = element_args(kind)
+    velocities = tuple(s for slot in KINDS[kind] for s in VELOCITIES[slot]) + ANGLE_RATES
+    chain = Chain(order=1)
+    index = {s: i for i, s in enumerate(dofs)}
+
+    def leaf(components):
+        return [Jet(s, {index[s]: sp.Integer(1)}, {}) for s in components]
+
+    forms, _ = formulation(kind, leaf, chain.step, with_energy=False)
+    n = len(dofs)
+    jacobian = [[f.grad.get(i, sp.Integer(0)) for i in range(n)] for f in forms]
+    rates = chain.name("R", [sp.Add(*(row[i] * velocities[i] for i in range(n)))
+                             for row in jacobian])
+    (d,) = dissipation_of_rates(RATES)
+    w = sp.hessian(d, RATES)
+    at = dict(zip(RATES, rates))
+    stress = chain.name("S", [sum(w[k, l] * rates[l] for l in range(6)) for k in range(6)])
+    grad = [sp.Add(*(jacobian[k][i] * stress[k] for k in range(6))) for i in range(n)]
+    wj = chain.name("WJ", [sp.Add(*(w[k, l] * jacobian[l][j] for l in range(6)))
+                           for k in range(6) for j in range(n)])
+    pairs = [(i, j) for i in range(n) for j in range(i, n)]
+    damping = [sp.Add(*(jacobian[k][i] * wj[k * n + j] for k in range(6))) for i, j in pairs]
+    value = d.xreplace(at)
+    return Kernel(
+        f"dissipation_{kind}", dofs + velocities + parameters + (TAU,),
+        (value, *grad, *damping),
+        f"Rayleigh function D (W) of the {kind} element at the dof rates (x, y, z rates of the "
+        f"vertices in slot order, then phi0, phi1, phi2 rates), its velocity gradient ({n}, "
+        f"C u) and the row-major upper triangle ({len(pairs)}) of the damping matrix C "
+        "(D = u.C.u/2, Kelvin–Voigt with V = (tau/mu) C).",
+        ("D",) + tuple(f"g{i}" for i in range(n)) + tuple(f"C{i}_{j}" for i, j in pairs),
+        tuple(chain.groups), array=True)
+
+
+def _dipole_kernel():
+    """The energy of derive/magnet.py's point dipoles with the sheet magnet rigidly attached
+    to a face: at the point with barycentric weights w of its vertices, its moment along
+    the face's unit normal; the rotor's centre and e_h (from magnet_pose) are inputs."""
+    chain = Chain()
+    dofs = tuple(s for slot in range(3) for s in COORDS[slot])
+    index = {s: i for i, s in enumerate(dofs)}
+    x = [[Jet(s, {index[s]: sp.Integer(1)}, {}) for s in COORDS[v]] for v in range(3)]
+    normal = chain.step("fn", unit, [chain.step("fu", normal_of, x)])
+    position = chain.step("P", lambda a, b, c: sum((w * v for w, v in zip(BARYCENTRIC, (a, b, c))),
+                                                    sp.zeros(3, 1)), x)
+    e_h, e_z = sp.Matrix(HORIZONTAL), sp.Matrix([0, 0, 1])
+    e_t = e_z.cross(e_h)
+    a_h, a_t, a_z, b_h, b_t, b_z = magnet.PLANE
+    wt = 2 * sp.pi * magnet.f * magnet.t
+    rotor = magnet.m2 * (sp.cos(wt) * (a_h * e_h + a_t * e_t + a_z * e_z)
+                         + sp.sin(wt) * (b_h * e_h + b_t * e_t + b_z * e_z))
+    (jet,) = chain.step("U", lambda n_, p_: sp.Matrix([magnet.dipole_energy(
+        magnet.m1 * n_, rotor, sp.Matrix(ROTOR) - p_, magnet.mu0)]), [normal, position])
+    pairs = [(i, j) for i in range(9) for j in range(i, 9)]
+    parameters = (BARYCENTRIC + ROTOR + HORIZONTAL
+                  + (magnet.t, magnet.f, magnet.m1, magnet.m2, magnet.mu0) + magnet.PLANE)
+    return Kernel(
+        "dipole_face", dofs + parameters,
+        (jet.value, *(jet.grad.get(i, sp.Integer(0)) for i in range(9)),
+         *(jet.hess.get(p, sp.Integer(0)) for p in pairs)),
+        "Point-dipole energy U (J) of the sheet magnet on the face (v0, v1, v2) (at the "
+        "barycentric point w, moment m1 along the face's unit normal) in the field of the "
+        "rotor (centre S, moment m2 (cos(2 pi f t) a + sin(2 pi f t) b) in the frame "
+        "(e_h, z x e_h, z)), its gradient (9) and upper-triangle Hessian (45) in the "
+        "vertices' (x, y, z).",
+        ("U",) + tuple(f"g{i}" for i in range(9)) + tuple(f"H{i}_{j}" for i, j in pairs),
+        tuple(chain.groups), array=True)
+
+
 def locking_ratio():
     """Membrane over bending energy of a flat-faceted isometric bending motion.
 
@@ -428,6 +538,14 @@ def _claims(d, forms):
             "of the family is congruent to a rotation of the reference disk (the delta = 0 "
             "plate is degenerate along the family at any thickness; the clamp breaks it)",
             second_form(q ** (order + 1)), rotated.applyfunc(sp.cancel)))
+    ad, bd = sp.symbols("a_dot b_dot", real=True)
+    traceless = sp.Matrix([[ad, bd], [bd, -ad]])
+    claims.append(identity(
+        "shell.viscous_tensor", SECTION,
+        "(1/2) A_V(e, e) = tau e:e for a traceless rate e (orthonormal frame): the shell's "
+        "dissipation has the density of the pendulum's Rayleigh function (dynamics)",
+        sp.expand(plate_form(traceless, sp.eye(2)).xreplace({Y: 2 * (1 + nu) * TAU}) / 2),
+        TAU * (2 * ad**2 + 2 * bd**2)))
     s, kappa, ratio, strain = locking_ratio()
     dk = sp.Symbol("dk", positive=True)
     claims.append(identity(
@@ -509,6 +627,7 @@ def derive() -> Derivation:
         d.kernels += _element_kernels(kind)
     d.kernels += _director_angle_kernels()
     d.kernels.append(_membrane_kernel())
+    d.kernels += [_dissipation_kernel(kind) for kind in KINDS] + [_dipole_kernel()]
     d.kernels.append(Kernel(
         "locking_ratio", (s, h, kappa, delta), (ratio / delta,),
         "Membrane over bending stiffness of the aged plate's Bonnet motion on flat facets of "

@@ -57,6 +57,7 @@ class FlatPlate:
     poisson: float = 0.3
     aging: float = 0.0
     preferred_angle: float = 0.0
+    viscosity: float = 0.0
 
     def conformal(self, r):
         return np.ones_like(r)
@@ -160,18 +161,20 @@ class Statics:
 
 class Shell:
     """A sheet (:class:`Sheet` or :class:`FlatPlate`) discretized on a mesh (:class:`DiskMesh`),
-    clamped on its inner circle (``clamp="inner"``, the mount) or its outer one (``"edge"``)."""
+    clamped on its inner circle (``clamp="inner"``, the mount) or its outer one (``"edge"``), or
+    held nowhere (``"free"``: rates of the whole family, e.g. its dissipation)."""
 
     def __init__(self, sheet, mesh: DiskMesh, *, clamp: str = "inner"):
         if abs(mesh.r_edge - sheet.r_edge) > 1e-12 * sheet.r_edge:
             raise ValueError("the mesh's r_edge is not the sheet's")
-        if clamp not in ("inner", "edge"):
-            raise ValueError(f"clamp must be 'inner' or 'edge', got {clamp!r}")
+        if clamp not in ("inner", "edge", "free"):
+            raise ValueError(f"clamp must be 'inner', 'edge' or 'free', got {clamp!r}")
         if clamp == "inner" and mesh.r_inner == 0:
             raise ValueError("clamp='inner' needs an annulus (a mesh with r_inner > 0)")
         self.sheet, self.mesh, self.clamp = sheet, mesh, clamp
         self.geometry = geometry_of(sheet)
-        self.clamp_radius = mesh.r_inner if clamp == "inner" else mesh.r_edge  # a ring of the mesh
+        # a ring of the mesh (none: a free plate, held nowhere)
+        self.clamp_radius = {"inner": mesh.r_inner, "edge": mesh.r_edge, "free": np.nan}[clamp]
         self.stencils = mesh.stencils
         nv, self.n_edges = mesh.n_vertices, mesh.n_edges
         self.n_dofs = 3 * nv + self.n_edges
@@ -181,12 +184,12 @@ class Shell:
             self.dofs[kind] = np.concatenate([coords, 3 * nv + mesh.element_edges[kind]], 1)
             self.signs[kind] = np.concatenate(
                 [np.ones(coords.shape), mesh.element_sense[kind]], 1).astype(np.float64)
-        clamped_ring = 0 if clamp == "inner" else mesh.levels
+        clamped_ring = {"inner": 0, "edge": mesh.levels, "free": -1}[clamp]
         held_vertex = mesh.ring == clamped_ring
         held_edge = held_vertex[mesh.edges].all(1)  # the edges on the clamped circle
         self.free = ~np.concatenate([np.repeat(held_vertex, 3), held_edge])
-        self.clamped = (mesh.boundary_on_edge if clamp == "edge"
-                        else ~mesh.boundary_on_edge)  # boundary elements on the clamp
+        self.clamped = {"edge": mesh.boundary_on_edge, "inner": ~mesh.boundary_on_edge,
+                        "free": np.zeros_like(mesh.boundary_on_edge)}[clamp]  # on the clamp
         self._reference()
 
     # the dof split -----------------------------------------------------------------------
@@ -356,6 +359,25 @@ class Shell:
             _scatter(values, self.dofs[kind], self.signs[kind], positions[kind], gradient, data)
         hessian = sps.csr_matrix((data, indices, indptr), shape=(self.n_dofs, self.n_dofs))
         return total, gradient, hessian
+
+    def dissipation(self, q, u):
+        """(D, C u, C (CSR)) of the Kelvin–Voigt Rayleigh function D = u.C(q).u/2 (W) at the
+        state ``q`` and the rate ``u`` (positions, then director angles), tau the sheet's
+        viscosity: the element kernels of derive/shell.py (``dissipation_of_rates``)."""
+        indptr, indices, positions = self._pattern
+        data = np.zeros(indices.size)
+        force = np.zeros(self.n_dofs)
+        total = 0.0
+        for kind in KINDS:
+            n = self.dofs[kind].shape[1]
+            values = np.empty((len(self.stencils[kind]), 1 + n + n * (n + 1) // 2))
+            getattr(kernels, f"dissipation_{kind}_array")(
+                *self._columns(kind, q), *self._columns(kind, u), *self.parameters[kind],
+                np.full(len(self.stencils[kind]), self.sheet.viscosity), values)
+            total += values[:, 0].sum()
+            _scatter(values, self.dofs[kind], self.signs[kind], positions[kind], force, data)
+        damping = sps.csr_matrix((data, indices, indptr), shape=(self.n_dofs, self.n_dofs))
+        return total, force, damping
 
     def stiffness(self, q) -> sps.csr_matrix:
         """The Hessian on the free dofs (moving positions, then free director angles)."""

@@ -210,3 +210,9 @@ def test_every_emitted_integrator_module_hits_the_cache_in_a_new_process():
                     ("mathieu", "fixed_erk"), ("mathieu_variational", "fixed_erk")}
     for system, loop, hits, misses in second:
         assert int(misses) == 0 and int(hits) >= 1, (system, loop, hits, misses)
+
+
+def test_the_sparse_midpoint_stepper_imports_no_model_module():
+    path = ROOT / "enneper_sym" / "integrators" / "midpoint.py"
+    for module, level in _imports(path):
+        assert level == 1 or _top(module) in STDLIB | {"numpy", "scipy"}, module

@@ -106,6 +106,7 @@ class Solution:
     njev: int = 0
     nlu: int = 0
     system: str = "pendulum"
+    balance: dict = field(default_factory=dict)  # a scheme's energy-balance terms, if any
 
     @property
     def success(self) -> bool:

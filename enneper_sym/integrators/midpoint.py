@@ -1,0 +1,194 @@
+"""Energy-consistent implicit midpoint for large sparse second-order systems (a Python loop).
+
+The system: dofs ``q`` with a lumped mass ``m`` (zero on massless dofs: their rows are
+algebraic), a potential ``V(q, t)``, a Rayleigh function ``D = u.C(q).u/2``:
+
+    m q'' = -grad V(q, t) - C(q) q'.
+
+One step from (q0, v0) at t0 to t1 = t0 + h, with t_m = t0 + h/2, dq = q1 - q0:
+
+    (2/h^2) m (dq - h v0) + gbar + C(q_m) dq/h = 0,   v1 = 2 dq/h - v0 (massive dofs),
+
+``gbar`` the discrete gradient of Gonzalez (J. Nonlinear Sci. 6, 1996) of V(., t_m) in the
+metric ``g``: grad V(q_m) + [(V(q1) - V(q0) - grad V(q_m).dq) / dq.g.dq] g dq, so that
+gbar.dq = V(q1, t_m) - V(q0, t_m) exactly. Dotted with dq the step is the energy balance
+
+    T1 - T0 + [V(q1, t_m) - V(q0, t_m)] = -dq.C(q_m).dq/h   (the dissipated energy),
+
+exact up to the Newton tolerance: :attr:`Solution.balance` accumulates its terms. Newton
+(chord: one LU per step, refreshed when it contracts slowly) on the Jacobian
+(2/h^2) m + H(q_m)/2 + C(q_m)/h, the part of the exact one that dominates (the discrete
+gradient's correction and dC/dq are O(dq) smaller).
+
+Error estimate: the midpoint rule's local error in q is h^3 q'''/12; q''' from the change
+of the steps' mean accelerations (v1 - v0)/h, on the massive dofs, in the norm
+rms(e / (atol + rtol |q|)). Adaptive (``rtol`` given) or fixed steps (the estimate is still
+reported, ``max_error``). Steps land on the save times.
+
+Why not a compiled template loop: the cost is in the sparse assembly and the sparse LU
+(SuperLU), which the callbacks and SciPy already run in compiled code; the loop does a
+handful of array operations per Newton iteration, and a Numba loop cannot call SciPy's
+factorization.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.sparse as sps
+import scipy.sparse.linalg as spla
+
+from . import (MESSAGES, STATUS_MAX_STEPS, STATUS_NEWTON, STATUS_NONFINITE,
+               STATUS_STEP_UNDERFLOW, STATUS_SUCCESS, Solution, _number)
+
+
+@dataclass(frozen=True)
+class SecondOrderSystem:
+    """Callbacks of ``m q'' = -grad V(q, t) - C(q) q'`` (no model behind them here).
+
+    ``potential(q, t)`` -> (V, grad V, sparse Hessian); ``energy(q, t)`` -> V;
+    ``damping(q, u)`` -> (D, C u, sparse C) or None (undamped); ``mass``: lumped (n,)."""
+
+    mass: np.ndarray
+    potential: object
+    energy: object
+    damping: object = None
+    factorize: object = None  # sparse matrix -> object with .solve; default SuperLU
+
+
+def _forces(system, q, u, t):
+    _, grad, hessian = system.potential(q, t)
+    if system.damping is None:
+        return grad, hessian, np.zeros_like(q), None, 0.0
+    d, cu, c = system.damping(q, u)
+    return grad, hessian, cu, c, d
+
+
+def solve_midpoint(system: SecondOrderSystem, q0, v0, t_span, *, dt, t_eval=None,
+                   rtol=None, atol=1e-9, max_steps=100_000, newton_tol=1e-10,
+                   max_newton=30, metric=None, progress=None) -> Solution:
+    """Integrate from (q0, v0) over ``t_span``. ``dt``: the (first) step; ``rtol``: adaptive
+    steps to that tolerance (None: fixed). ``t_eval``: save times (default t1); ``y`` has the
+    rows (q, v). ``progress(t)`` after every accepted step. ``newton_tol``: the Newton
+    increment relative to the step's max |dq| (plus the state's roundoff). ``metric``: the discrete gradient's (n,)
+    diagonal (default: the mass, its mean on massless dofs)."""
+    t0, t1 = (_number("t_span", t) for t in t_span)
+    h = _number("dt", dt, low=0, strict=True)
+    if rtol is not None:
+        _number("rtol", rtol, low=0, strict=True)
+    mass = np.asarray(system.mass, dtype=float)
+    massive = mass > 0
+    q = np.array(q0, dtype=float)
+    v = np.where(massive, np.asarray(v0, dtype=float), 0.0)
+    g = metric if metric is not None else np.where(massive, mass, mass[massive].mean())
+    saves = np.atleast_1d(np.asarray([t1] if t_eval is None else t_eval, dtype=float))
+    if saves.size and (saves[0] < t0 or saves[-1] > t1 or (np.diff(saves) < 0).any()):
+        raise ValueError("t_eval must be sorted and inside t_span")
+    factorize = system.factorize or (lambda a: spla.splu(sps.csc_matrix(a)))
+    out_t, out_y, out_b = [], [], []
+    kinetic0 = 0.5 * mass @ v**2
+    path = dissipated = 0.0  # sum of V(q1, t_m) - V(q0, t_m), of the dissipated energy
+    t, k_save = t0, 0
+    while k_save < saves.size and saves[k_save] <= t0:
+        out_t.append(t0), out_y.append(np.concatenate([q, v])), out_b.append((0.0, 0.0, kinetic0))
+        k_save += 1
+    dq_rate = v.copy()  # predictor: the last step's mean velocity
+    accel = None  # the last step's mean acceleration (v1 - v0)/h
+    h_last = h
+    nsteps = nrejected = nfev = nlu = 0
+    status, max_error = STATUS_SUCCESS, 0.0
+    while k_save < saves.size:
+        if nsteps >= max_steps:
+            status = STATUS_MAX_STEPS
+            break
+        step = min(h, saves[k_save] - t)
+        if step <= 4 * np.spacing(max(abs(t), 1.0)):
+            status = STATUS_STEP_UNDERFLOW
+            break
+        tm = t + step / 2
+        dq = step * dq_rate
+        energy0 = system.energy(q, tm)
+        floor = 256 * np.finfo(float).eps * np.abs(q).max()
+        lu, converged, rate_bad = None, False, False
+        for it in range(max_newton):
+            qm = q + dq / 2
+            grad, hessian, cu, c, _ = _forces(system, qm, dq / step, tm)
+            nfev += 1
+            energy1 = system.energy(q + dq, tm)
+            slack = energy1 - energy0 - grad @ dq
+            norm = dq @ (g * dq)
+            # below the roundoff of the difference the correction is noise: leave it out
+            noise = 64 * np.finfo(float).eps * (abs(energy0) + abs(energy1) + abs(grad @ dq))
+            gbar = grad + (slack / norm * g * dq if norm > 0 and abs(slack) > noise else 0.0)
+            residual = 2 / step**2 * mass * (dq - step * v) + gbar + cu
+            if not np.isfinite(residual).all():
+                break
+            if lu is None or rate_bad:
+                jac = sps.diags(2 / step**2 * mass) + hessian / 2
+                if c is not None:
+                    jac = jac + c / step
+                lu, rate_bad = factorize(jac), False
+                nlu += 1
+            delta = lu.solve(-residual)
+            dq = dq + delta
+            size, scale = np.abs(delta).max(), np.abs(dq).max()
+            if it and size > 0.5 * previous:
+                rate_bad = True
+            previous = size
+            # relative to the step, above the roundoff of the state
+            if size <= newton_tol * scale + floor:
+                converged = True
+                break
+        if not converged:
+            h = step / 4
+            nrejected += 1
+            if h < 1e-12 * max(abs(t1 - t0), 1.0):
+                status = STATUS_NEWTON if np.isfinite(dq).all() else STATUS_NONFINITE
+                break
+            continue
+        # the converged step's terms, at its final dq
+        qm = q + dq / 2
+        energy1 = system.energy(q + dq, tm)
+        v_new = np.where(massive, 2 * dq / step - v, dq / step)
+        a_new = (v_new - v) / step
+        error = 0.0
+        if accel is not None:
+            jerk = (a_new - accel) / ((step + h_last) / 2)
+            scale = atol + (rtol or 0.0) * np.abs(q + dq)
+            error = math.sqrt(np.mean(((step**3 / 12 * jerk / scale)[massive]) ** 2))
+        if rtol is not None and error > 1 and step > 1e-12 * abs(t1 - t0):
+            h = step * max(0.2, 0.9 * error ** (-1 / 3))
+            nrejected += 1
+            continue
+        dissipation = 0.0
+        if system.damping is not None:
+            _, cu, _ = system.damping(qm, dq / step)
+            dissipation = cu @ dq  # = 2 D(q_m, dq/h) h
+        path += energy1 - energy0
+        dissipated += dissipation
+        max_error = max(max_error, error)
+        q, v, t = q + dq, v_new, t + step
+        dq_rate, accel, h_last = dq / step, a_new, step
+        nsteps += 1
+        if rtol is not None:
+            h = step * min(2.0, max(0.2, 0.9 * max(error, 1e-10) ** (-1 / 3)))
+        else:  # fixed steps: back to dt after a step that Newton needed smaller
+            h = min(2 * step, dt) if step < dt else dt
+        if progress is not None:
+            progress(t)
+        if t >= saves[k_save] - 4 * np.spacing(max(abs(t), 1.0)):
+            t = saves[k_save]
+            while k_save < saves.size and saves[k_save] <= t:
+                out_t.append(t), out_y.append(np.concatenate([q, v]))
+                out_b.append((path, dissipated, 0.5 * mass @ v**2))
+                k_save += 1
+    y = np.array(out_y).T if out_y else np.empty((2 * q.size, 0))
+    b = np.array(out_b).reshape(-1, 3)
+    return Solution(t=np.array(out_t), y=y, status=status, message=MESSAGES[status],
+                    nfev=nfev, nsteps=nsteps, nrejected=nrejected, method="midpoint",
+                    t_final=t, y_final=np.concatenate([q, v]), njev=nfev, nlu=nlu,
+                    system="second-order",
+                    balance={"potential_path": b[:, 0], "dissipated": b[:, 1],
+                             "kinetic": b[:, 2], "max_error": max_error})

@@ -1,0 +1,104 @@
+"""The shell in time: its Kelvin–Voigt dissipation against the pendulum's beta, its drive
+against the pendulum's, and the energy balance of the midpoint run (small meshes)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from enneper_sym import drive, modes
+from enneper_sym import shell_dynamics as sd
+from enneper_sym.generated import dynamics
+from enneper_sym.mesh import disk
+from enneper_sym.shell import CLAMP_RADIUS, Shell
+from enneper_sym.sheet import Sheet
+
+SHEET = Sheet()
+
+
+def _shell(rings, clamp="inner"):
+    return Shell(SHEET, disk(rings, SHEET.r_edge, CLAMP_RADIUS), clamp=clamp)
+
+
+def test_dissipation_of_the_bonnet_motion_is_the_pendulums_beta():
+    """D of the velocity dX/dtheta (+ the directors' rate) on the annulus equals beta =
+    (tau h^3/6) int(-K) dA over it (the generated closed form, disk minus clamp disk); the
+    plate is held nowhere, so that the rate is the family's everywhere. Observed: relative
+    errors -1.5e-3, -5.6e-4, -1.5e-4 at 10/20/40 rings (order 1.88 from 20 to 40)."""
+    s = SHEET
+    beta = (dynamics.damping(s.r_edge, s.R, s.thickness, s.viscosity, 1)
+            - dynamics.damping(CLAMP_RADIUS, s.R, s.thickness, s.viscosity, 1))
+    errors = []
+    for rings in (10, 20, 40):
+        shell = _shell(rings, "free")
+        u = shell.state(*modes.bonnet_field(shell))
+        d, _, _ = shell.dissipation(shell.q_rest, u)
+        errors.append(d / beta - 1)
+    assert abs(errors[-1]) < 0.01
+    order = np.log2(abs(errors[1] / errors[2]))
+    assert order > 1.5, (errors, order)
+
+
+def test_damping_matrix_is_the_velocity_gradient_of_the_rayleigh_function():
+    shell = _shell(3)
+    rng = np.random.default_rng(3)
+    q = shell.q_rest + 1e-3 * rng.standard_normal(shell.n_dofs)
+    u, w = rng.standard_normal((2, shell.n_dofs))
+    d, cu, c = shell.dissipation(q, u)
+    assert np.isclose(u @ (c @ u) / 2, d, rtol=1e-12)
+    assert np.allclose(c @ u, cu, rtol=1e-12, atol=1e-12 * np.abs(cu).max())
+    eps = 1e-3  # D is quadratic in u: the central difference is exact up to roundoff
+    fd = (shell.dissipation(q, u + eps * w)[0] - shell.dissipation(q, u - eps * w)[0]) / (2 * eps)
+    assert np.isclose(fd, w @ cu, rtol=1e-8)
+    assert abs(c - c.T).max() <= 1e-14 * abs(c).max()
+
+
+PLACEMENT = drive.Placement(c=SHEET.c, R=SHEET.R, r_m=0.05, phi_m=0.4,
+                            theta_bar=SHEET.preferred_angle, d=0.05, m1=0.18, m2=32.0)
+
+
+def test_dipole_on_the_shell_is_the_pendulums_drive_along_the_family():
+    """The shell's dipole energy on family members theta (the magnet at its face's point,
+    moment along the face normal) converges to the pendulum's U(theta, t): at first order,
+    the face normal's (observed 2.8e-2, 2.6e-2, 9.2e-3 at 10/20/40 rings, irregular with the
+    point's place in its face)."""
+    thetas, t, f = (-0.4, 0.0, 0.3), 0.01, 3.0
+    exact = np.array([drive.energy(th, t, f, PLACEMENT) for th in thetas])
+    errors = []
+    for rings in (10, 20, 40):
+        shell = _shell(rings)
+        magnet = sd.Magnet(shell, PLACEMENT, f)
+        values = [magnet.jet(shell.rest(SHEET.preferred_angle + th), t)[0] for th in thetas]
+        errors.append(np.abs(np.array(values) - exact).max() / np.abs(exact).max())
+    assert errors[-1] < 0.01 and errors[-1] < errors[0] / 2, errors
+
+
+def test_dipole_gradient_and_hessian_against_differences():
+    shell = _shell(5)
+    magnet = sd.Magnet(shell, PLACEMENT, 3.0)
+    x = shell.rest(SHEET.preferred_angle + 0.2)
+    u, g, h = magnet.jet(x, 0.02)
+    rng = np.random.default_rng(1)
+    w = np.zeros_like(x)
+    w[magnet.vertices] = rng.standard_normal((3, 3)) * 1e-3
+    eps = 1e-4
+    plus, minus = (magnet.jet(x + s * eps * w, 0.02) for s in (1, -1))
+    step = w[magnet.vertices].ravel()
+    assert np.isclose((plus[0] - minus[0]) / (2 * eps), g @ step, rtol=1e-6)
+    assert np.allclose((plus[1] - minus[1]) / (2 * eps), h @ step, rtol=1e-5,
+                       atol=1e-6 * np.abs(h @ step).max())
+
+
+def test_driven_damped_run_balances_its_energy():
+    """Kinetic + elastic + dissipated - work of the drive is constant along a midpoint run
+    (the discrete gradient makes it exact up to Newton's tolerance)."""
+    shell = _shell(3)
+    magnet = sd.Magnet(shell, PLACEMENT, 5.0)
+    dyn = sd.ShellDynamics(shell, magnet)
+    q0 = sd.released(shell, 0.2)
+    run = dyn.run(q0, np.zeros_like(q0), 0.03, dt=2e-3, t_eval=np.linspace(0, 0.03, 4))
+    assert run.solution.success
+    total = run.kinetic + run.elastic + run.dissipated - run.work
+    scale = run.elastic[0] - run.elastic.min() + run.kinetic.max()
+    assert run.dissipated[-1] > 1e-3 * scale and np.abs(run.work).max() > 1e-3 * scale
+    assert np.abs(total - total[0]).max() < 1e-6 * scale
