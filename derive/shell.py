@@ -582,6 +582,44 @@ SPECTRUM_HZ = {"Bonnet": 6.0639, "tilt about the mount": 6.5811, "twist about th
                "m=0 bending": 10.2270, "flapping": 55.1343}
 REDUCED_F0_HZ = 6.0003
 
+# The reduction tested in time (issue 14 part 2), measured with the runtime: the Bonnet
+# mode's frequency and its Kelvin–Voigt t_relax = I/beta (shell_dynamics.modal_relaxation,
+# the derived damping matrix) at 5/10/20/40 rings, observed orders 1.68/1.88 (f) and
+# 1.81/1.93 (t_relax), extrapolated at order 2 from 20 and 40 rings; the free release from
+# theta0 = 0.3 (shell_dynamics.free_release, 5 rings, dt = 1 ms, 0.6 s: 5.7829 Hz,
+# 0.18662 s) agrees with the 5-ring modal values to 1e-4 and 3e-4.
+RELEASE_RINGS = (5, 10, 20, 40)
+RELEASE_F_HZ = (5.7834, 5.9803, 6.0416, 6.0582)
+RELEASE_T_RELAX_S = (0.18668, 0.17678, 0.17396, 0.17322)
+RELEASE_EXTRAPOLATED = (6.0638, 0.17297)  # Hz, s
+REDUCED_T_RELAX_S = 0.16695
+
+
+def _reduction(claims):
+    f, t = RELEASE_EXTRAPOLATED
+    table = "; ".join(f"{n} rings {a:.4f} Hz, {b:.5f} s" for n, a, b in
+                      zip(RELEASE_RINGS, RELEASE_F_HZ, RELEASE_T_RELAX_S))
+    claims.append(paper_claim(
+        "shell.reduction.frequency", SECTION,
+        "the shell's Bonnet angle oscillates at the reduced pendulum's f0 to 2 % "
+        "(paper-free-aged, clamped at 3 mm; 1 = yes)",
+        sp.Integer(1), sp.Integer(int(abs(f / REDUCED_F0_HZ - 1) < 0.02)),
+        because=f"model's verdict: {f:.4f} Hz extrapolated in the mesh against "
+        f"{REDUCED_F0_HZ} Hz (+{100 * (f / REDUCED_F0_HZ - 1):.2f} %: the clamp, which holds "
+        f"the slope the Bonnet motion turns); {table}",
+        paper_text="I theta'' + 2 beta theta' + k sin(theta) = 0, f0 ~ 6 Hz"))
+    claims.append(paper_claim(
+        "shell.reduction.relaxation", SECTION,
+        "the shell's Bonnet angle relaxes in the reduced pendulum's t_relax = I/beta to 5 % "
+        "(Kelvin–Voigt damping of the same dissipation potential; 1 = yes)",
+        sp.Integer(1), sp.Integer(int(abs(t / REDUCED_T_RELAX_S - 1) < 0.05)),
+        because=f"model's verdict: {t:.5f} s extrapolated against {REDUCED_T_RELAX_S} s "
+        f"(+{100 * (t / REDUCED_T_RELAX_S - 1):.1f} %): at 20 rings the mode's inertia is the "
+        "family's (+0.07 %) but its dissipation is 3.6 % below the family's (dX/dtheta), "
+        "which equals beta over the annulus to 5.6e-4: the clamp holds the plate near the "
+        "mount, where -K, the dissipation density, is largest",
+        paper_text="t_relax = I/beta ~ 1/6 s"))
+
 
 def _verdicts(claims):
     ranked = sorted(SPECTRUM_HZ, key=SPECTRUM_HZ.get)
@@ -618,6 +656,7 @@ def derive() -> Derivation:
     forms, _ = expressions("interior")
     ratio, s, kappa = _claims(d, forms)
     _verdicts(d.claims)
+    _reduction(d.claims)
     area = sp.sqrt(sym2(REFERENCE_FIRST_FORM).det()) / 2
     d.kernels.append(Kernel(
         "reference_face", (L0, L1, L2), REFERENCE_FIRST_FORM + (area,),

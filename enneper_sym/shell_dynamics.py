@@ -246,3 +246,14 @@ def free_release(sheet, rings, theta0, duration, dt, *, samples=None, progress=N
             "residual_max": float(max(residuals)), "steps": run.solution.nsteps,
             "balance": float(np.abs(total - total[0]).max() / total[0]),
             "t": run.t, "theta": angles, "residual": np.array(residuals)}
+
+
+def modal_relaxation(spectrum, mode) -> float:
+    """t_relax = I/beta of a normal mode u (positions and director angles) under the shell's
+    Kelvin–Voigt damping: T = u.M.u/2, D = u.C.u/2 per unit amplitude rate, so I = u.M.u,
+    beta = u.C.u/2 (light damping: the undamped shape)."""
+    shell = spectrum.shell
+    u = shell.state(mode.shape, mode.directors)
+    _, cu, _ = shell.dissipation(spectrum.statics.q, u)
+    inertia = float((np.repeat(shell.vertex_mass, 3) * mode.shape.reshape(-1) ** 2).sum())
+    return 2 * inertia / float(u @ cu)

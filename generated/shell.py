@@ -2,7 +2,7 @@
 
 GENERATED FILE: DO NOT EDIT. Regenerate with `enneper-sym regenerate`.
 Derivation: derive/shell.py derive()
-Sources sha256: fefdad621929c73c (derive/__init__.py, derive/codegen.py, derive/dimensions.py, derive/energy.py, derive/geometry.py, derive/magnet.py, derive/phases.py, derive/record.py, derive/shell.py)
+Sources sha256: e798ccd08f0eb1b4 (derive/__init__.py, derive/codegen.py, derive/dimensions.py, derive/energy.py, derive/geometry.py, derive/magnet.py, derive/phases.py, derive/record.py, derive/shell.py)
 SymPy 1.14.0; CodegenConfig(cse=True, cancellation_free=True, fastmath=False, error_model='numpy')
 """
 

@@ -102,3 +102,51 @@ def test_driven_damped_run_balances_its_energy():
     scale = run.elastic[0] - run.elastic.min() + run.kinetic.max()
     assert run.dissipated[-1] > 1e-3 * scale and np.abs(run.work).max() > 1e-3 * scale
     assert np.abs(total - total[0]).max() < 1e-6 * scale
+
+
+def test_bonnet_angle_and_flapping_amplitude_of_a_known_configuration():
+    """A family member alone: its angle, no residual. Plus a multiple a of the flapping mode
+    (largest displacement a): the residual is the mode's, its projection returns a, and
+    the angle moves little (the mode is nearly mass-orthogonal to the Bonnet motion;
+    observed 0.013 a / r_edge at theta = 0.2, amplitude to 4e-5 relative)."""
+    shell = _shell(5)
+    flapping = modes.spectrum(shell, 8, until="flapping").find("flapping")
+    shape = flapping.shape / np.linalg.norm(flapping.shape, axis=1).max()
+    member = shell.rest(SHEET.preferred_angle + 0.2)
+    theta, residual = sd.bonnet_angle(shell, member)
+    assert abs(theta - 0.2) < 1e-8 and residual < 1e-9 * SHEET.r_edge
+    amplitude = 1e-4  # m
+    theta, residual = sd.bonnet_angle(shell, member + amplitude * shape, 0.1)
+    assert abs(theta - 0.2) < 0.05 * amplitude / SHEET.r_edge
+    assert residual > 0.1 * amplitude
+    assert sd.flapping_amplitude(shell, member + amplitude * shape, theta, flapping) == \
+        pytest.approx(amplitude, rel=1e-3)
+
+
+def test_the_reduction_claims_numbers_at_ci_size():
+    """The ledger's shell.reduction rows quote the Bonnet mode's frequency and modal t_relax
+    per mesh; recomputed at 5 and 10 rings (the 20 and 40 ring values, as the note says, are
+    the same computation, too costly here), and the sheet's reduced f0 and t_relax."""
+    from enneper_sym.derive import shell as claims
+
+    for rings, f, t in list(zip(claims.RELEASE_RINGS, claims.RELEASE_F_HZ,
+                                claims.RELEASE_T_RELAX_S))[:2]:
+        spectrum = modes.spectrum(_shell(rings), 4)
+        bonnet = spectrum.find("Bonnet")
+        assert bonnet.frequency == pytest.approx(f, abs=1e-4)
+        assert sd.modal_relaxation(spectrum, bonnet) == pytest.approx(t, abs=1e-5)
+    assert SHEET.natural_frequency == pytest.approx(claims.REDUCED_F0_HZ, abs=1e-4)
+    assert SHEET.relaxation_time == pytest.approx(claims.REDUCED_T_RELAX_S, abs=1e-5)
+
+
+def test_free_release_oscillates_and_relaxes_like_the_shells_bonnet_mode():
+    """The nonlinear run from theta0 = 0.3 (the pendulum fitted to its Bonnet angle) against
+    the linear analysis of the same mesh: the family is isometric, so the amplitude does not
+    shift the frequency beyond the pendulum's sin(theta) (observed at 5 rings, dt = 1 ms:
+    1e-4 in f, 3e-4 in t_relax; here, at 3 rings and 4 ms, -1.4e-3 and 3.0e-3)."""
+    spectrum = modes.spectrum(_shell(3), 4)
+    bonnet = spectrum.find("Bonnet")
+    run = sd.free_release(SHEET, 3, 0.3, 0.4, 4e-3)
+    assert run["balance"] < 1e-9
+    assert run["f0"] == pytest.approx(bonnet.frequency, rel=2e-3)
+    assert run["t_relax"] == pytest.approx(sd.modal_relaxation(spectrum, bonnet), rel=5e-3)
