@@ -57,6 +57,8 @@ def run(args) -> int:
     try:
         sc = scene.load(args.scene, args.set)
         out = output.check_folder(Path(args.out or f"out/{sc.name}"))
+        if sc.model == "shell":
+            return _run_shell(sc, out, args)
         estimates = preflight.check(sc)
     except scene.SceneError as err:
         return _refused(err)
@@ -80,6 +82,27 @@ def run(args) -> int:
             print(f"  note: {note}")
         print(f"wrote {', '.join(written)} to {out}")
     return 0 if result.solution.success else 1
+
+
+def _run_shell(sc, out, args) -> int:
+    """`run` of a model = "shell" scene (enneper_sym.shell_run); refusals raise SceneError."""
+    import json
+
+    from enneper_sym import shell_run
+
+    for note in shell_run.check(sc):
+        print(f"enneper-sym: {note}", file=sys.stderr, flush=True)
+    result = shell_run.simulate(sc, progress=True)
+    written = shell_run.write(result, out)
+    summary = result["summary"]
+    if args.json:
+        print(json.dumps(summary, indent=2))
+    else:
+        print(f"{sc.name} (shell, {summary['rings']} rings): final theta "
+              f"{summary['final_theta']:.6g} rad, max residual {summary['max_residual_m']:.3g} m, "
+              f"energy balance {summary['energy_balance']:.2g} ({summary['message']})")
+        print(f"wrote {', '.join(written)} to {out}")
+    return 0 if result["success"] else 1
 
 
 def quantities(args) -> int:

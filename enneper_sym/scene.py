@@ -123,10 +123,18 @@ SCHEMA: dict[str, dict[str, Field]] = {
         "count": Q("int", "", 8, 1, None),  # at most MODES_MAX_COUNT
         "clamp_radius": Q("quantity", "m", 3e-3, 0, None, low_open=True),
     },
+    # The discrete shell in time (model = "shell", `enneper-sym run`).
+    "mesh": {
+        "rings": Q("int", "", 10, 2, None),
+        "clamp_radius": Q("quantity", "m", 3e-3, 0, None, low_open=True),
+        "dt": Q("quantity", "s", 2e-3, 0, None, low_open=True),
+    },
 }
+MODELS = ("pendulum", "shell")
+SHELL_EFFECTS = ("damping", "magnet")  # what the shell model has
 EFFECTS = ("damping", "magnet", "shaking", "gravity")
 MODES_MAX_COUNT = 200
-ALWAYS = ("sheet", "state", "solver", "time", "observables", "sweep", "modes")
+ALWAYS = ("sheet", "state", "solver", "time", "observables", "sweep", "modes", "mesh")
 SCENE_DIR = "scenes"
 # A scene's name names its output folder out/NAME: one plain path component.
 _NAME = re.compile(r"[A-Za-z0-9_][A-Za-z0-9._-]{0,99}")
@@ -148,6 +156,8 @@ class Scene:
     effects: dict = field(default_factory=dict)  # effect name -> parameters (called for only)
     sweep: dict = field(default_factory=dict)
     modes: dict = field(default_factory=dict)
+    mesh: dict = field(default_factory=dict)
+    model: str = "pendulum"
 
 
 _UREG = None
@@ -398,7 +408,7 @@ def load(name_or_path: str | None = None, overrides=()) -> Scene:
 
 
 def validate(raw: dict, source: str) -> Scene:
-    known = {"name", "description", "effects", *ALWAYS}
+    known = {"name", "description", "model", "effects", *ALWAYS}
     unknown = sorted(set(raw) - known)
     if unknown:
         raise SceneError(source, unknown[0], f"unknown section (known: {', '.join(sorted(known))})")
@@ -432,8 +442,12 @@ def validate(raw: dict, source: str) -> Scene:
         raise SceneError(source, "name", f"{name!r} is not a folder name for the output "
                          "(out/NAME): letters, digits, '.', '_', '-', not starting with '.' "
                          "or '-', at most 100 characters")
-    scene = Scene(source=source, name=name,
-                  description=raw.get("description", ""), effects=effects, **sections)
+    model = raw.get("model", "pendulum")
+    if model not in MODELS:
+        raise SceneError(source, "model", f"{model!r} is not a model (known: "
+                         f"{', '.join(MODELS)})")
+    scene = Scene(source=source, name=name, description=raw.get("description", ""),
+                  effects=effects, model=model, **sections)
     _consistency(scene)
     return scene
 
@@ -507,7 +521,28 @@ def _consistency(s: Scene):
                          f"keeps 2 count + 1 vectors of all the free dofs and its work grows as "
                          f"count^2; at most {MODES_MAX_COUNT} (the lowest modes are what it is "
                          "for)")
+    if s.model == "shell":
+        _shell_consistency(s)
     if s.observables["orientation"] and s.observables["camera_height"] is None:
         raise SceneError(src, "observables.camera_height", "the orientation angle needs the "
                          "camera's height: seen orthographically the silhouette's second "
                          "moments are isotropic (ledger observables.orthographic_isotropic)")
+
+
+def _shell_consistency(s: Scene):
+    """What the shell model cannot do yet, refused by name."""
+    src = s.source
+    for name in s.effects:
+        if name not in SHELL_EFFECTS:
+            raise SceneError(src, f"effects.{name}", "model = 'shell' has no such effect "
+                             f"(it has {', '.join(SHELL_EFFECTS)})")
+    magnet = s.effects.get("magnet")
+    if magnet is not None and magnet["moment"] != "normal":
+        raise SceneError(src, "effects.magnet.moment", "model = 'shell' carries the moment "
+                         "along the local normal only")
+    if s.mesh["clamp_radius"] >= s.sheet.r_edge / 2:
+        raise SceneError(src, "mesh.clamp_radius", f"{s.mesh['clamp_radius']:g} m: the "
+                         f"clamp must be smaller than half the plate, r_edge/2 = "
+                         f"{s.sheet.r_edge / 2:g} m")
+    if s.mesh["dt"] > s.time["duration"]:
+        raise SceneError(src, "mesh.dt", "longer than time.duration")
