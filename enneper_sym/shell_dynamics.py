@@ -175,10 +175,9 @@ class ShellDynamics:
         n = self.free.size
         states = np.array([self.full(y) for y in sol.y[:n].T])
         elastic = np.array([self.shell.energy(q) for q in states])
-        drive_u = np.array([self.drive_energy(y, t) for y, t in zip(sol.y[:n].T, sol.t)])
         b = sol.balance
         # path = sum of V(q1, t_m) - V(q0, t_m) = elastic change - (work of the drive)
-        work = (elastic - elastic[0]) - b["potential_path"] if drive_u.size else drive_u
+        work = (elastic - elastic[0]) - b["potential_path"]
         return Run(sol.t, states, sol, b["kinetic"], elastic, b["dissipated"], work)
 
 
