@@ -194,6 +194,7 @@ def run(out: Path, quick=False, log=print, command=None, parts=None) -> dict:
 
     def run_memory():
         res["memory"] = memory.run(log=log, names=QUICK_MEMORY if quick else None)
+        write_csv(out / "memory.csv", res["memory"])
 
     def run_drive():
         res["drive"] = drive.run(quick=quick, repeats=repeats)
@@ -203,7 +204,6 @@ def run(out: Path, quick=False, log=print, command=None, parts=None) -> dict:
         res["phasediagram"] = phasediagram.run(quick=quick, log=log)
         write_csv(out / "phasediagram.csv", res["phasediagram"]["rows"])
         res["phasediagram_png"] = phasediagram.plot(res["phasediagram"], out)
-        write_csv(out / "memory.csv", res["memory"])
 
     steps = (("workprecision", "work-precision sets", run_workprecision),
              ("alternatives", "alternatives (solve_ivp) and the trajectory target",
