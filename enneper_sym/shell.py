@@ -346,38 +346,33 @@ class Shell:
 
     def assemble(self, q):
         """(energy, gradient (n_dofs,), Hessian (CSR, n_dofs x n_dofs)) at the state ``q``."""
-        indptr, indices, positions = self._pattern
-        data = np.zeros(indices.size)
-        gradient = np.zeros(self.n_dofs)
-        total = 0.0
-        for kind in KINDS:
-            n = self.dofs[kind].shape[1]
-            values = np.empty((len(self.stencils[kind]), 1 + n + n * (n + 1) // 2))
-            getattr(kernels, f"element_{kind}_array")(*self._columns(kind, q),
-                                                     *self.parameters[kind], values)
-            total += values[:, 0].sum()
-            _scatter(values, self.dofs[kind], self.signs[kind], positions[kind], gradient, data)
-        hessian = sps.csr_matrix((data, indices, indptr), shape=(self.n_dofs, self.n_dofs))
-        return total, gradient, hessian
+        return self._summed("element", lambda kind: (*self._columns(kind, q),
+                                                     *self.parameters[kind]))
 
     def dissipation(self, q, u):
         """(D, C u, C (CSR)) of the Kelvin–Voigt Rayleigh function D = u.C(q).u/2 (W) at the
         state ``q`` and the rate ``u`` (positions, then director angles), tau the sheet's
         viscosity: the element kernels of derive/shell.py (``dissipation_of_rates``)."""
+        return self._summed("dissipation", lambda kind: (
+            *self._columns(kind, q), *self._columns(kind, u), *self.parameters[kind],
+            np.full(len(self.stencils[kind]), self.sheet.viscosity)))
+
+    def _summed(self, name, arguments):
+        """(value, gradient, upper-triangle matrix as CSR) of the element kernels
+        ``{name}_{kind}`` summed over the elements: each row is a value, its gradient and the
+        upper triangle of its matrix, scattered with the element's dof signs."""
         indptr, indices, positions = self._pattern
         data = np.zeros(indices.size)
-        force = np.zeros(self.n_dofs)
+        vector = np.zeros(self.n_dofs)
         total = 0.0
         for kind in KINDS:
             n = self.dofs[kind].shape[1]
             values = np.empty((len(self.stencils[kind]), 1 + n + n * (n + 1) // 2))
-            getattr(kernels, f"dissipation_{kind}_array")(
-                *self._columns(kind, q), *self._columns(kind, u), *self.parameters[kind],
-                np.full(len(self.stencils[kind]), self.sheet.viscosity), values)
+            getattr(kernels, f"{name}_{kind}_array")(*arguments(kind), values)
             total += values[:, 0].sum()
-            _scatter(values, self.dofs[kind], self.signs[kind], positions[kind], force, data)
-        damping = sps.csr_matrix((data, indices, indptr), shape=(self.n_dofs, self.n_dofs))
-        return total, force, damping
+            _scatter(values, self.dofs[kind], self.signs[kind], positions[kind], vector, data)
+        return total, vector, sps.csr_matrix((data, indices, indptr),
+                                             shape=(self.n_dofs, self.n_dofs))
 
     def stiffness(self, q) -> sps.csr_matrix:
         """The Hessian on the free dofs (moving positions, then free director angles)."""
