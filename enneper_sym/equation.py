@@ -60,6 +60,7 @@ from enneper_sym.generated.magnet_radial import dipole_torque as dipole_torque_r
 STATE = ("theta", "omega")
 N_STATE = len(STATE)
 EFFECTS = ("elastic", "damping", "drive", "drive_table")
+_FLOAT64 = np.dtype(np.float64)
 ELASTIC_PARAMETERS = ("I", "k")
 DAMPING_PARAMETERS = ("beta",)
 #: Effects a scene may call for whose generalized force on theta is derived to be zero.
@@ -176,7 +177,9 @@ def check_effects(effects):
     if len(effects) != len(EFFECTS):
         raise ValueError(f"effects must have {len(EFFECTS)} entries {EFFECTS}")
     for name, e in zip(EFFECTS, effects):
-        if e is not None and not (isinstance(e, np.ndarray) and e.dtype == np.float64
+        # identity first: comparing a dtype to the type float64 costs a microsecond per entry
+        if e is not None and not (isinstance(e, np.ndarray)
+                                  and (e.dtype is _FLOAT64 or e.dtype == _FLOAT64)
                                   and e.ndim == 1 and e.flags.c_contiguous):
             raise ValueError(f"effect {name!r} must be None or a C-contiguous 1-D float64 "
                              f"array (use equation.make_effects)")

@@ -31,10 +31,12 @@ Numba's on-disk cache afterwards.
 
 from __future__ import annotations
 
+import functools
 import importlib
 import math
 from dataclasses import dataclass, field
 
+import numba
 import numpy as np
 
 from . import _core
@@ -154,6 +156,27 @@ class StepControl:
                               float(self.pi_beta), int(max_steps))
 
 
+@numba.njit(cache=True, error_model="numpy", _nrt=False)
+def _unsorted_or_nonfinite(t):
+    """0 if ``t`` is finite and non-decreasing, 1 at a non-finite entry, 2 at a decrease:
+    one compiled pass (validating a thousand output times in NumPy costs a short run's
+    loop several microseconds in temporaries)."""
+    for i in range(t.shape[0]):
+        if not math.isfinite(t[i]):
+            return 1
+        if i > 0 and t[i] < t[i - 1]:
+            return 2
+    return 0
+
+
+@functools.lru_cache(maxsize=256)
+def _step_control(rtol, atol, first_step, max_step, pi_beta) -> StepControl:
+    """The StepControl of solve's keywords (validated once per distinct set)."""
+    given = dict(rtol=rtol, atol=atol, first_step=first_step, max_step=max_step,
+                 pi_beta=pi_beta)
+    return StepControl(**{k: v for k, v in given.items() if v is not None})
+
+
 @dataclass(frozen=True)
 class SaveAt:
     """What a run keeps: the state at times ``t`` (sorted), or every step (``t=None``);
@@ -171,10 +194,10 @@ class SaveAt:
             t = np.ascontiguousarray(self.t, dtype=np.float64)
             if t.ndim != 1:
                 raise ValueError(f"t_eval must be 1-D, got shape {t.shape}")
-            if not np.isfinite(t.sum()):  # one pass: inf or NaN anywhere makes the sum so
-                raise ValueError("t_eval must be finite")
-            if t.size > 1 and not (t[1:] >= t[:-1]).all():
-                raise ValueError("t_eval must be sorted and inside t_span")
+            flaw = _unsorted_or_nonfinite(t)
+            if flaw:
+                raise ValueError("t_eval must be finite" if flaw == 1
+                                 else "t_eval must be sorted and inside t_span")
             object.__setattr__(self, "t", t)
 
     def check_within(self, t0, t1):
@@ -307,20 +330,22 @@ def solve(method, y0, t_span, args, *, system="pendulum", save=None, t_eval=None
         raise ValueError("give save or t_eval, not both")
     save.check_within(t0, t1)
     names = tuple(events)
-    terminal = dict(terminal or {})
-    if not all(isinstance(v, Terminal) for v in terminal.values()):
+    terminal = dict(terminal) if terminal else {}
+    if terminal and not all(isinstance(v, Terminal) for v in terminal.values()):
         raise ValueError("terminal must map event names to Terminal(count, after)")
     ev = events_record(module, spec, names, terminal)
     max_steps = int(max_steps)
     if max_steps < 1:
         raise ValueError("max_steps must be >= 1")
-    keywords = dict(rtol=rtol, atol=atol, first_step=first_step, max_step=max_step,
-                    pi_beta=pi_beta)
-    given = {k: v for k, v in keywords.items() if v is not None}
+    keywords = (rtol, atol, first_step, max_step, pi_beta)
     if method in ADAPTIVE:
-        if control is not None and given:
+        if control is None:
+            try:
+                control = _step_control(*keywords)
+            except TypeError:  # an unhashable keyword: StepControl says what is wrong
+                control = _step_control.__wrapped__(*keywords)
+        elif any(v is not None for v in keywords):
             raise ValueError("give control or its fields as keywords, not both")
-        control = control or StepControl(**given)
     elif dt is None or not dt > 0 or not math.isfinite(dt):
         raise ValueError(f"{method} is a fixed-step method: give dt > 0")
     run = _Run(method, module, spec, args, y0, t0, t1, save, control, dt, ev, max_steps,

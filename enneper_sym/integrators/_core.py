@@ -68,15 +68,19 @@ Result = namedtuple("Result", "t y status nfev nsteps nrejected njev nlu t_final
 
 @numba.njit(cache=True, error_model="numpy", _nrt=False)
 def interp_component(x, y_old, F, m, comp):
-    """One component of the Hairer-form interpolant at x (m coefficient rows in F)."""
+    """One component of the Hairer-form interpolant at x (m coefficient rows in F):
+    y_old + x (F0 + (1-x) (F1 + x (F2 + (1-x) (F3 + ...)))), innermost first, the rows in
+    pairs (no parity test per row)."""
+    x1 = 1.0 - x
+    i = m - 1
     acc = 0.0
-    for i in range(m - 1, -1, -1):
-        acc += F[i, comp]
-        if i % 2 == 0:
-            acc *= x
-        else:
-            acc *= 1.0 - x
-    return y_old[comp] + acc
+    if i % 2 == 1:
+        acc = F[i, comp] * x1
+        i -= 1
+    while i > 0:
+        acc = ((acc + F[i, comp]) * x + F[i - 1, comp]) * x1
+        i -= 2
+    return y_old[comp] + (acc + F[0, comp]) * x
 
 
 @numba.njit(cache=True, error_model="numpy", _nrt=False)
@@ -380,13 +384,25 @@ def event_buffers(n):
 
 
 @numba.njit(cache=True, error_model="numpy")
-def dense_step(t, t_new, h, y, y_new, F, m, t_eval, i_eval, ys, ev_comp, ev_level, ev_period,
-               ev_t, ev_y, ev_kind, ev_dir, n_ev):
-    """Dense output of one accepted step: the t_eval points it covers and its events."""
-    i_eval = write_t_eval(t, t_new, h, y, y_new, F, m, t_eval, i_eval, ys)
+def step_events(t, t_new, h, y, y_new, F, m, t_eval, i_eval, events, ev_seen, ev_t, ev_y,
+                ev_kind, ev_dir, n_ev):
+    """The events of one accepted step, located on its interpolant, and the terminal ones
+    counted: (ev_t, ev_y, ev_kind, ev_dir, n_ev, i_eval, t_new, stopped), see terminal_stop.
+
+    The loops call it only when the run has events: passing and returning the growing
+    event arrays costs reference counting, which a run without events should not pay on
+    every step with outputs.
+    """
+    n_before = n_ev
     ev_t, ev_y, ev_kind, ev_dir, n_ev = locate_events(
-        t, h, y, y_new, F, m, ev_comp, ev_level, ev_period, ev_t, ev_y, ev_kind, ev_dir, n_ev)
-    return i_eval, ev_t, ev_y, ev_kind, ev_dir, n_ev
+        t, h, y, y_new, F, m, events.component, events.level, events.period, ev_t, ev_y,
+        ev_kind, ev_dir, n_ev)
+    stopped = False
+    if n_ev > n_before and any_terminal(events.terminal):
+        n_ev, i_eval, t_new, stopped = terminal_stop(
+            ev_t, ev_y, ev_kind, ev_dir, n_before, n_ev, events.terminal, events.t_after,
+            ev_seen, t_eval, i_eval, t_new, y_new)
+    return ev_t, ev_y, ev_kind, ev_dir, n_ev, i_eval, t_new, stopped
 
 
 @numba.njit(cache=True, error_model="numpy", _nrt=False)
@@ -405,8 +421,8 @@ def finish(save, ts_steps, ys_steps, n_steps, i_eval, ys, status, nfev, nsteps, 
         t_out = ts_steps[:n_steps].copy()
         y_out = ys_steps[:n_steps].copy()
     else:
-        t_out = save.t_eval[:i_eval].copy()
-        y_out = ys[:i_eval].copy()
+        t_out = save.t_eval[:i_eval].copy()  # never the caller's array itself
+        y_out = ys if i_eval == ys.shape[0] else ys[:i_eval].copy()  # ys is the run's own
     return Result(t_out, y_out, status, nfev, nsteps, nrejected, njev, nlu, t, y.copy(),
                   h_next, err_old, ev_t[:n_ev].copy(), ev_y[:n_ev].copy(),
                   ev_kind[:n_ev].copy(), ev_dir[:n_ev].copy())

@@ -54,9 +54,9 @@ import numpy as np
 # records, Control ... Save, are what the Python front builds a loop's arguments from)
 from ._core import (STATUS_EVENT, STATUS_MAX_STEPS, STATUS_NEWTON,  # noqa: F401
                     STATUS_NONFINITE, STATUS_PAUSED, STATUS_STEP_UNDERFLOW, STATUS_SUCCESS,
-                    Control, Events, Result, Save, advance, all_finite, any_terminal,
-                    append_step, dense_step, event_buffers, finish, hermite_F, lu_factor,
-                    lu_solve, needs_dense, outputs_init, scaled_rms, terminal_stop)
+                    Control, Events, Result, Save, advance, all_finite, append_step,
+                    event_buffers, finish, hermite_F, lu_factor, lu_solve, needs_dense,
+                    outputs_init, scaled_rms, step_events, write_t_eval)
 # <<< library
 
 # >>> system: `enneper-sym regenerate` replaces this block with each system's binding
@@ -208,7 +208,10 @@ def _next_step(err, hh, rejected, err_old, alpha, exponent, pi_beta):
         if err == 0.0:
             factor = MAX_FACTOR
         else:
-            factor = min(MAX_FACTOR, SAFETY * err ** (-alpha) * err_old ** pi_beta)
+            factor = SAFETY * err ** (-alpha)
+            if pi_beta != 0.0:  # the plain I controller (the default) needs no second pow
+                factor *= err_old ** pi_beta
+            factor = min(MAX_FACTOR, factor)
         if rejected:
             factor = min(1.0, factor)
         return True, hh * factor, max(err, 1e-4)
@@ -226,7 +229,6 @@ def adaptive_erk(tab, y0, t0, t1, t_pause, h0, err_old, control, save, events, a
     atol, rtol, max_step, pi_beta = control.atol, control.rtol, control.max_step, control.pi_beta
     t_eval, native = save.t_eval, save.native
     ev_comp, ev_level, ev_period = events.component, events.level, events.period
-    ev_terminal, ev_after = events.terminal, events.t_after
     n = y0.shape[0]
     exponent = 1.0 / (tab.error_order + 1)
     alpha = exponent - 0.75 * pi_beta  # Hairer's Lund stabilization; 0: plain I
@@ -240,7 +242,7 @@ def adaptive_erk(tab, y0, t0, t1, t_pause, h0, err_old, control, save, events, a
     ys, i_eval, ts_steps, ys_steps = outputs_init(t0, y0, save)
     n_out = 1 if save.steps else 0
     ev_t, ev_y, ev_kind, ev_dir, n_ev = event_buffers(n)
-    stops = any_terminal(ev_terminal)
+    has_events = ev_comp.shape[0] > 0
     ev_seen = np.zeros(ev_comp.shape[0], dtype=np.int64)
     y, f, h, status, nfev = _start(t0, y0, t1, h0, args, atol, rtol, max_step, tab.error_order)
     nsteps = 0
@@ -296,14 +298,11 @@ def adaptive_erk(tab, y0, t0, t1, t_pause, h0, err_old, control, save, events, a
                            F, native, work)
             if m > 3:
                 nfev += dense_stages
-            n_before = n_ev
-            i_eval, ev_t, ev_y, ev_kind, ev_dir, n_ev = dense_step(
-                t, t_new, hh, y, y_new, F, m, t_eval, i_eval, ys, ev_comp, ev_level,
-                ev_period, ev_t, ev_y, ev_kind, ev_dir, n_ev)
-            if stops and n_ev > n_before:
-                n_ev, i_eval, t_new, stopped = terminal_stop(
-                    ev_t, ev_y, ev_kind, ev_dir, n_before, n_ev, ev_terminal, ev_after,
-                    ev_seen, t_eval, i_eval, t_new, y_new)
+            i_eval = write_t_eval(t, t_new, hh, y, y_new, F, m, t_eval, i_eval, ys)
+            if has_events:
+                ev_t, ev_y, ev_kind, ev_dir, n_ev, i_eval, t_new, stopped = step_events(
+                    t, t_new, hh, y, y_new, F, m, t_eval, i_eval, events, ev_seen, ev_t, ev_y,
+                    ev_kind, ev_dir, n_ev)
                 status = STATUS_EVENT if stopped else status
         advance(y, y_new, f, f_new)
         if save.steps:
@@ -330,7 +329,6 @@ def fixed_erk(tab, y0, t_grid, t1, n, i_start, i_stop, max_steps, save, events, 
     a, b, c, stages = tab.a, tab.b, tab.c, tab.stages  # read once (see _core)
     t_eval = save.t_eval
     ev_comp, ev_level, ev_period = events.component, events.level, events.period
-    ev_terminal, ev_after = events.terminal, events.t_after
     dim = y0.shape[0]
     K = np.zeros((a.shape[0], dim))
     f_new = K[stages]  # the FSAL stage: f at the step's end
@@ -344,7 +342,7 @@ def fixed_erk(tab, y0, t_grid, t1, n, i_start, i_stop, max_steps, save, events, 
     ys, i_eval, ts_steps, ys_steps = outputs_init(t, y0, save)
     n_out = 1
     ev_t, ev_y, ev_kind, ev_dir, n_ev = event_buffers(dim)
-    stops = any_terminal(ev_terminal)
+    has_events = ev_comp.shape[0] > 0
     ev_seen = np.zeros(ev_comp.shape[0], dtype=np.int64)
     status = STATUS_SUCCESS
     rhs(t, y, args, f)
@@ -373,14 +371,11 @@ def fixed_erk(tab, y0, t_grid, t1, n, i_start, i_stop, max_steps, save, events, 
             break
         if needs_dense(t_new, y, y_new, t_eval, i_eval, ev_comp, ev_level, ev_period):
             hermite_F(y, y_new, f, f_new, hh, F)
-            n_before = n_ev
-            i_eval, ev_t, ev_y, ev_kind, ev_dir, n_ev = dense_step(
-                t, t_new, hh, y, y_new, F, 3, t_eval, i_eval, ys, ev_comp, ev_level,
-                ev_period, ev_t, ev_y, ev_kind, ev_dir, n_ev)
-            if stops and n_ev > n_before:
-                n_ev, i_eval, t_new, stopped = terminal_stop(
-                    ev_t, ev_y, ev_kind, ev_dir, n_before, n_ev, ev_terminal, ev_after,
-                    ev_seen, t_eval, i_eval, t_new, y_new)
+            i_eval = write_t_eval(t, t_new, hh, y, y_new, F, 3, t_eval, i_eval, ys)
+            if has_events:
+                ev_t, ev_y, ev_kind, ev_dir, n_ev, i_eval, t_new, stopped = step_events(
+                    t, t_new, hh, y, y_new, F, 3, t_eval, i_eval, events, ev_seen, ev_t, ev_y,
+                    ev_kind, ev_dir, n_ev)
                 status = STATUS_EVENT if stopped else status
         advance(y, y_new, f, f_new)
         if save.steps:
@@ -403,7 +398,6 @@ def splitting(scheme, y0, t_grid, t1, n, i_start, i_stop, max_steps, save, event
     drift, kick = scheme.drift, scheme.kick  # read once (see _core)
     t_eval = save.t_eval
     ev_comp, ev_level, ev_period = events.component, events.level, events.period
-    ev_terminal, ev_after = events.terminal, events.t_after
     dim = y0.shape[0]
     half = dim // 2
     s = drift.shape[0]
@@ -417,7 +411,7 @@ def splitting(scheme, y0, t_grid, t1, n, i_start, i_stop, max_steps, save, event
     ys, i_eval, ts_steps, ys_steps = outputs_init(t, y0, save)
     n_out = 1
     ev_t, ev_y, ev_kind, ev_dir, n_ev = event_buffers(dim)
-    stops = any_terminal(ev_terminal)
+    has_events = ev_comp.shape[0] > 0
     ev_seen = np.zeros(ev_comp.shape[0], dtype=np.int64)
     status = STATUS_SUCCESS
     rhs(t, y, args, f_old)
@@ -457,14 +451,11 @@ def splitting(scheme, y0, t_grid, t1, n, i_start, i_stop, max_steps, save, event
             break
         if needs_dense(t_new, y, y_new, t_eval, i_eval, ev_comp, ev_level, ev_period):
             hermite_F(y, y_new, f_old, f_new, hh, F)
-            n_before = n_ev
-            i_eval, ev_t, ev_y, ev_kind, ev_dir, n_ev = dense_step(
-                t, t_new, hh, y, y_new, F, 3, t_eval, i_eval, ys, ev_comp, ev_level,
-                ev_period, ev_t, ev_y, ev_kind, ev_dir, n_ev)
-            if stops and n_ev > n_before:
-                n_ev, i_eval, t_new, stopped = terminal_stop(
-                    ev_t, ev_y, ev_kind, ev_dir, n_before, n_ev, ev_terminal, ev_after,
-                    ev_seen, t_eval, i_eval, t_new, y_new)
+            i_eval = write_t_eval(t, t_new, hh, y, y_new, F, 3, t_eval, i_eval, ys)
+            if has_events:
+                ev_t, ev_y, ev_kind, ev_dir, n_ev, i_eval, t_new, stopped = step_events(
+                    t, t_new, hh, y, y_new, F, 3, t_eval, i_eval, events, ev_seen, ev_t, ev_y,
+                    ev_kind, ev_dir, n_ev)
                 status = STATUS_EVENT if stopped else status
         advance(y, y_new, f_old, f_new)
         if save.steps:
@@ -542,7 +533,6 @@ def sdirk(tab, y0, t0, t1, t_pause, h0, err_old, control, save, events, args):
     atol, rtol, max_step = control.atol, control.rtol, control.max_step
     t_eval = save.t_eval
     ev_comp, ev_level, ev_period = events.component, events.level, events.period
-    ev_terminal, ev_after = events.terminal, events.t_after
     n = y0.shape[0]
     n_stages = c.shape[0]
     exponent = 1.0 / (tab.error_order + 1)
@@ -560,7 +550,7 @@ def sdirk(tab, y0, t0, t1, t_pause, h0, err_old, control, save, events, args):
     ys, i_eval, ts_steps, ys_steps = outputs_init(t0, y0, save)
     n_out = 1 if save.steps else 0
     ev_t, ev_y, ev_kind, ev_dir, n_ev = event_buffers(n)
-    stops = any_terminal(ev_terminal)
+    has_events = ev_comp.shape[0] > 0
     ev_seen = np.zeros(ev_comp.shape[0], dtype=np.int64)
     y, f, h, status, nfev = _start(t0, y0, t1, h0, args, atol, rtol, max_step, tab.error_order)
     njev = 0
@@ -636,14 +626,11 @@ def sdirk(tab, y0, t0, t1, t_pause, h0, err_old, control, save, events, args):
             break
         if needs_dense(t_new, y, y_new, t_eval, i_eval, ev_comp, ev_level, ev_period):
             hermite_F(y, y_new, f, f_new, hh, F)
-            n_before = n_ev
-            i_eval, ev_t, ev_y, ev_kind, ev_dir, n_ev = dense_step(
-                t, t_new, hh, y, y_new, F, 3, t_eval, i_eval, ys, ev_comp, ev_level,
-                ev_period, ev_t, ev_y, ev_kind, ev_dir, n_ev)
-            if stops and n_ev > n_before:
-                n_ev, i_eval, t_new, stopped = terminal_stop(
-                    ev_t, ev_y, ev_kind, ev_dir, n_before, n_ev, ev_terminal, ev_after,
-                    ev_seen, t_eval, i_eval, t_new, y_new)
+            i_eval = write_t_eval(t, t_new, hh, y, y_new, F, 3, t_eval, i_eval, ys)
+            if has_events:
+                ev_t, ev_y, ev_kind, ev_dir, n_ev, i_eval, t_new, stopped = step_events(
+                    t, t_new, hh, y, y_new, F, 3, t_eval, i_eval, events, ev_seen, ev_t, ev_y,
+                    ev_kind, ev_dir, n_ev)
                 status = STATUS_EVENT if stopped else status
         advance(y, y_new, f, f_new)
         if save.steps:

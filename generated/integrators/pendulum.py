@@ -2,7 +2,7 @@
 
 GENERATED FILE: DO NOT EDIT. Regenerate with `enneper-sym regenerate`.
 Template: enneper_sym/integrators/template.py, inlining enneper_sym/integrators/_core.py; see the template for the methods.
-Sources sha256: 4829d9ddd5b7dcc0 (enneper_sym/__init__.py, enneper_sym/_cache_dir.py, enneper_sym/_cache_guard.py, enneper_sym/drive_table.py, enneper_sym/equation.py, enneper_sym/integrators/_core.py, enneper_sym/integrators/_tableaus.py, enneper_sym/integrators/template.py, generated/__init__.py, generated/dynamics.py, generated/energy.py, generated/magnet.py, generated/magnet_radial.py)
+Sources sha256: 4be47b1c1e4170c2 (enneper_sym/__init__.py, enneper_sym/_cache_dir.py, enneper_sym/_cache_guard.py, enneper_sym/drive_table.py, enneper_sym/equation.py, enneper_sym/integrators/_core.py, enneper_sym/integrators/_tableaus.py, enneper_sym/integrators/template.py, generated/__init__.py, generated/dynamics.py, generated/energy.py, generated/magnet.py, generated/magnet_radial.py)
 """
 
 
@@ -37,15 +37,19 @@ Result = namedtuple("Result", "t y status nfev nsteps nrejected njev nlu t_final
 
 @numba.njit(cache=True, error_model="numpy", _nrt=False)
 def interp_component(x, y_old, F, m, comp):
-    """One component of the Hairer-form interpolant at x (m coefficient rows in F)."""
+    """One component of the Hairer-form interpolant at x (m coefficient rows in F):
+    y_old + x (F0 + (1-x) (F1 + x (F2 + (1-x) (F3 + ...)))), innermost first, the rows in
+    pairs (no parity test per row)."""
+    x1 = 1.0 - x
+    i = m - 1
     acc = 0.0
-    for i in range(m - 1, -1, -1):
-        acc += F[i, comp]
-        if i % 2 == 0:
-            acc *= x
-        else:
-            acc *= 1.0 - x
-    return y_old[comp] + acc
+    if i % 2 == 1:
+        acc = F[i, comp] * x1
+        i -= 1
+    while i > 0:
+        acc = ((acc + F[i, comp]) * x + F[i - 1, comp]) * x1
+        i -= 2
+    return y_old[comp] + (acc + F[0, comp]) * x
 
 
 @numba.njit(cache=True, error_model="numpy", _nrt=False)
@@ -349,13 +353,25 @@ def event_buffers(n):
 
 
 @numba.njit(cache=True, error_model="numpy")
-def dense_step(t, t_new, h, y, y_new, F, m, t_eval, i_eval, ys, ev_comp, ev_level, ev_period,
-               ev_t, ev_y, ev_kind, ev_dir, n_ev):
-    """Dense output of one accepted step: the t_eval points it covers and its events."""
-    i_eval = write_t_eval(t, t_new, h, y, y_new, F, m, t_eval, i_eval, ys)
+def step_events(t, t_new, h, y, y_new, F, m, t_eval, i_eval, events, ev_seen, ev_t, ev_y,
+                ev_kind, ev_dir, n_ev):
+    """The events of one accepted step, located on its interpolant, and the terminal ones
+    counted: (ev_t, ev_y, ev_kind, ev_dir, n_ev, i_eval, t_new, stopped), see terminal_stop.
+
+    The loops call it only when the run has events: passing and returning the growing
+    event arrays costs reference counting, which a run without events should not pay on
+    every step with outputs.
+    """
+    n_before = n_ev
     ev_t, ev_y, ev_kind, ev_dir, n_ev = locate_events(
-        t, h, y, y_new, F, m, ev_comp, ev_level, ev_period, ev_t, ev_y, ev_kind, ev_dir, n_ev)
-    return i_eval, ev_t, ev_y, ev_kind, ev_dir, n_ev
+        t, h, y, y_new, F, m, events.component, events.level, events.period, ev_t, ev_y,
+        ev_kind, ev_dir, n_ev)
+    stopped = False
+    if n_ev > n_before and any_terminal(events.terminal):
+        n_ev, i_eval, t_new, stopped = terminal_stop(
+            ev_t, ev_y, ev_kind, ev_dir, n_before, n_ev, events.terminal, events.t_after,
+            ev_seen, t_eval, i_eval, t_new, y_new)
+    return ev_t, ev_y, ev_kind, ev_dir, n_ev, i_eval, t_new, stopped
 
 
 @numba.njit(cache=True, error_model="numpy", _nrt=False)
@@ -374,8 +390,8 @@ def finish(save, ts_steps, ys_steps, n_steps, i_eval, ys, status, nfev, nsteps, 
         t_out = ts_steps[:n_steps].copy()
         y_out = ys_steps[:n_steps].copy()
     else:
-        t_out = save.t_eval[:i_eval].copy()
-        y_out = ys[:i_eval].copy()
+        t_out = save.t_eval[:i_eval].copy()  # never the caller's array itself
+        y_out = ys if i_eval == ys.shape[0] else ys[:i_eval].copy()  # ys is the run's own
     return Result(t_out, y_out, status, nfev, nsteps, nrejected, njev, nlu, t, y.copy(),
                   h_next, err_old, ev_t[:n_ev].copy(), ev_y[:n_ev].copy(),
                   ev_kind[:n_ev].copy(), ev_dir[:n_ev].copy())
@@ -585,7 +601,10 @@ def _next_step(err, hh, rejected, err_old, alpha, exponent, pi_beta):
         if err == 0.0:
             factor = MAX_FACTOR
         else:
-            factor = min(MAX_FACTOR, SAFETY * err ** (-alpha) * err_old ** pi_beta)
+            factor = SAFETY * err ** (-alpha)
+            if pi_beta != 0.0:  # the plain I controller (the default) needs no second pow
+                factor *= err_old ** pi_beta
+            factor = min(MAX_FACTOR, factor)
         if rejected:
             factor = min(1.0, factor)
         return True, hh * factor, max(err, 1e-4)
@@ -603,7 +622,6 @@ def adaptive_erk(tab, y0, t0, t1, t_pause, h0, err_old, control, save, events, a
     atol, rtol, max_step, pi_beta = control.atol, control.rtol, control.max_step, control.pi_beta
     t_eval, native = save.t_eval, save.native
     ev_comp, ev_level, ev_period = events.component, events.level, events.period
-    ev_terminal, ev_after = events.terminal, events.t_after
     n = y0.shape[0]
     exponent = 1.0 / (tab.error_order + 1)
     alpha = exponent - 0.75 * pi_beta  # Hairer's Lund stabilization; 0: plain I
@@ -617,7 +635,7 @@ def adaptive_erk(tab, y0, t0, t1, t_pause, h0, err_old, control, save, events, a
     ys, i_eval, ts_steps, ys_steps = outputs_init(t0, y0, save)
     n_out = 1 if save.steps else 0
     ev_t, ev_y, ev_kind, ev_dir, n_ev = event_buffers(n)
-    stops = any_terminal(ev_terminal)
+    has_events = ev_comp.shape[0] > 0
     ev_seen = np.zeros(ev_comp.shape[0], dtype=np.int64)
     y, f, h, status, nfev = _start(t0, y0, t1, h0, args, atol, rtol, max_step, tab.error_order)
     nsteps = 0
@@ -673,14 +691,11 @@ def adaptive_erk(tab, y0, t0, t1, t_pause, h0, err_old, control, save, events, a
                            F, native, work)
             if m > 3:
                 nfev += dense_stages
-            n_before = n_ev
-            i_eval, ev_t, ev_y, ev_kind, ev_dir, n_ev = dense_step(
-                t, t_new, hh, y, y_new, F, m, t_eval, i_eval, ys, ev_comp, ev_level,
-                ev_period, ev_t, ev_y, ev_kind, ev_dir, n_ev)
-            if stops and n_ev > n_before:
-                n_ev, i_eval, t_new, stopped = terminal_stop(
-                    ev_t, ev_y, ev_kind, ev_dir, n_before, n_ev, ev_terminal, ev_after,
-                    ev_seen, t_eval, i_eval, t_new, y_new)
+            i_eval = write_t_eval(t, t_new, hh, y, y_new, F, m, t_eval, i_eval, ys)
+            if has_events:
+                ev_t, ev_y, ev_kind, ev_dir, n_ev, i_eval, t_new, stopped = step_events(
+                    t, t_new, hh, y, y_new, F, m, t_eval, i_eval, events, ev_seen, ev_t, ev_y,
+                    ev_kind, ev_dir, n_ev)
                 status = STATUS_EVENT if stopped else status
         advance(y, y_new, f, f_new)
         if save.steps:
@@ -707,7 +722,6 @@ def fixed_erk(tab, y0, t_grid, t1, n, i_start, i_stop, max_steps, save, events, 
     a, b, c, stages = tab.a, tab.b, tab.c, tab.stages  # read once (see _core)
     t_eval = save.t_eval
     ev_comp, ev_level, ev_period = events.component, events.level, events.period
-    ev_terminal, ev_after = events.terminal, events.t_after
     dim = y0.shape[0]
     K = np.zeros((a.shape[0], dim))
     f_new = K[stages]  # the FSAL stage: f at the step's end
@@ -721,7 +735,7 @@ def fixed_erk(tab, y0, t_grid, t1, n, i_start, i_stop, max_steps, save, events, 
     ys, i_eval, ts_steps, ys_steps = outputs_init(t, y0, save)
     n_out = 1
     ev_t, ev_y, ev_kind, ev_dir, n_ev = event_buffers(dim)
-    stops = any_terminal(ev_terminal)
+    has_events = ev_comp.shape[0] > 0
     ev_seen = np.zeros(ev_comp.shape[0], dtype=np.int64)
     status = STATUS_SUCCESS
     rhs(t, y, args, f)
@@ -750,14 +764,11 @@ def fixed_erk(tab, y0, t_grid, t1, n, i_start, i_stop, max_steps, save, events, 
             break
         if needs_dense(t_new, y, y_new, t_eval, i_eval, ev_comp, ev_level, ev_period):
             hermite_F(y, y_new, f, f_new, hh, F)
-            n_before = n_ev
-            i_eval, ev_t, ev_y, ev_kind, ev_dir, n_ev = dense_step(
-                t, t_new, hh, y, y_new, F, 3, t_eval, i_eval, ys, ev_comp, ev_level,
-                ev_period, ev_t, ev_y, ev_kind, ev_dir, n_ev)
-            if stops and n_ev > n_before:
-                n_ev, i_eval, t_new, stopped = terminal_stop(
-                    ev_t, ev_y, ev_kind, ev_dir, n_before, n_ev, ev_terminal, ev_after,
-                    ev_seen, t_eval, i_eval, t_new, y_new)
+            i_eval = write_t_eval(t, t_new, hh, y, y_new, F, 3, t_eval, i_eval, ys)
+            if has_events:
+                ev_t, ev_y, ev_kind, ev_dir, n_ev, i_eval, t_new, stopped = step_events(
+                    t, t_new, hh, y, y_new, F, 3, t_eval, i_eval, events, ev_seen, ev_t, ev_y,
+                    ev_kind, ev_dir, n_ev)
                 status = STATUS_EVENT if stopped else status
         advance(y, y_new, f, f_new)
         if save.steps:
@@ -780,7 +791,6 @@ def splitting(scheme, y0, t_grid, t1, n, i_start, i_stop, max_steps, save, event
     drift, kick = scheme.drift, scheme.kick  # read once (see _core)
     t_eval = save.t_eval
     ev_comp, ev_level, ev_period = events.component, events.level, events.period
-    ev_terminal, ev_after = events.terminal, events.t_after
     dim = y0.shape[0]
     half = dim // 2
     s = drift.shape[0]
@@ -794,7 +804,7 @@ def splitting(scheme, y0, t_grid, t1, n, i_start, i_stop, max_steps, save, event
     ys, i_eval, ts_steps, ys_steps = outputs_init(t, y0, save)
     n_out = 1
     ev_t, ev_y, ev_kind, ev_dir, n_ev = event_buffers(dim)
-    stops = any_terminal(ev_terminal)
+    has_events = ev_comp.shape[0] > 0
     ev_seen = np.zeros(ev_comp.shape[0], dtype=np.int64)
     status = STATUS_SUCCESS
     rhs(t, y, args, f_old)
@@ -834,14 +844,11 @@ def splitting(scheme, y0, t_grid, t1, n, i_start, i_stop, max_steps, save, event
             break
         if needs_dense(t_new, y, y_new, t_eval, i_eval, ev_comp, ev_level, ev_period):
             hermite_F(y, y_new, f_old, f_new, hh, F)
-            n_before = n_ev
-            i_eval, ev_t, ev_y, ev_kind, ev_dir, n_ev = dense_step(
-                t, t_new, hh, y, y_new, F, 3, t_eval, i_eval, ys, ev_comp, ev_level,
-                ev_period, ev_t, ev_y, ev_kind, ev_dir, n_ev)
-            if stops and n_ev > n_before:
-                n_ev, i_eval, t_new, stopped = terminal_stop(
-                    ev_t, ev_y, ev_kind, ev_dir, n_before, n_ev, ev_terminal, ev_after,
-                    ev_seen, t_eval, i_eval, t_new, y_new)
+            i_eval = write_t_eval(t, t_new, hh, y, y_new, F, 3, t_eval, i_eval, ys)
+            if has_events:
+                ev_t, ev_y, ev_kind, ev_dir, n_ev, i_eval, t_new, stopped = step_events(
+                    t, t_new, hh, y, y_new, F, 3, t_eval, i_eval, events, ev_seen, ev_t, ev_y,
+                    ev_kind, ev_dir, n_ev)
                 status = STATUS_EVENT if stopped else status
         advance(y, y_new, f_old, f_new)
         if save.steps:
@@ -919,7 +926,6 @@ def sdirk(tab, y0, t0, t1, t_pause, h0, err_old, control, save, events, args):
     atol, rtol, max_step = control.atol, control.rtol, control.max_step
     t_eval = save.t_eval
     ev_comp, ev_level, ev_period = events.component, events.level, events.period
-    ev_terminal, ev_after = events.terminal, events.t_after
     n = y0.shape[0]
     n_stages = c.shape[0]
     exponent = 1.0 / (tab.error_order + 1)
@@ -937,7 +943,7 @@ def sdirk(tab, y0, t0, t1, t_pause, h0, err_old, control, save, events, args):
     ys, i_eval, ts_steps, ys_steps = outputs_init(t0, y0, save)
     n_out = 1 if save.steps else 0
     ev_t, ev_y, ev_kind, ev_dir, n_ev = event_buffers(n)
-    stops = any_terminal(ev_terminal)
+    has_events = ev_comp.shape[0] > 0
     ev_seen = np.zeros(ev_comp.shape[0], dtype=np.int64)
     y, f, h, status, nfev = _start(t0, y0, t1, h0, args, atol, rtol, max_step, tab.error_order)
     njev = 0
@@ -1013,14 +1019,11 @@ def sdirk(tab, y0, t0, t1, t_pause, h0, err_old, control, save, events, args):
             break
         if needs_dense(t_new, y, y_new, t_eval, i_eval, ev_comp, ev_level, ev_period):
             hermite_F(y, y_new, f, f_new, hh, F)
-            n_before = n_ev
-            i_eval, ev_t, ev_y, ev_kind, ev_dir, n_ev = dense_step(
-                t, t_new, hh, y, y_new, F, 3, t_eval, i_eval, ys, ev_comp, ev_level,
-                ev_period, ev_t, ev_y, ev_kind, ev_dir, n_ev)
-            if stops and n_ev > n_before:
-                n_ev, i_eval, t_new, stopped = terminal_stop(
-                    ev_t, ev_y, ev_kind, ev_dir, n_before, n_ev, ev_terminal, ev_after,
-                    ev_seen, t_eval, i_eval, t_new, y_new)
+            i_eval = write_t_eval(t, t_new, hh, y, y_new, F, 3, t_eval, i_eval, ys)
+            if has_events:
+                ev_t, ev_y, ev_kind, ev_dir, n_ev, i_eval, t_new, stopped = step_events(
+                    t, t_new, hh, y, y_new, F, 3, t_eval, i_eval, events, ev_seen, ev_t, ev_y,
+                    ev_kind, ev_dir, n_ev)
                 status = STATUS_EVENT if stopped else status
         advance(y, y_new, f, f_new)
         if save.steps:
