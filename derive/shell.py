@@ -381,10 +381,11 @@ def dissipation_of_rates(rates):
                               + h**3 / 24 * viscous(sym2(rates[3:])))])
 
 
-def _dissipation_kernel(kind):
-    """D, its velocity gradient C u and the damping matrix C = J^T W J of an element, with J
-    the Jacobian of the forms (a first-order chain) and W the Hessian of D in the rates."""
-    dofs, parameters = element_args(kind)
+def _forms_jacobian(kind):
+    """(chain, forms' jets, Jacobian J (6 x n), velocities, rates J u, the viscous stress
+    W J u with W the Hessian of D in the rates, D at J u) of an element kind: a first-order
+    chain."""
+    dofs, _ = element_args(kind)
     velocities = tuple(s for slot in KINDS[kind] for s in VELOCITIES[slot]) + ANGLE_RATES
     chain = Chain(order=1)
     index = {s: i for i, s in enumerate(dofs)}
@@ -399,14 +400,21 @@ def _dissipation_kernel(kind):
                              for row in jacobian])
     (d,) = dissipation_of_rates(RATES)
     w = sp.hessian(d, RATES)
-    at = dict(zip(RATES, rates))
     stress = chain.name("S", [sum(w[k, l] * rates[l] for l in range(6)) for k in range(6)])
+    return chain, forms, jacobian, velocities, w, stress, d.xreplace(dict(zip(RATES, rates)))
+
+
+def _dissipation_kernel(kind):
+    """D, its velocity gradient C u and the damping matrix C = J^T W J of an element, with J
+    the Jacobian of the forms (a first-order chain) and W the Hessian of D in the rates."""
+    dofs, parameters = element_args(kind)
+    chain, _, jacobian, velocities, w, stress, value = _forms_jacobian(kind)
+    n = len(dofs)
     grad = [sp.Add(*(jacobian[k][i] * stress[k] for k in range(6))) for i in range(n)]
     wj = chain.name("WJ", [sp.Add(*(w[k, l] * jacobian[l][j] for l in range(6)))
                            for k in range(6) for j in range(n)])
     pairs = [(i, j) for i in range(n) for j in range(i, n)]
     damping = [sp.Add(*(jacobian[k][i] * wj[k * n + j] for k in range(6))) for i, j in pairs]
-    value = d.xreplace(at)
     return Kernel(
         f"dissipation_{kind}", dofs + velocities + parameters + (TAU,),
         (value, *grad, *damping),
@@ -415,6 +423,27 @@ def _dissipation_kernel(kind):
         f"C u) and the row-major upper triangle ({len(pairs)}) of the damping matrix C "
         "(D = u.C.u/2, Kelvin–Voigt with V = (tau/mu) C).",
         ("D",) + tuple(f"g{i}" for i in range(n)) + tuple(f"C{i}_{j}" for i, j in pairs),
+        tuple(chain.groups), array=True)
+
+
+def _force_kernel(kind):
+    """The forces a Newton iteration of the dynamics needs, without the matrices: the elastic
+    gradient J^T dE/dF and the viscous one C u = J^T W J u of an element, both through the
+    forms' Jacobian J (a first-order chain: E and D are functions of the forms)."""
+    dofs, parameters = element_args(kind)
+    chain, forms, jacobian, velocities, _, stress, _ = _forms_jacobian(kind)
+    n = len(dofs)
+    (element_energy,) = energy_of_forms(FORMS)
+    at = dict(zip(FORMS, (f.value for f in forms)))
+    elastic = chain.name("P", [sp.diff(element_energy, f).xreplace(at) for f in FORMS])
+    grad = [sp.Add(*(jacobian[k][i] * elastic[k] for k in range(6))) for i in range(n)]
+    viscous = [sp.Add(*(jacobian[k][i] * stress[k] for k in range(6))) for i in range(n)]
+    return Kernel(
+        f"force_{kind}", dofs + velocities + parameters + (TAU,), (*grad, *viscous),
+        f"Elastic gradient ({n}) and viscous force C u ({n}) of the {kind} element (dofs "
+        f"and their rates as in dissipation_{kind}): what element_{kind} and "
+        f"dissipation_{kind} give, without their matrices.",
+        tuple(f"g{i}" for i in range(n)) + tuple(f"Cu{i}" for i in range(n)),
         tuple(chain.groups), array=True)
 
 
@@ -667,6 +696,7 @@ def derive() -> Derivation:
     d.kernels += _director_angle_kernels()
     d.kernels.append(_membrane_kernel())
     d.kernels += [_dissipation_kernel(kind) for kind in KINDS] + [_dipole_kernel()]
+    d.kernels += [_force_kernel(kind) for kind in KINDS]
     d.kernels.append(Kernel(
         "locking_ratio", (s, h, kappa, delta), (ratio / delta,),
         "Membrane over bending stiffness of the aged plate's Bonnet motion on flat facets of "

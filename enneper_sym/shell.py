@@ -101,22 +101,28 @@ def geometry_of(sheet):
 
 
 def factorize(matrix):
-    """Sparse LU of a symmetric matrix (SuperLU with a symmetric ordering and diagonal pivots:
-    a third of the fill of its default on the shell's Hessians)."""
-    return spla.splu(sps.csc_matrix(matrix), diag_pivot_thresh=0.0,
-                     options={"SymmetricMode": True})
+    """Sparse LU of a symmetric matrix (SuperLU with diagonal pivots and the minimum degree
+    ordering of A + A^T: on the shell's Jacobians at 20 rings 4.3 M entries in L + U against
+    6.0 M with COLAMD and 10 M with its default pivoting, half the time of COLAMD's)."""
+    return spla.splu(sps.csc_matrix(matrix), permc_spec="MMD_AT_PLUS_A",
+                     diag_pivot_thresh=0.0, options={"SymmetricMode": True})
 
 
 @numba.njit(cache=True)
 def _csr_positions(dofs, indptr, indices):
-    """Index into the CSR data of every (i, j) dof pair of every element (row-major)."""
+    """Index into the CSR data of every (i, j) dof pair of every element (row-major); a pair
+    with a dropped dof (index n, past the matrix) goes to the slot past the data."""
     n = dofs.shape[1]
+    size, dropped = indptr.size - 1, indices.size
     out = np.empty((dofs.shape[0], n * n), dtype=np.int64)
     for e in range(dofs.shape[0]):
         for i in range(n):
             row = dofs[e, i]
             for j in range(n):
                 col = dofs[e, j]
+                if row == size or col == size:
+                    out[e, i * n + j] = dropped
+                    continue
                 lo, hi = indptr[row], indptr[row + 1]
                 while lo < hi:  # binary search in the sorted column indices of the row
                     mid = (lo + hi) // 2
@@ -144,6 +150,44 @@ def _scatter(values, dofs, signs, positions, gradient, data):
                 data[positions[e, i * n + j]] += v
                 if j != i:
                     data[positions[e, j * n + i]] += v
+
+
+@numba.njit(cache=True)
+def _scatter_forces(values, dofs, signs, gradient, viscous):
+    """Add the element rows of ``force_{kind}`` (gradient, then C u) into the global
+    vectors."""
+    n = dofs.shape[1]
+    for e in range(values.shape[0]):
+        for i in range(n):
+            gradient[dofs[e, i]] += signs[e, i] * values[e, i]
+            viscous[dofs[e, i]] += signs[e, i] * values[e, n + i]
+
+
+@numba.njit(cache=True)
+def _gather(x, phi, stencil, edges, sense, out):
+    """The element kernels' columns: the corners' (x, y, z) in slot order, then the edges'
+    director angles in the face's sense."""
+    slots = stencil.shape[1]
+    for e in range(stencil.shape[0]):
+        for v in range(slots):
+            for a in range(3):
+                out[3 * v + a, e] = x[stencil[e, v], a]
+        for i in range(3):
+            out[3 * slots + i, e] = sense[e, i] * phi[edges[e, i]]
+
+
+@dataclass(frozen=True)
+class _Pattern:
+    """Where the element rows go: ``where`` maps a dof to its row (``size``: dropped, a slot
+    past the vector); the CSR structure of the kept pairs and, per element kind, the dofs'
+    rows and the positions of their pairs in the CSR data."""
+
+    size: int
+    where: np.ndarray
+    indptr: np.ndarray
+    indices: np.ndarray
+    dofs: dict
+    positions: dict
 
 
 @dataclass(frozen=True)
@@ -274,13 +318,6 @@ class Shell:
                 phi[edges[:, i]] = sense[:, i] * out
         return self.state(x, phi)
 
-    def _columns(self, kind, q):
-        x, phi = self.positions(q), q[3 * self.mesh.n_vertices:]
-        corners = x[self.stencils[kind]]  # (n_e, slots, 3)
-        angles = self.mesh.element_sense[kind] * phi[self.mesh.element_edges[kind]]
-        return [np.ascontiguousarray(corners[:, v, a]) for v in range(corners.shape[1])
-                for a in range(3)] + [np.ascontiguousarray(angles[:, i]) for i in range(3)]
-
     def forms(self, q, kind):
         """Discrete (a, II) of each element of ``kind``: (n_e, 6)."""
         out = np.empty((len(self.stencils[kind]), 6))
@@ -320,18 +357,43 @@ class Shell:
         """Lumped mass matrix on the moving (free vertex) dofs (kg)."""
         return sps.diags(np.repeat(self.vertex_mass, 3)[self.moving]).tocsr()
 
-    @cached_property
-    def _pattern(self):
-        dofs = self.dofs.values()
-        rows = np.concatenate([np.repeat(d, d.shape[1], axis=1).ravel() for d in dofs])
-        cols = np.concatenate([np.tile(d, (1, d.shape[1])).ravel() for d in dofs])
-        pattern = sps.csr_matrix((np.ones(rows.size), (rows, cols)),
-                                 shape=(self.n_dofs, self.n_dofs))
+    def _pattern_of(self, kept) -> _Pattern:
+        """The assembly onto the dofs ``kept`` (bool over n_dofs), in their order."""
+        size = int(kept.sum())
+        where = np.full(self.n_dofs, size)
+        where[kept] = np.arange(size)
+        dofs = {k: where[d] for k, d in self.dofs.items()}
+        rows = np.concatenate([np.repeat(d, d.shape[1], axis=1).ravel() for d in dofs.values()])
+        cols = np.concatenate([np.tile(d, (1, d.shape[1])).ravel() for d in dofs.values()])
+        inside = (rows < size) & (cols < size)
+        pattern = sps.csr_matrix((np.ones(inside.sum()), (rows[inside], cols[inside])),
+                                 shape=(size, size))
         pattern.sum_duplicates()
         pattern.sort_indices()
         positions = {k: _csr_positions(d, pattern.indptr, pattern.indices)
-                     for k, d in self.dofs.items()}
-        return pattern.indptr, pattern.indices, positions
+                     for k, d in dofs.items()}
+        return _Pattern(size, where, pattern.indptr, pattern.indices, dofs, positions)
+
+    @cached_property
+    def _patterns(self) -> dict:
+        """The assemblies onto all dofs and onto the free ones (held dofs dropped)."""
+        return {"all": self._pattern_of(np.ones(self.n_dofs, dtype=bool)),
+                "free": self._pattern_of(self.free)}
+
+    def pair_positions(self, dofs) -> np.ndarray:
+        """Where the (i, j) pairs of the dofs ``dofs`` (full indices, row-major) sit in the data
+        of the free-dof matrices (``dofs="free"``); a pair with a held dof: past its end."""
+        pattern = self._patterns["free"]
+        rows = pattern.where[np.asarray(dofs)]
+        return _csr_positions(rows[None, :], pattern.indptr, pattern.indices)[0]
+
+    def _columns(self, kind, q):
+        n = self.mesh.n_vertices
+        stencil = self.stencils[kind]
+        out = np.empty((3 * stencil.shape[1] + 3, len(stencil)))
+        _gather(q[:3 * n].reshape(-1, 3), q[3 * n:], stencil, self.mesh.element_edges[kind],
+                self.mesh.element_sense[kind], out)
+        return list(out)
 
     # energy, gradient, Hessian ----------------------------------------------------------
     def energy(self, q) -> float:
@@ -344,40 +406,58 @@ class Shell:
             total += out.sum()
         return total
 
-    def assemble(self, q):
-        """(energy, gradient (n_dofs,), Hessian (CSR, n_dofs x n_dofs)) at the state ``q``."""
+    def assemble(self, q, dofs="all"):
+        """(energy, gradient, Hessian (CSR)) at the state ``q``, on all dofs or, ``dofs =
+        "free"``, on the free ones (in their order)."""
         return self._summed("element", lambda kind: (*self._columns(kind, q),
-                                                     *self.parameters[kind]))
+                                                     *self.parameters[kind]), dofs)
 
-    def dissipation(self, q, u):
+    def dissipation(self, q, u, dofs="all"):
         """(D, C u, C (CSR)) of the Kelvin–Voigt Rayleigh function D = u.C(q).u/2 (W) at the
         state ``q`` and the rate ``u`` (positions, then director angles), tau the sheet's
-        viscosity: the element kernels of derive/shell.py (``dissipation_of_rates``)."""
+        viscosity: the element kernels of derive/shell.py (``dissipation_of_rates``). On all
+        dofs or the free ones (``dofs = "free"``)."""
         return self._summed("dissipation", lambda kind: (
             *self._columns(kind, q), *self._columns(kind, u), *self.parameters[kind],
-            np.full(len(self.stencils[kind]), self.sheet.viscosity)))
+            np.full(len(self.stencils[kind]), self.sheet.viscosity)), dofs)
 
-    def _summed(self, name, arguments):
+    def forces(self, q, u, viscosity=None):
+        """(elastic gradient, viscous force C u) on the free dofs at the state ``q`` and the
+        rate ``u`` (full states), without the matrices (``force_{kind}``); ``viscosity``:
+        tau (default the sheet's)."""
+        pattern = self._patterns["free"]
+        tau = self.sheet.viscosity if viscosity is None else viscosity
+        gradient, viscous = np.zeros(pattern.size + 1), np.zeros(pattern.size + 1)
+        for kind in KINDS:
+            n = self.dofs[kind].shape[1]
+            values = np.empty((len(self.stencils[kind]), 2 * n))
+            getattr(kernels, f"force_{kind}_array")(
+                *self._columns(kind, q), *self._columns(kind, u), *self.parameters[kind],
+                np.full(len(self.stencils[kind]), tau), values)
+            _scatter_forces(values, pattern.dofs[kind], self.signs[kind], gradient, viscous)
+        return gradient[:-1], viscous[:-1]
+
+    def _summed(self, name, arguments, dofs="all"):
         """(value, gradient, upper-triangle matrix as CSR) of the element kernels
         ``{name}_{kind}`` summed over the elements: each row is a value, its gradient and the
         upper triangle of its matrix, scattered with the element's dof signs."""
-        indptr, indices, positions = self._pattern
-        data = np.zeros(indices.size)
-        vector = np.zeros(self.n_dofs)
+        pattern = self._patterns[dofs]
+        data = np.zeros(pattern.indices.size + 1)  # the last slot takes the dropped pairs
+        vector = np.zeros(pattern.size + 1)
         total = 0.0
         for kind in KINDS:
             n = self.dofs[kind].shape[1]
             values = np.empty((len(self.stencils[kind]), 1 + n + n * (n + 1) // 2))
             getattr(kernels, f"{name}_{kind}_array")(*arguments(kind), values)
             total += values[:, 0].sum()
-            _scatter(values, self.dofs[kind], self.signs[kind], positions[kind], vector, data)
-        return total, vector, sps.csr_matrix((data, indices, indptr),
-                                             shape=(self.n_dofs, self.n_dofs))
+            _scatter(values, pattern.dofs[kind], self.signs[kind], pattern.positions[kind],
+                     vector, data)
+        return total, vector[:-1], sps.csr_matrix(
+            (data[:-1], pattern.indices, pattern.indptr), shape=(pattern.size, pattern.size))
 
     def stiffness(self, q) -> sps.csr_matrix:
         """The Hessian on the free dofs (moving positions, then free director angles)."""
-        _, _, hessian = self.assemble(q)
-        return hessian[self.free][:, self.free]
+        return self.assemble(q, "free")[2]
 
     @cached_property
     def _regularizer(self) -> sps.csr_matrix:
@@ -404,8 +484,7 @@ class Shell:
         decrement = np.inf
         lu = None
         for iteration in range(1, max_iterations + 1):
-            energy, gradient, hessian = self.assemble(q)
-            g = gradient[self.free]
+            energy, g, k = self.assemble(q, "free")
             if lu is not None:  # converged? the last factorization tells, without a new one
                 chord = -g @ lu.solve(-g) / 2
                 if 0 <= chord <= 1e-15 * scale:
@@ -413,7 +492,6 @@ class Shell:
                     history.append((energy, float(np.abs(g).max()), decrement, 0.0))
                     break
             lu = None  # one factorization in memory at a time
-            k = hessian[self.free][:, self.free]
             shift = 0.0
             while True:
                 try:
@@ -442,6 +520,6 @@ class Shell:
             else:  # no decrease to roundoff: the energy is flat at this scale
                 break
             q = trial
-        energy, gradient, _ = self.assemble(q)
+        energy, gradient, _ = self.assemble(q, "free")
         return Statics(q, self.positions(q).copy(), energy, iteration,
-                       float(np.abs(gradient[self.free]).max()), float(decrement), history)
+                       float(np.abs(gradient).max()), float(decrement), history)

@@ -26,7 +26,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.sparse as sps
 from scipy.optimize import minimize_scalar
 
 from . import drive
@@ -107,11 +106,12 @@ class ShellDynamics:
         self.mass = np.concatenate([np.repeat(shell.vertex_mass, 3),
                                     np.zeros(shell.n_edges)])[self.free]
         self.base = shell.q_rest.copy()
-        self._drive_rows = None
+        self._drive_rows = self._drive_positions = None
         if magnet is not None:
             where = np.full(3 * nv, -1)
             where[self.free[self.free < 3 * nv]] = np.arange(int((self.free < 3 * nv).sum()))
             self._drive_rows = where[magnet.dofs]
+            self._drive_positions = shell.pair_positions(magnet.dofs)
 
     def full(self, qf):
         q = self.base.copy()
@@ -126,33 +126,40 @@ class ShellDynamics:
             return 0.0
         return self.magnet.jet(self.shell.positions(self.full(qf)), t)[0]
 
-    def potential(self, qf, t):
-        energy, gradient, hessian = self.shell.assemble(self.full(qf))
-        g = gradient[self.free]
-        k = hessian[self.free][:, self.free]
+    def force(self, qf, uf, t):
+        """(grad V, C u) on the free dofs (C u None: undamped)."""
+        q = self.full(qf)
+        u = np.zeros(self.shell.n_dofs)
+        u[self.free] = uf
+        gradient, viscous = self.shell.forces(q, u, None if self.damped else 0.0)
         if self.magnet is not None:
-            u, du, ddu = self.magnet.jet(self.shell.positions(self.full(qf)), t)
-            rows = self._drive_rows
-            moving = rows >= 0  # the face's vertices not held by the clamp
-            energy += u
-            g[rows[moving]] += du[moving]
-            r, c = np.meshgrid(rows[moving], rows[moving], indexing="ij")
-            k = k + sps.csr_matrix((ddu[np.ix_(moving, moving)].ravel(),
-                                    (r.ravel(), c.ravel())), shape=k.shape)
-        return energy, g, k
+            _, du, _ = self.magnet.jet(self.shell.positions(q), t)
+            moving = self._drive_rows >= 0  # the face's vertices not held by the clamp
+            gradient[self._drive_rows[moving]] += du[moving]
+        return gradient, viscous if self.damped else None
+
+    def _hessian(self, qf, t):
+        q = self.full(qf)
+        _, _, k = self.shell.assemble(q, "free")
+        if self.magnet is not None:
+            _, _, ddu = self.magnet.jet(self.shell.positions(q), t)
+            kept = self._drive_positions < k.data.size
+            k.data[self._drive_positions[kept]] += ddu.ravel()[kept]
+        return k
+
+    def jacobian(self, qf, t):
+        """(Hessian of V, C) on the free dofs (C None: undamped); C does not depend on the
+        rate."""
+        c = None
+        if self.damped:
+            c = self.shell.dissipation(self.full(qf), np.zeros(self.shell.n_dofs), "free")[2]
+        return self._hessian(qf, t), c
 
     def energy(self, qf, t):
         return self.elastic(qf) + self.drive_energy(qf, t)
 
-    def damping(self, qf, uf):
-        u = np.zeros(self.shell.n_dofs)
-        u[self.free] = uf
-        d, cu, c = self.shell.dissipation(self.full(qf), u)
-        return d, cu[self.free], c[self.free][:, self.free]
-
     def system(self) -> SecondOrderSystem:
-        return SecondOrderSystem(self.mass, self.potential, self.energy,
-                                 self.damping if self.damped else None, factorize)
+        return SecondOrderSystem(self.mass, self.force, self.jacobian, self.energy, factorize)
 
     def condense(self, qf, t=0.0, iterations=20):
         """The director angles in static balance at fixed positions (Newton on the massless
@@ -160,7 +167,8 @@ class ShellDynamics:
         qf = np.array(qf, dtype=float)
         angles = self.mass == 0
         for _ in range(iterations):
-            _, g, k = self.potential(qf, t)
+            g, _ = self.force(qf, np.zeros_like(qf), t)
+            k = self._hessian(qf, t)
             step = factorize(k[angles][:, angles]).solve(-g[angles])
             qf[angles] += step
             if np.abs(step).max() < 1e-13:

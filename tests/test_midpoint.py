@@ -46,7 +46,9 @@ def _damping(q, u):
     return 0.5 * c @ u**2, c * u, sps.diags(c).tocsr()
 
 
-SYSTEM = SecondOrderSystem(MASS, _chain, lambda q, t: _chain(q, t)[0], _damping)
+SYSTEM = SecondOrderSystem(MASS, lambda q, u, t: (_chain(q, t)[1], _damping(q, u)[1]),
+                           lambda q, t: (_chain(q, t)[2], _damping(q, 0 * q)[2]),
+                           lambda q, t: _chain(q, t)[0])
 Q0 = np.r_[0.3, -0.2, 0.5, 0.1, -0.4, 0.0]
 V0 = np.r_[0.0, 0.4, 0.0, -0.3, 0.2, 0.0]
 

@@ -53,6 +53,32 @@ def test_damping_matrix_is_the_velocity_gradient_of_the_rayleigh_function():
     assert abs(c - c.T).max() <= 1e-14 * abs(c).max()
 
 
+def test_forces_without_matrices_and_the_free_assembly():
+    """force_{kind} (J^T dE/dF and J^T W J u, first-order chains) against the energy's
+    central difference and the matrix kernels' gradients (a second-order chain); the
+    assembly onto the free dofs against the full one restricted to them."""
+    shell = _shell(3)
+    rng = np.random.default_rng(5)
+    q = shell.q_rest + 1e-3 * rng.standard_normal(shell.n_dofs)
+    u, w = rng.standard_normal((2, shell.n_dofs))
+    free = shell.free
+    gradient, viscous = shell.forces(q, u)
+    energy, g_all, k_all = shell.assemble(q)
+    _, cu_all, c_all = shell.dissipation(q, u)
+    assert np.allclose(gradient, g_all[free], rtol=0, atol=1e-12 * np.abs(g_all).max())
+    assert np.allclose(viscous, cu_all[free], rtol=0, atol=1e-12 * np.abs(cu_all).max())
+    w[:3 * shell.mesh.n_vertices] *= shell.mesh.spacing  # a direction on the mesh's scale
+    w[~free] = 0.0
+    t = 1e-6
+    slope = (shell.energy(q + t * w) - shell.energy(q - t * w)) / (2 * t)
+    assert gradient @ w[free] == pytest.approx(slope, rel=1e-7)
+    e, g, k = shell.assemble(q, "free")
+    _, cu, c = shell.dissipation(q, u, "free")
+    assert e == energy and np.array_equal(g, g_all[free]) and np.array_equal(cu, cu_all[free])
+    assert abs(k - k_all[free][:, free]).max() == 0.0
+    assert abs(c - c_all[free][:, free]).max() == 0.0
+
+
 PLACEMENT = drive.Placement(c=SHEET.c, R=SHEET.R, r_m=0.05, phi_m=0.4,
                             theta_bar=SHEET.preferred_angle, d=0.05, m1=0.18, m2=32.0)
 

@@ -13,11 +13,14 @@ import time
 from pathlib import Path
 
 PARTS = ("workprecision", "alternatives", "hierarchy", "codegen", "kernels", "sweep",
-         "regenerate", "import", "memory", "drive", "phasediagram")
+         "regenerate", "import", "memory", "drive", "phasediagram", "shell")
 WP_FIELDS = ("case", "solver", "method", "interpolant", "setting", "value", "status",
              "message", "nfev", "first_s", "time_s", "compile_s", "err_final", "err_dense",
              "err_resolved")
 TRAJECTORY_FIELDS = WP_FIELDS + ("duration", "window")
+SHELL_FIELDS = ("study", "rings", "dt", "dofs", "steps", "f0", "t_relax", "f0_step_error",
+                "t_relax_step_error", "f0_order", "t_relax_order", "f0_mesh_error",
+                "t_relax_mesh_error", "balance", "fit_rms", "seconds")
 QUICK_SWEEP = 20  # --quick: a 20x20 sweep, extrapolated to 100x100
 QUICK_MEMORY = ("paper-free-aged", "paper-spinning")  # --quick: the default and the largest
 
@@ -135,6 +138,7 @@ def run(out: Path, quick=False, log=print, command=None, parts=None) -> dict:
     """Run the measurements; write DIR/*.csv, DIR/*.png, DIR/BENCHMARKS.md. Returns results."""
     from enneper_sym.bench import (alternatives, codegen_options, drive, hierarchy, kernels,
                                    memory, performance, phasediagram, workprecision)
+    from enneper_sym.bench import shell as shell_bench
 
     parts = set(parts or PARTS)
     out = Path(out)
@@ -205,6 +209,13 @@ def run(out: Path, quick=False, log=print, command=None, parts=None) -> dict:
         write_csv(out / "phasediagram.csv", res["phasediagram"]["rows"])
         res["phasediagram_png"] = phasediagram.plot(res["phasediagram"], out)
 
+    def run_shell():
+        res["shell"] = shell_bench.run(quick=quick, log=log)
+        acc = res["shell"]["accuracy"]
+        write_csv(out / "shell.csv", [dict(study="step", **r) for r in acc["by_step"]]
+                  + [dict(study="mesh", **r) for r in acc["by_mesh"]], SHELL_FIELDS)
+        res["shell_png"] = shell_bench.plot(res["shell"], out)
+
     steps = (("workprecision", "work-precision sets", run_workprecision),
              ("alternatives", "alternatives (solve_ivp) and the trajectory target",
               run_alternatives),
@@ -218,7 +229,9 @@ def run(out: Path, quick=False, log=print, command=None, parts=None) -> dict:
              ("memory", "peak memory of the shipped scenes", run_memory),
              ("drive", "tabulated drive: error, cost, trajectories", run_drive),
              ("phasediagram", "phase diagram: labels against tolerance and drive",
-              run_phasediagram))
+              run_phasediagram),
+             ("shell", "the shell in time: 1 s at 20 rings, accuracy against step and mesh",
+              run_shell))
     res["part_seconds"] = {}
     for name, what, step in steps:
         if name not in parts or (quick and name == "regenerate"):
@@ -290,6 +303,9 @@ def _targets(res) -> list[str]:
                 f"1e-11, exact) labels them (target >= 99 %: "
                 f"{'met' if share >= 0.99 else 'MISSED'}), in {row['seconds']:.1f} s of "
                 "sweep (in one process, compile excluded); see the phase-diagram section.")
+    sh = res.get("shell")
+    if sh:
+        lines.append(_shell_target(sh["timing"]))
     rg = res.get("regenerate")
     if rg:
         lines.append(f"- `enneper-sym regenerate --check` from a cold process (every derivation "
@@ -309,6 +325,35 @@ def _targets(res) -> list[str]:
                      f"{im['process_s']:.2f} s (target < 1 s: "
                      f"{'met' if first < 1 else 'MISSED'}).")
     return lines
+
+
+def _shell_target(t) -> str:
+    how = (f"{t['seconds']:.1f} s for {t['simulated_s']:g} s simulated, extrapolated linearly "
+           f"to 1 s: ~{t['per_simulated_s']:.0f} s" if t["extrapolated"]
+           else f"{t['per_simulated_s']:.1f} s")
+    return (f"- 1 s of paper-free-aged (theta0 = pi/2) on the shell at {t['rings']} rings "
+            f"({t['dofs']} dofs, dt {t['dt'] * 1e3:g} ms, {t['newton_per_step']:.1f} Newton "
+            f"iterations and {t['lu_per_step']:.2f} factorizations a step): {how} wall "
+            f"(target <= {t['target_s']:g} s: {'met' if t['met'] else 'MISSED'}; statics "
+            f"{t['statics_s']:.1f} s apart; energy balance {t['balance']:.1e}).")
+
+
+def _shell_section(sh, png) -> list[str]:
+    from enneper_sym.bench import shell
+
+    acc = sh["accuracy"]
+    cols = ["rings", "dt", "steps", "f0", "t_relax", "f0_step_error", "t_relax_step_error",
+            "f0_order", "t_relax_order", "balance", "seconds"]
+    mesh = ["rings", "dt", "dofs", "f0", "t_relax", "f0_mesh_error", "t_relax_mesh_error",
+            "balance", "seconds"]
+    limit = acc["limit"]
+    return ["## The shell in time", "", " ".join(shell.__doc__.split("\n\n", 1)[1].split()), "",
+            _shell_target(sh["timing"]), "", f"![shell]({png})", "",
+            f"Against the step ({acc['rings']} rings; the limit dt -> 0: f0 "
+            f"{limit['f0']:.5f} Hz, t_relax {limit['t_relax']:.5f} s):", "",
+            _table(acc["by_step"], cols), "",
+            f"Against the mesh (the Bonnet mode's mesh limit {acc['extrapolated'][0]} Hz, "
+            f"{acc['extrapolated'][1]} s):", "", _table(acc["by_mesh"], mesh), ""]
 
 
 def _trajectory_line(tr) -> str:
@@ -423,6 +468,8 @@ def markdown(res) -> str:
                           "wall (s)", "exit"]), ""]
     if res.get("drive"):
         parts += _drive_section(res["drive"])
+    if res.get("shell"):
+        parts += _shell_section(res["shell"], res.get("shell_png"))
     if res.get("phasediagram"):
         parts += _phasediagram_section(res["phasediagram"], res.get("phasediagram_png"))
     if res.get("codegen"):

@@ -16,16 +16,24 @@ gbar.dq = V(q1, t_m) - V(q0, t_m) exactly. Dotted with dq the step is the energy
     T1 - T0 + [V(q1, t_m) - V(q0, t_m)] = -dq.C(q_m).dq/h   (the dissipated energy),
 
 exact up to the Newton tolerance: :attr:`Solution.balance` accumulates its terms. Newton
-(chord: one LU per step, refreshed when it contracts slowly) on the Jacobian
-(2/h^2) m + H(q_m)/2 + C(q_m)/h, the part of the exact one that dominates (the discrete
-gradient's correction and dC/dq are O(dq) smaller).
+(chord) on the Jacobian (2/h^2) m + H(q_m)/2 + C(q_m)/h, the part of the exact one that
+dominates (the discrete gradient's correction and dC/dq are O(dq) smaller). A Newton
+iteration needs only the forces (grad V and C u, ``force``); the matrices (``jacobian``)
+only when the chord factorizes, which it does at the first step and when the iteration
+contracts slowly (the factorization is kept across steps: the Jacobian changes little from
+one step to the next). The predictor extrapolates the mean rates dq/h of the last three
+steps (a parabola in time: an error O(h^4) in dq, against O(h^2) for the last step's rate).
+Newton stops when the increment is below ``newton_tol`` times the step's max |dq|, on the
+massive and the massless dofs apart (their units differ): 1e-8 leaves the energy balance
+at ~1e-11 relative over 30 steps of the 10-ring shell, 1e-12 of the motion in the state,
+far below the rule's own error (~(omega h)^2/12 per period).
 
 Error estimate: the midpoint rule's local error in q is h^3 q'''/12; q''' from the change
 of the steps' mean accelerations (v1 - v0)/h, on the massive dofs, in the norm
 rms(e / (atol + rtol |q|)). Adaptive (``rtol`` given) or fixed steps (the estimate is still
 reported, ``max_error``). Steps land on the save times.
 
-Why not a compiled template loop: the cost is in the sparse assembly and the sparse LU
+Why not a compiled template loop: the cost is in the element kernels and the sparse LU
 (SuperLU), which the callbacks and SciPy already run in compiled code; the loop does a
 handful of array operations per Newton iteration, and a Numba loop cannot call SciPy's
 factorization.
@@ -48,32 +56,50 @@ from . import (MESSAGES, STATUS_MAX_STEPS, STATUS_NEWTON, STATUS_NONFINITE,
 class SecondOrderSystem:
     """Callbacks of ``m q'' = -grad V(q, t) - C(q) q'`` (no model behind them here).
 
-    ``potential(q, t)`` -> (V, grad V, sparse Hessian); ``energy(q, t)`` -> V;
-    ``damping(q, u)`` -> (D, C u, sparse C) or None (undamped); ``mass``: lumped (n,)."""
+    ``force(q, u, t)`` -> (grad V, C u or None: undamped); ``jacobian(q, t)`` -> (sparse
+    Hessian of V, sparse C or None); ``energy(q, t)`` -> V; ``mass``: lumped (n,)."""
 
     mass: np.ndarray
-    potential: object
+    force: object
+    jacobian: object
     energy: object
-    damping: object = None
     factorize: object = None  # sparse matrix -> object with .solve; default SuperLU
 
 
-def _forces(system, q, u, t):
-    _, grad, hessian = system.potential(q, t)
-    if system.damping is None:
-        return grad, hessian, np.zeros_like(q), None, 0.0
-    d, cu, c = system.damping(q, u)
-    return grad, hessian, cu, c, d
+def _blocks(values, massive):
+    """Each dof's block maximum of ``values``: over the massive dofs, over the massless."""
+    top = values[massive].max(initial=0.0)
+    return np.where(massive, top, values[~massive].max(initial=0.0))
+
+
+PREDICTOR = 3  # steps whose mean rates the predictor extrapolates (a polynomial of degree 2)
+
+
+def _extrapolated(rates, steps, step):
+    """The mean rate of the next step: the polynomial through the last steps' mean rates
+    (at their steps' centres), at the next step's centre (Lagrange)."""
+    centres = -np.cumsum(steps[::-1]) + np.asarray(steps[::-1]) / 2  # newest first
+    target = step / 2
+    out = 0.0
+    for i, rate in enumerate(rates[::-1]):
+        weight = 1.0
+        for j in range(len(rates)):
+            if j != i:
+                weight *= (target - centres[j]) / (centres[i] - centres[j])
+        out = out + weight * rate
+    return out
 
 
 def solve_midpoint(system: SecondOrderSystem, q0, v0, t_span, *, dt, t_eval=None,
-                   rtol=None, atol=1e-9, max_steps=100_000, newton_tol=1e-10,
-                   max_newton=30, metric=None, progress=None) -> Solution:
+                   rtol=None, atol=1e-9, max_steps=100_000, newton_tol=1e-8,
+                   max_newton=30, contraction=0.6, metric=None, progress=None) -> Solution:
     """Integrate from (q0, v0) over ``t_span``. ``dt``: the (first) step; ``rtol``: adaptive
     steps to that tolerance (None: fixed). ``t_eval``: save times (default t1); ``y`` has the
     rows (q, v). ``progress(t)`` after every accepted step. ``newton_tol``: the Newton
-    increment relative to the step's max |dq| (plus the state's roundoff). ``metric``: the discrete gradient's (n,)
-    diagonal (default: the mass, its mean on massless dofs)."""
+    increment relative to the step's max |dq| (plus the state's roundoff), on the massive
+    and the massless dofs apart; ``contraction``: the ratio of successive increments above
+    which the chord factorizes anew. ``metric``:
+    the discrete gradient's (n,) diagonal (default: the mass, its mean on massless dofs)."""
     t0, t1 = (_number("t_span", t) for t in t_span)
     h = _number("dt", dt, low=0, strict=True)
     if rtol is not None:
@@ -94,9 +120,10 @@ def solve_midpoint(system: SecondOrderSystem, q0, v0, t_span, *, dt, t_eval=None
     while k_save < saves.size and saves[k_save] <= t0:
         out_t.append(t0), out_y.append(np.concatenate([q, v])), out_b.append((0.0, 0.0, kinetic0))
         k_save += 1
-    dq_rate = v.copy()  # predictor: the last step's mean velocity
+    rates, steps = [], []  # the mean rates dq/h of the last steps, and their sizes
     accel = None  # the last step's mean acceleration (v1 - v0)/h
     h_last = h
+    lu = None
     nsteps = nrejected = nfev = nlu = 0
     status, max_error = STATUS_SUCCESS, 0.0
     while k_save < saves.size:
@@ -108,13 +135,13 @@ def solve_midpoint(system: SecondOrderSystem, q0, v0, t_span, *, dt, t_eval=None
             status = STATUS_STEP_UNDERFLOW
             break
         tm = t + step / 2
-        dq = step * dq_rate
+        dq = step * (_extrapolated(rates, steps, step) if rates else v)
         energy0 = system.energy(q, tm)
-        floor = 256 * np.finfo(float).eps * np.abs(q).max()
-        lu, converged, rate_bad = None, False, False
+        floor = 256 * np.finfo(float).eps * _blocks(np.abs(q), massive)
+        converged, fresh, refresh = False, False, lu is None
         for it in range(max_newton):
             qm = q + dq / 2
-            grad, hessian, cu, c, _ = _forces(system, qm, dq / step, tm)
+            grad, cu = system.force(qm, dq / step, tm)
             nfev += 1
             energy1 = system.energy(q + dq, tm)
             slack = energy1 - energy0 - grad @ dq
@@ -122,34 +149,43 @@ def solve_midpoint(system: SecondOrderSystem, q0, v0, t_span, *, dt, t_eval=None
             # below the roundoff of the difference the correction is noise: leave it out
             noise = 64 * np.finfo(float).eps * (abs(energy0) + abs(energy1) + abs(grad @ dq))
             gbar = grad + (slack / norm * g * dq if norm > 0 and abs(slack) > noise else 0.0)
-            residual = 2 / step**2 * mass * (dq - step * v) + gbar + cu
+            residual = 2 / step**2 * mass * (dq - step * v) + gbar
+            if cu is not None:
+                residual = residual + cu
             if not np.isfinite(residual).all():
                 break
-            if lu is None or rate_bad:
+            if refresh:
+                lu = None  # one factorization in memory at a time
+                hessian, c = system.jacobian(qm, tm)
                 jac = sps.diags(2 / step**2 * mass) + hessian / 2
                 if c is not None:
                     jac = jac + c / step
-                lu, rate_bad = factorize(jac), False
+                lu, refresh, fresh = factorize(jac), False, True
                 nlu += 1
             delta = lu.solve(-residual)
             dq = dq + delta
-            size, scale = np.abs(delta).max(), np.abs(dq).max()
-            if it and size > 0.5 * previous:
-                rate_bad = True
-            previous = size
-            # relative to the step, above the roundoff of the state
-            if size <= newton_tol * scale + floor:
+            size = np.abs(delta).max()
+            # relative to the step, above the roundoff of the state, massive and massless
+            # dofs apart (their units differ)
+            if (np.abs(delta) <= newton_tol * _blocks(np.abs(dq), massive) + floor).all():
                 converged = True
                 break
+            if it and size > contraction * previous:
+                refresh = True  # slow or diverging: a new factorization at this iterate
+            previous = size
         if not converged:
+            if not fresh and np.isfinite(dq).all():  # first a new factorization, same step
+                lu, refresh = None, True
+                continue
             h = step / 4
             nrejected += 1
+            lu = None
             if h < 1e-12 * max(abs(t1 - t0), 1.0):
                 status = STATUS_NEWTON if np.isfinite(dq).all() else STATUS_NONFINITE
                 break
             continue
-        # the converged step's terms, at its final dq
-        qm = q + dq / 2
+        # the converged step's terms, at its final dq (C u of the last iterate: the
+        # difference is of the order of the last increment)
         energy1 = system.energy(q + dq, tm)
         v_new = np.where(massive, 2 * dq / step - v, dq / step)
         a_new = (v_new - v) / step
@@ -162,15 +198,13 @@ def solve_midpoint(system: SecondOrderSystem, q0, v0, t_span, *, dt, t_eval=None
             h = step * max(0.2, 0.9 * error ** (-1 / 3))
             nrejected += 1
             continue
-        dissipation = 0.0
-        if system.damping is not None:
-            _, cu, _ = system.damping(qm, dq / step)
-            dissipation = cu @ dq  # = 2 D(q_m, dq/h) h
         path += energy1 - energy0
-        dissipated += dissipation
+        if cu is not None:
+            dissipated += cu @ dq  # = 2 D(q_m, dq/h) h
         max_error = max(max_error, error)
         q, v, t = q + dq, v_new, t + step
-        dq_rate, accel, h_last = dq / step, a_new, step
+        rates, steps = (rates + [dq / step])[-PREDICTOR:], (steps + [step])[-PREDICTOR:]
+        accel, h_last = a_new, step
         nsteps += 1
         if rtol is not None:
             h = step * min(2.0, max(0.2, 0.9 * max(error, 1e-10) ** (-1 / 3)))
@@ -188,7 +222,7 @@ def solve_midpoint(system: SecondOrderSystem, q0, v0, t_span, *, dt, t_eval=None
     b = np.array(out_b).reshape(-1, 3)
     return Solution(t=np.array(out_t), y=y, status=status, message=MESSAGES[status],
                     nfev=nfev, nsteps=nsteps, nrejected=nrejected, method="midpoint",
-                    t_final=t, y_final=np.concatenate([q, v]), njev=nfev, nlu=nlu,
+                    t_final=t, y_final=np.concatenate([q, v]), njev=nlu, nlu=nlu,
                     system="second-order",
                     balance={"potential_path": b[:, 0], "dissipated": b[:, 1],
                              "kinetic": b[:, 2], "max_error": max_error})
