@@ -170,8 +170,10 @@ def solve_midpoint(system: SecondOrderSystem, q0, v0, t_span, *, dt, t_eval=None
             if (np.abs(delta) <= newton_tol * _blocks(np.abs(dq), massive) + floor).all():
                 converged = True
                 break
+            if it and size > 10 * previous:
+                break  # diverging: the step again, with a new factorization or shorter
             if it and size > contraction * previous:
-                refresh = True  # slow or diverging: a new factorization at this iterate
+                refresh = True  # slow: a new factorization at this iterate
             previous = size
         if not converged:
             if not fresh and np.isfinite(dq).all():  # first a new factorization, same step
