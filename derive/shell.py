@@ -657,6 +657,7 @@ def derive() -> Derivation:
     ratio, s, kappa = _claims(d, forms)
     _verdicts(d.claims)
     _reduction(d.claims)
+    _driven(d.claims)
     area = sp.sqrt(sym2(REFERENCE_FIRST_FORM).det()) / 2
     d.kernels.append(Kernel(
         "reference_face", (L0, L1, L2), REFERENCE_FIRST_FORM + (area,),
@@ -674,3 +675,49 @@ def derive() -> Derivation:
         "where it is small.", ("ratio",), array=True))
     d.expressions.update(element_energy=energy_of_forms(FORMS)[0], fundamental_forms=forms)
     return d
+
+
+# The reduction under the drive (issue 14, studies (2) and (3)), measured with the runtime
+# (`python -m enneper_sym.shell_study CASE`, benchmarks/shell-study.csv, 5 rings unless
+# stated; `shell_study.quality` for the modes' damping): quoted here.
+# Flapping mode: (rings, f Hz, Kelvin–Voigt t_relax s, Q = pi f t_relax).
+FLAPPING_QUALITY = ((5, 86.4641, 0.0018083, 0.4912), (10, 55.2416, 0.0046212, 0.8020),
+                    (20, 55.1608, 0.0046348, 0.8032))
+BONNET_QUALITY_20 = 3.302  # the Bonnet mode's Q at 20 rings, for comparison
+# flap-x1-5: paper-spinning's magnets (d = 5 cm) turning at the 5-ring mesh's flapping
+# frequency, 1.5 s at dt = 0.5 ms: (pendulum max |theta| rad, shell mean theta over the
+# last second rad, shell's late flapping amplitude mm, max residual mm, crossings).
+FLAP_DRIVE_5 = (86.4641, 0.0898, 0.44, 0.33, 7.1, 0)
+
+
+def _driven(claims):
+    q = "; ".join(f"{n} rings {f:.2f} Hz, t_relax {1e3 * t:.2f} ms, Q {k:.2f}"
+                  for n, f, t, k in FLAPPING_QUALITY)
+    fine = FLAPPING_QUALITY[-1][3]
+    claims.append(paper_claim(
+        "shell.flapping_quality", SECTION,
+        "the flapping mode is a standing wave a periodic drive can pump: underdamped with a "
+        "resonant gain Q = pi f t_relax above 1 under the sheet's own Kelvin–Voigt damping "
+        "(paper-free-aged's tau; 1 = yes)",
+        sp.Integer(1), sp.Integer(int(fine > 1)), expect="differs",
+        because=f"model's verdict: Q = {fine:.2f} converged in the mesh ({q}); the Bonnet "
+        f"mode's Q is {BONNET_QUALITY_20} at 20 rings. The viscosity that gives the Bonnet "
+        "mode t_relax ~ 1/6 s damps a membrane mode at 55 Hz in 4.6 ms (dissipation ~ "
+        "tau omega^2): a drive at its frequency gets no resonant gain, so flapping that "
+        "'emerged at high frequencies' is not a resonance of this sheet",
+        paper_text="a flapping mode ... resemblance to a standing wave"))
+    f, pendulum, offset, flapping, residual, crossings = FLAP_DRIVE_5
+    claims.append(paper_claim(
+        "shell.flapping_drive_spinning", SECTION,
+        "a drive at the flapping mode's frequency makes the flapping couple to the Bonnet "
+        "isometry and induces spinning (1 = the shell spins)",
+        sp.Integer(1), sp.Integer(int(crossings >= 2)), expect="differs",
+        because=f"model's verdict at 5 rings (the only mesh run so far; its flapping mode "
+        f"is at {f} Hz, 55 Hz converged): driven at {f} Hz with d = 5 cm the shell stays "
+        f"bounded ({crossings} crossings over the top in 1.5 s), its flapping amplitude "
+        f"steady at {flapping} mm, but its Bonnet angle settles {offset} rad off the "
+        f"preferred one, where the pendulum of the same drive stays within {pendulum} rad: "
+        "a rectified (time-averaged) force of the fast local response near the magnet "
+        f"(non-isometric residual up to {residual} mm), which the pendulum cannot have; "
+        "mesh dependence not yet checked",
+        paper_text="can couple to the Bonnet isometry, inducing spinning modes"))

@@ -293,3 +293,44 @@ def orientation_angle(theta, c, R, r_edge, camera_height=None, order=1):
     return orientation_of(float(c), float(R), float(r_edge),
                           None if camera_height is None else float(camera_height),
                           int(order))(theta)
+
+
+def surface_moments(X, faces, camera_height=None):
+    """Area, centroid (x, y) and covariance (xx, yy, xy) of the top-view silhouette of a
+    triangulated surface, lab vertex positions ``X`` (..., N, 3), for each leading index.
+
+    The central projection of a flat triangle is the triangle of its projected vertices, so
+    the moments are the projected triangles' exact ones (int x x^T dA = A/12 (sum v v^T +
+    s s^T), s the vertex sum), valid while the projection does not fold (checked: all signed
+    areas of one sign). The polyhedral counterpart of :func:`silhouette_moments`."""
+    X = np.asarray(X, float)
+    if camera_height is not None and np.any(X[..., 2] >= camera_height):
+        raise CameraBelowPlate(f"the camera ({camera_height:g} m) is not above the plate "
+                               f"(which reaches z = {X[..., 2].max():.3g} m)")
+    p = camera.project(X, camera_height)[..., faces, :]  # (..., M, 3, 2)
+    e1, e2 = p[..., 1, :] - p[..., 0, :], p[..., 2, :] - p[..., 0, :]
+    signed = 0.5 * (e1[..., 0] * e2[..., 1] - e1[..., 1] * e2[..., 0])
+    if np.any(signed > 0) and np.any(signed < 0):
+        raise FoldedSilhouette("the top view folds over: its silhouette is not a simple "
+                               "projection")
+    a = np.abs(signed)
+    area = a.sum(-1)
+    s = p.sum(-2)
+    centroid = (a[..., None] * s).sum(-2) / (3 * area[..., None])
+    pairs = ((0, 0), (1, 1), (0, 1))
+    second = np.stack([(a * ((p[..., i] * p[..., j]).sum(-1) + s[..., i] * s[..., j])).sum(-1)
+                       for i, j in pairs], -1) / (12 * area[..., None])
+    cov = second - np.stack([centroid[..., i] * centroid[..., j] for i, j in pairs], -1)
+    return area, centroid, cov
+
+
+def surface_orientation(X, faces, camera_height, start=0.0):
+    """The orientation angle (rad) of a triangulated surface's silhouette at each leading
+    index of ``X`` (T, N, 3): its second-moment ellipse's major axis, unwrapped (pi-periodic)
+    along the series from the branch nearest ``start`` (e.g. :func:`orientation_angle` of
+    the Bonnet angle fitted to the first configuration)."""
+    _, _, cov = surface_moments(X, faces, camera_height)
+    cov = np.atleast_2d(cov)
+    doubled = np.unwrap(np.arctan2(2 * cov[:, 2], cov[:, 0] - cov[:, 1]))
+    angle = 0.5 * doubled
+    return angle + np.pi * np.round((start - angle[0]) / np.pi)

@@ -101,6 +101,8 @@ def _run_shell(sc, out, args) -> int:
         print(f"{sc.name} (shell, {summary['rings']} rings): final theta "
               f"{summary['final_theta']:.6g} rad, max residual {summary['max_residual_m']:.3g} m, "
               f"energy balance {summary['energy_balance']:.2g} ({summary['message']})")
+        for note in summary["notes"]:
+            print(f"  note: {note}")
         print(f"wrote {', '.join(written)} to {out}")
     return 0 if result["success"] else 1
 
@@ -313,13 +315,24 @@ def render(args) -> int:
         return _refused(f"--resolution {args.resolution}: an MP4 (H.264, 4:2:0) needs an even "
                         "number of pixels")
     try:
-        if source.is_dir():  # a folder written by `enneper-sym run`
+        shell = None
+        if source.is_dir() and (source / "shell.npz").exists():  # a shell run's folder
+            try:
+                shell = dict(np.load(source / "shell.npz"))
+                t = shell["t"]
+            except (OSError, KeyError, ValueError) as err:
+                return _refused(f"{source}/shell.npz: not a shell run's positions ({err})")
+        if shell is None and source.is_dir():  # a folder written by `enneper-sym run`
             try:
                 data = np.load(source / "timeseries.npz")
                 t, theta, omega = data["t"], data["theta"], data["omega"]
             except (OSError, KeyError, ValueError) as err:
                 return _refused(f"{source}: not a run folder (timeseries.npz with t, theta, "
                                 f"omega: {err})")
+        if shell is not None:  # the run recorded its camera; nothing to load
+            name, height = str(shell["scene"]), float(shell["camera_height"])
+            height, where = (None if np.isnan(height) else height), f"{source}/shell.npz"
+        elif source.is_dir():
             name = args.scene
             if name is None:
                 try:
@@ -338,24 +351,29 @@ def render(args) -> int:
                       f"({run.solution.message}); nothing written", file=sys.stderr)
                 return 1
             t, theta, omega = run.t, run.theta, run.solution.y[1]
+        if shell is None:
+            name, height, where = sc.name, sc.observables["camera_height"], sc.source
     except scene.SceneError as err:
         return _refused(err)
     rings = args.mesh or (footage.TOP_RINGS if args.camera == "top" else footage.PERSPECTIVE_RINGS)
-    height = sc.observables["camera_height"]
     view = footage.TopView(args.resolution, args.blur, args.noise, args.shading == "normal",
                            args.seed)
-    out = Path(args.out or f"out/{sc.name}-{args.camera}")
+    out = Path(args.out or f"out/{name}-{args.camera}")
     try:
-        film = footage.of_trajectory(sc.sheet, sc.name, t, theta, omega, args.fps, height,
-                                     rings)
+        if shell is not None:
+            film = footage.of_shell(name, t, shell["theta"], shell["positions"],
+                                    shell["faces"], shell["marker"], args.fps, height)
+        else:
+            film = footage.of_trajectory(sc.sheet, sc.name, t, theta, omega, args.fps,
+                                         height, rings)
         if len(film.t) < 2:
             return _refused(f"--fps {args.fps}: fewer than two frames in {t[-1] - t[0]:g} s")
         written = footage.write(film, out, camera_view=args.camera, fmt=args.format,
                                 frames=args.frames, view=view, progress=not args.quiet,
                                 source=str(source))
     except ValueError as err:  # the camera model: a camera not above the plate
-        return _refused(f"{sc.source}: observables.camera_height: {err}")
-    print(f"{sc.name}: {len(film.t)} frames at {film.fps:g} fps ({args.camera} camera"
+        return _refused(f"{where}: observables.camera_height: {err}")
+    print(f"{name}: {len(film.t)} frames at {film.fps:g} fps ({args.camera} camera"
           + (f", {height:g} m above the mount" if height else ", orthographic") + ")")
     print(f"wrote {', '.join(written)} to {out}")
     return 0

@@ -196,3 +196,15 @@ def disk(rings: int, r_edge: float, r_inner: float = 0.0) -> DiskMesh:
     return DiskMesh(rings, float(r_edge), float(r_inner), np.array(r), np.array(phi),
                     np.array(ring, dtype=np.int64), faces, edges, interior, boundary,
                     element_edges, element_sense)
+
+
+def capped(mesh: DiskMesh) -> np.ndarray:
+    """The faces of the whole plate's top view: the mesh's faces and, on an annulus, a fan
+    over the clamp's hole from its inner circle to one more vertex (index n_vertices, the
+    hole's centre, placed by the caller). The silhouette of a surface that does not fold
+    in projection is bounded by its edge alone, so how the hole is filled does not matter."""
+    if mesh.r_inner == 0:
+        return mesh.faces
+    circle = np.flatnonzero(mesh.ring == 0)  # in increasing angle
+    fan = np.stack([circle, np.roll(circle, -1), np.full(circle.size, mesh.n_vertices)], 1)
+    return np.concatenate([mesh.faces, fan])

@@ -86,6 +86,31 @@ def of_trajectory(sheet, name, t, theta, omega, fps, camera_height, rings=TOP_RI
     return Footage(name, times, disk.faces, points, marker, camera_height, truth)
 
 
+def of_shell(name, t, theta, positions, faces, marker, fps, camera_height):
+    """Footage of a shell run (``enneper-sym run`` of a model = "shell" scene): its vertex
+    positions (T, N, 3) at times ``t``, linearly interpolated to the frame times (exact at
+    the samples; frames finer than the run's output step interpolate the motion linearly).
+    Truth: the run's Bonnet angle (interpolated) and the camera's orientation of the
+    filmed vertices themselves (:func:`analysis.surface_orientation`)."""
+    times = frame_times(t[0], t[-1], fps)
+    k = np.clip(np.searchsorted(t, times, side="right") - 1, 0, len(t) - 2)
+    w = ((times - t[k]) / (t[k + 1] - t[k]))[:, None, None]
+    positions = np.asarray(positions, float)
+
+    def points(j):
+        return (1 - w[j]) * positions[k[j]] + w[j] * positions[k[j] + 1]
+
+    truth = {"t": times, "theta": np.interp(times, t, theta)}
+    if camera_height is not None:
+        from . import analysis
+
+        frames = np.array([points(j) for j in range(times.size)])
+        start = analysis.surface_orientation(positions[:1], faces, camera_height)[0]
+        truth["orientation"] = analysis.surface_orientation(frames, faces, camera_height,
+                                                            start)
+    return Footage(name, times, faces, points, int(marker), camera_height, truth)
+
+
 @dataclass(frozen=True)
 class TopView:
     """The overhead camera's rendering choices."""

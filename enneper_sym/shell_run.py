@@ -6,7 +6,10 @@ equilibrium moved along the family to the scene's ``state.theta`` (at the rate
 ``mesh.dt`` (:mod:`enneper_sym.shell_dynamics`); only the effects the scene calls for
 enter (damping: the Kelvin–Voigt dissipation; magnet: the dipole on its face). Written:
 ``timeseries.csv`` (t, the Bonnet angle, the non-isometric residual, the flapping
-amplitude, the energy balance's terms), ``summary.json``.
+amplitude, the energy balance's terms, and with ``observables.orientation`` the camera's
+orientation angle of the vertices' silhouette), ``summary.json``, and ``shell.npz`` (t, the
+vertex positions as float32, the faces with the clamp's hole capped, the edge vertex at
+phi = 0) for ``enneper-sym render``.
 """
 
 from __future__ import annotations
@@ -18,11 +21,11 @@ from pathlib import Path
 
 import numpy as np
 
-from . import machine
+from . import analysis, machine
 from . import modes as normal_modes
 from . import shell_dynamics as sd
 from .engine import placement
-from .mesh import disk
+from .mesh import capped, disk
 from .output import staged
 from .scene import Scene, SceneError
 from .shell import Shell
@@ -88,15 +91,27 @@ def simulate(sc: Scene, progress: bool = True) -> dict:
     flapping = normal_modes.spectrum(shell, 8, statics=statics, until="flapping").find(
         "flapping")
     theta, residual, amplitude, guess = [], [], [], theta0
-    for q in run.q:
-        x = shell.positions(q)
+    positions = np.array([shell.positions(q) for q in run.q])
+    for x in positions:
         guess, r = sd.bonnet_angle(shell, x, guess)
         theta.append(guess), residual.append(r)
         amplitude.append(sd.flapping_amplitude(shell, x, guess, flapping)
                          if flapping is not None else math.nan)
+    faces = capped(shell.mesh)
+    seen = silhouette_points(shell.mesh, positions)
+    columns, orientation, notes = COLUMNS, None, []
+    height = sc.observables["camera_height"]
+    if sc.observables["orientation"]:
+        start = analysis.orientation_angle(sheet.preferred_angle + theta[0], sheet.c, sheet.R,
+                                           sheet.r_edge, height, sheet.order)[0]
+        try:
+            orientation = analysis.surface_orientation(seen, faces, height, start)
+            columns = COLUMNS + ("orientation",)
+        except (analysis.FoldedSilhouette, analysis.CameraBelowPlate) as err:
+            notes.append(f"no orientation angle: {err}")  # the run itself stands
     series = dict(t=run.t, theta=np.array(theta), residual=np.array(residual),
                   flapping=np.array(amplitude), kinetic=run.kinetic, elastic=run.elastic,
-                  dissipated=run.dissipated, work=run.work)
+                  dissipated=run.dissipated, work=run.work, orientation=orientation)
     total = run.kinetic + run.elastic + run.dissipated - run.work
     sol = run.solution
     summary = {"scene": sc.name, "model": "shell", "rings": m["rings"],
@@ -108,19 +123,39 @@ def simulate(sc: Scene, progress: bool = True) -> dict:
                "max_abs_flapping_m": float(np.nanmax(np.abs(amplitude)))
                if flapping is not None else None,
                "flapping_hz": flapping.frequency if flapping is not None else None,
+               "notes": notes,
                "energy_balance": float(np.abs(total - total[0]).max()
                                        / max(abs(total[0]), 1e-300))}
-    return {"series": series, "summary": summary, "success": sol.success}
+    marker = int(np.flatnonzero((shell.mesh.ring == shell.mesh.levels)
+                                & (shell.mesh.phi == 0))[0])
+    return {"series": series, "columns": columns, "summary": summary,
+            "success": sol.success, "positions": seen, "faces": faces, "marker": marker,
+            "camera_height": height}
+
+
+def silhouette_points(mesh, positions):
+    """Vertex positions (..., N, 3) with the clamp's centre appended on an annulus (the
+    mean of its inner circle, the apex of :func:`mesh.capped`'s fan)."""
+    if mesh.r_inner == 0:
+        return positions
+    centre = positions[..., mesh.ring == 0, :].mean(-2, keepdims=True)
+    return np.concatenate([positions, centre], -2)
 
 
 def write(result: dict, directory: Path) -> list[str]:
     with staged(Path(directory)) as tmp:
         with open(tmp / "timeseries.csv", "w", newline="") as handle:
             writer = csv.writer(handle)
-            writer.writerow(COLUMNS)
+            writer.writerow(result["columns"])
             series = result["series"]
-            for row in zip(*(series[c] for c in COLUMNS)):
+            for row in zip(*(series[c] for c in result["columns"])):
                 writer.writerow([f"{v:.12g}" for v in row])
+        np.savez_compressed(tmp / "shell.npz", t=series["t"], theta=series["theta"],
+                            positions=result["positions"].astype(np.float32),
+                            faces=result["faces"], marker=result["marker"],
+                            scene=result["summary"]["scene"],
+                            camera_height=np.nan if result["camera_height"] is None
+                            else result["camera_height"])
         (tmp / "summary.json").write_text(json.dumps(result["summary"], indent=2) + "\n")
         names = sorted(p.name for p in tmp.iterdir())
     return names

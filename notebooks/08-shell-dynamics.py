@@ -86,3 +86,146 @@ right.set_ylabel("t_relax (s)")
 fig.tight_layout()
 fig.savefig("08-reduction-convergence.png", dpi=120)
 plt.show()
+
+# %% [markdown]
+# ## Driven: the shell against the pendulum
+#
+# The paper's driven scenes as shells: `paper-bounded` (f = 1 Hz, d = 7 cm) and
+# `paper-spinning` (f = 4 Hz, d = 5 cm), the sheet magnet's dipole on its face of the mesh
+# (`shell_dynamics.Magnet`, the generated `dipole_face`), against `enneper-sym run` of the
+# same scene as the pendulum. Both are classified alike from their Bonnet angles after the
+# scene's transient (`analysis.regime`: two crossings over the top; the locking ratio's
+# least-squares slope over pi f). Then the drive near the flapping mode: at the studies'
+# mesh (5 rings) the mode is at 86.5 Hz (55 Hz converged, `shell.flapping_frequency`), so
+# the drive is set to the mesh's own mode, half and a third of it, and twice it (the
+# parametric resonance), at d = 5 cm with a step of 0.5 ms (~23 per flapping period);
+# and the paper's 1-6 Hz at d = 4 cm, its "small d". The shell runs are expensive (5 rings:
+# ~0.1 s per step), so they were run once, by `python -m enneper_sym.shell_study CASE`,
+# into `benchmarks/shell-study.csv` (one row per case, both models) and
+# `benchmarks/shell-study-series.csv` (the shell's Bonnet angle every 10 ms, the flapping
+# amplitude and the non-isometric residual as their envelopes over each 10 ms); the
+# pendulum runs here.
+
+# %%
+import csv
+from collections import defaultdict
+
+from enneper_sym import shell_study
+
+cases = {r["case"]: r for r in csv.DictReader(open(shell_study.TABLE))}
+series = defaultdict(lambda: defaultdict(list))
+for r in csv.DictReader(open(shell_study.SERIES)):
+    for key in ("t", "theta", "flapping_envelope_m", "residual_max_m"):
+        series[r["case"]][key].append(float(r[key]))
+series = {k: {key: np.array(v) for key, v in s.items()} for k, s in series.items()}
+print(f"{'case':<14}{'f (Hz)':>9}{'d (cm)':>8}  {'pendulum':<22}{'shell':<22}"
+      f"{'max flapping':>13}{'max residual':>13}")
+for label, r in cases.items():
+    pend = f"{r['pendulum_regime']} {float(r['pendulum_ratio']):+.3f}"
+    shel = f"{r['shell_regime']} {float(r['shell_ratio']):+.3f}"
+    print(f"{label:<14}{float(r['f_hz']):9.3f}{100 * float(r['d_m']):8.1f}  {pend:<22}"
+          f"{shel:<22}{1e3 * float(r['shell_max_flapping_m']):10.3f} mm"
+          f"{1e3 * float(r['shell_max_residual_m']):10.3f} mm")
+
+# %%
+shown = [c for c in ("bounded-5", "spinning-5") if c in series]
+if shown:  # the paper's scenes, once their shell runs are in the table
+    fig, axes = plt.subplots(len(shown), 1, figsize=(8, 2.8 * len(shown)), squeeze=False)
+    for ax, label in zip(axes[:, 0], shown):
+        r = cases[label]
+        ref = shell_study.pendulum(r["scene"], shell_study.CASES[label]()[3])
+        ax.plot(ref["t"], ref["theta"], color="k", lw=0.8, label="pendulum")
+        ax.plot(series[label]["t"], series[label]["theta"], color="C0", label="shell (5 rings)")
+        ax.axvline(float(r["transient_s"]), color="grey", ls=":")
+        ax.set_title(f"{r['scene']}: f = {float(r['f_hz']):g} Hz, d = {100 * float(r['d_m']):g} cm")
+        ax.set_ylabel("Bonnet angle (rad)")
+        ax.legend(loc="upper left", fontsize=8)
+    axes[-1, 0].set_xlabel("t (s)")
+    fig.tight_layout()
+    fig.savefig("08-driven.png", dpi=120)
+    plt.show()
+
+# %% [markdown]
+# The cases whose shell run had finished when this was committed are the rows above; the
+# rest (`spinning-5`, `bounded-5`, `low-*-d4-5`, `flap-x1-10`) are reproduced by
+# `python -m enneper_sym.shell_study CASE`. A 5-ring shell step costs ~0.1 s of CPU
+# (more in the spinning case, where Newton needs more iterations), so 10 s of
+# `paper-spinning` is ~1 h on the shared machine.
+#
+# **The camera sees the shell.** The `orientation` column of a shell run is the camera
+# model applied to the shell's own vertices (`analysis.surface_orientation`: exact moments
+# of the projected triangles, the clamp's hole capped). On the family it is the pendulum's
+# `analysis.orientation_angle` to round-off at 5 rings (tests/test_shell_run.py): without a
+# fold the silhouette is bounded by the edge alone. Off the family the two differ, and the
+# difference is the camera's view of the non-isometric part.
+
+# %%
+from enneper_sym import analysis, geometry, mesh, shell_run
+from enneper_sym.shell import CLAMP_RADIUS
+
+angles = sheet.preferred_angle + np.linspace(-0.5, 0.5, 5)
+pinhole = 0.4
+m5 = mesh.disk(5, sheet.r_edge, CLAMP_RADIUS)
+X5 = shell_run.silhouette_points(m5, geometry.surface(m5.r[None], m5.phi[None],
+                                                      angles[:, None], sheet.c, sheet.R,
+                                                      order=sheet.order))
+smooth, _ = analysis.orientation_angle(angles, sheet.c, sheet.R, sheet.r_edge, pinhole,
+                                       sheet.order)
+polyhedral = analysis.surface_orientation(X5, mesh.capped(m5), pinhole, smooth[0])
+print("orientation on the family, 5-ring shell minus camera model (rad):",
+      np.abs(polyhedral - smooth).max())
+
+# %%
+flap = [c for c in cases if c.startswith("flap-")]
+low = [c for c in cases if c.startswith("low-")]
+fig, (left, right) = plt.subplots(1, 2, figsize=(10, 3.5))
+for label in flap:
+    s = series[label]
+    left.plot(s["t"], 1e3 * s["flapping_envelope_m"],
+              label=f"{label}: {float(cases[label]['f_hz']):.1f} Hz")
+left.set_xlabel("t (s)")
+left.set_ylabel("|flapping| over 10 ms (mm)")
+left.set_title("drive near the flapping mode (d = 5 cm)")
+left.legend(fontsize=8)
+for label in flap:
+    s = series[label]
+    ref = shell_study.pendulum(cases[label]["scene"], shell_study.CASES[label]()[3])
+    right.plot(s["t"], s["theta"], label=f"shell, {label}")
+    right.plot(ref["t"], ref["theta"], lw=0.8, label=f"pendulum, {label}")
+right.set_xlabel("t (s)")
+right.set_ylabel("Bonnet angle (rad)")
+right.set_title("the same drives: Bonnet angle")
+right.legend(fontsize=8)
+fig.tight_layout()
+fig.savefig("08-flapping-drive.png", dpi=120)
+plt.show()
+if low:  # the paper's 1-6 Hz at d = 4 cm, once their shell runs are in the table
+    fig, ax = plt.subplots(figsize=(8, 3))
+    for label in low:
+        ax.plot(series[label]["t"], series[label]["theta"],
+                label=f"{float(cases[label]['f_hz']):g} Hz")
+    ax.set(xlabel="t (s)", ylabel="shell's Bonnet angle (rad)",
+           title="1-6 Hz at d = 4 cm (shell, 5 rings)")
+    ax.legend(fontsize=8)
+    fig.savefig("08-small-d.png", dpi=120)
+    plt.show()
+
+# %% [markdown]
+# **Near the flapping mode the shell contradicts the paper's picture.** Under the sheet's
+# own Kelvin–Voigt damping (the viscosity that gives the Bonnet mode its t_relax ~ 1/6 s)
+# the flapping mode is barely underdamped: t_relax = 4.6 ms at 55 Hz, a quality factor
+# Q = pi f t_relax = 0.80 at 10 and 20 rings (0.49 at 5 rings, where the mode sits at
+# 86 Hz), against 3.3 for the Bonnet mode (`shell_study.quality`; ledger
+# `shell.flapping_quality`). The dissipation of a mode grows as tau omega^2, so a drive at
+# its frequency gets no resonant gain: the flapping amplitude does not grow, it follows the
+# drive (left: steady at 0.33 mm after ~50 ms at 5 rings). Nor does it induce spinning:
+# the Bonnet angle stays bounded, no crossing over the top. What the shell does that the
+# pendulum cannot is shown by the same run's Bonnet angle: it settles 0.44 rad off the
+# preferred angle and stays there (the pendulum of the same drive stays within 0.09 rad),
+# a rectified force of the fast, non-isometric response near the magnet (residual up to
+# 7 mm), ledger `shell.flapping_drive_spinning`. That is at 5 rings only, whose flapping
+# mode is not yet converged; the 10-ring run (`flap-x1-10`) checks it. With our Y = 1 MPa
+# estimate no drive in the paper's 1-6 Hz reaches the flapping mode or its 2:1 tongue
+# (ledger `shell.flapping_frequency`), so the paper's flapping at "high frequencies" is not
+# this sheet's linear resonance; a much softer modulus (~80 times) or a different
+# mechanism would be needed, and the model does not tune either to match.

@@ -35,7 +35,8 @@ FIGURES = {
                            "06-frequency-vs-aging.png", "06-mesh-convergence.png"],
     "07-footage.py": ["07-frames.png", "07-tracking.png", "07-fit.png", "07-round-trip.png",
                       "07-spinning.png"],
-    "08-shell-dynamics.py": ["08-free-release.png", "08-reduction-convergence.png"],
+    "08-shell-dynamics.py": ["08-free-release.png", "08-reduction-convergence.png",
+                             "08-flapping-drive.png"],
 }
 
 

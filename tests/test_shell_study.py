@@ -1,0 +1,35 @@
+"""The reduction under the drive (enneper_sym.shell_study) on the smallest mesh."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from enneper_sym import shell_study
+
+
+def test_a_case_is_the_same_scene_in_both_models():
+    sets = shell_study._drive(12.0, d=0.04, duration=0.2, transient=0.05)
+    pendulum = shell_study.load("paper-spinning", sets)
+    shell = shell_study.load("paper-spinning", sets, model="shell")
+    assert (pendulum.model, shell.model) == ("pendulum", "shell")
+    assert pendulum.effects == shell.effects and pendulum.sheet == shell.sheet
+    assert shell.effects["magnet"]["f"] == 12.0 and shell.effects["magnet"]["d"] == 0.04
+
+
+def test_a_driven_case_on_the_smallest_mesh():
+    """A short driven run of both models at 3 rings: the shell's energy balance closes, its
+    locking ratio is the least-squares slope of its Bonnet angle over pi f (numpy's polyfit
+    here), and the decimated series' envelopes bound every sample."""
+    sets = shell_study._drive(4.0, duration=0.06, transient=0.0) + ["time.output_step=0.002"]
+    row, series = shell_study.case("tiny", "paper-spinning", 3, 2e-3, sets)
+    assert row["shell_status"] == 0 and row["shell_energy_balance"] < 1e-9
+    assert row["pendulum_regime"] == row["shell_regime"] == "bounded"  # 60 ms: no turn yet
+    slope = np.polyfit(series["t"], series["theta"], 1)[0]
+    assert math.isclose(row["shell_ratio"], slope / (math.pi * 4.0), rel_tol=1e-9)
+    rows = list(shell_study.decimated(series, step=0.01))
+    assert len(rows) == math.ceil(series["t"].size / 5)
+    envelope = np.array([r[2] for r in rows])
+    assert np.all(np.repeat(envelope, 5)[:series["t"].size] >= np.abs(series["flapping"]))
+    assert envelope.max() == np.abs(series["flapping"]).max() == row["shell_max_flapping_m"]
