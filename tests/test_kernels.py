@@ -1,11 +1,13 @@
 """Every emitted kernel equals its derivation record, evaluated independently by lambdify.
 
-The derivations run once here (in parallel processes, as `regenerate` runs them); what they
-emit is compared with generated/ (the byte-identity check at this run's hash seed; another
-seed runs in tests/test_pipeline.py), and every kernel of every module is evaluated at random
-points against a lambdify of the record's expressions (SymPy's NumPy printer, stages as
-assignments in order), without CSE, the cancellation-free rewrite or the generator's printer:
-what the generator adds must not change the values beyond roundoff.
+The derivations run once here, in parallel processes as `regenerate` runs them, under a
+fixed PYTHONHASHSEED of their own: what they emit is compared byte for byte with generated/,
+which `regenerate` wrote under whatever seed it had (byte-identical output across seeds).
+Every kernel of every module is evaluated at random points against a lambdify of the
+record's expressions (SymPy's NumPy printer, stages as assignments in order), without CSE,
+the cancellation-free rewrite or the generator's printer: what the generator adds must not
+change the values beyond roundoff. A worker that runs one derivation's kernel test alone
+(tests/conftest.py sends the shell's to the worker of the shell tests) derives just that one.
 """
 
 from __future__ import annotations
@@ -25,13 +27,36 @@ GENERATED = Path(build.__file__).resolve().parents[1] / "generated"
 POINTS = 12
 
 
+ANOTHER_HASH_SEED = "4242"
+
+
+class Derived:
+    """The derivations' outcomes (``build._run(name, keep=True)``), run when first asked for."""
+
+    def __init__(self):
+        self.outcomes = {}
+
+    def every(self) -> dict:
+        missing = [n for n in DERIVATIONS if n not in self.outcomes]
+        if missing:  # spawned processes: the seed applies to them
+            with pytest.MonkeyPatch.context() as patch:
+                patch.setenv("PYTHONHASHSEED", ANOTHER_HASH_SEED)
+                self.outcomes.update(build.run_all(missing, workers=2, keep=True))
+        return {n: self.outcomes[n] for n in DERIVATIONS}
+
+    def record(self, name):
+        if name not in self.outcomes:
+            self.outcomes[name] = build._run(name, keep=True)
+        return self.outcomes[name][4]
+
+
 @pytest.fixture(scope="module")
-def results():
-    return build.run_all(list(DERIVATIONS), keep=True)
+def derived():
+    return Derived()
 
 
-def test_emitted_files_are_the_committed_ones(results):
-    files = build.build(report=lambda _: None, results=results)
+def test_emitted_files_are_the_committed_ones(derived):
+    files = build.build(report=lambda _: None, results=derived.every())
     assert build.check(GENERATED, files, complete=True) == []
 
 
@@ -78,8 +103,8 @@ def _call(module, kernel, values):
 
 
 @pytest.mark.parametrize("name", sorted(DERIVATIONS))
-def test_every_kernel_equals_lambdify_of_its_record(results, name):
-    record = results[name][4]
+def test_every_kernel_equals_lambdify_of_its_record(derived, name):
+    record = derived.record(name)
     if not record.kernels:
         pytest.skip(f"{name} emits no kernels")
     module = importlib.import_module(f"enneper_sym.generated.{name}")
@@ -101,10 +126,10 @@ def test_every_kernel_equals_lambdify_of_its_record(results, name):
         assert worst < 1e-11, (kernel.name, worst)
 
 
-def test_the_bench_lambdifies_the_derived_pendulum_rhs(results):
+def test_the_bench_lambdifies_the_derived_pendulum_rhs(derived):
     """bench/alternatives lambdifies the dynamics derivation's equation-of-motion step alone
     (the whole derivation takes tens of seconds): the same expressions as its kernel."""
     from enneper_sym.bench import alternatives
 
-    kernel = next(k for k in results["dynamics"][4].kernels if k.name == "pendulum_rhs")
+    kernel = next(k for k in derived.record("dynamics").kernels if k.name == "pendulum_rhs")
     assert alternatives.pendulum_expressions() == (tuple(kernel.args), tuple(kernel.outputs))

@@ -43,11 +43,6 @@ def test_every_notebook_is_listed():
     assert sorted(p.name for p in NOTEBOOKS.glob("[0-9][0-9]-*.py")) == sorted(FIGURES)
 
 
-# Notebooks that still force the Agg backend (so show nothing inline); remove a name when
-# its notebook no longer does.
-FORCES_AGG = {"06-normal-modes.py"}
-
-
 @pytest.mark.parametrize("name", sorted(FIGURES))
 def test_notebook_runs_and_saves_its_figures(name, tmp_path, monkeypatch):
     notebook = jupytext.read(NOTEBOOKS / name)
@@ -61,5 +56,4 @@ def test_notebook_runs_and_saves_its_figures(name, tmp_path, monkeypatch):
         assert path.stat().st_size > 1000, f"{name} saved an empty {figure}"
     shown = sum("image/png" in output.get("data", {}) for cell in notebook.cells
                 for output in cell.get("outputs", ()))
-    if name not in FORCES_AGG:
-        assert shown >= len(FIGURES[name]), f"{name} shows {shown} figures inline"
+    assert shown >= len(FIGURES[name]), f"{name} shows {shown} figures inline"

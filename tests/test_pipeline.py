@@ -19,16 +19,6 @@ GENERATED = Path(build.__file__).resolve().parents[1] / "generated"
 CLI = [sys.executable, "-m", "enneper_sym.cli"]
 
 
-def test_regenerate_check_is_clean_under_another_hash_seed():
-    """Byte-identical output: the committed files equal what a fresh run derives, here
-    under a fixed PYTHONHASHSEED (tests/test_kernels.py checks this run's own seed)."""
-    env = {**os.environ, "PYTHONHASHSEED": "4242"}
-    done = subprocess.run(CLI + ["regenerate", "--check"], env=env, capture_output=True,
-                          text=True, timeout=600)
-    assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-3000:]
-    assert "up to date" in done.stdout
-
-
 @pytest.fixture(scope="module")
 def geometry_files():
     return build.build(["geometry_n1"], report=lambda _: None)
