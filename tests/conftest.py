@@ -15,7 +15,8 @@ from __future__ import annotations
 import pytest
 
 GROUPS = {
-    "shell": {"test_plate.py", "test_shell.py", "test_shell_dynamics.py", "test_shell_run.py"},
+    "shell": {"test_plate.py", "test_shell.py", "test_shell_dynamics.py", "test_shell_run.py",
+              "test_shell_study.py"},
     "sweep": {"test_bench.py", "test_drive_table.py", "test_sweep.py"},
 }
 SHELL_NOTEBOOKS = ("06-", "08-")
