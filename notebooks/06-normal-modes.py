@@ -36,6 +36,7 @@ import csv
 from pathlib import Path
 
 import matplotlib.pyplot as plt
+from IPython.display import Image, display
 import numpy as np
 
 from enneper_sym import modes, plots
@@ -71,9 +72,11 @@ bonnet, flapping = spectrum.find("Bonnet"), spectrum.find("flapping")
 print(f"Bonnet {bonnet.frequency:.4f} Hz, flapping {flapping.frequency:.4f} Hz "
       f"({flapping.frequency / bonnet.frequency:.1f} x)")
 plots.mode_shape(spectrum, spectrum.modes.index(bonnet), "06-bonnet-mode.png")
+display(Image("06-bonnet-mode.png"))  # the figure is made outside pyplot: show the saved one
 
 # %%
 plots.mode_shape(spectrum, spectrum.modes.index(flapping), "06-flapping-mode.png")
+display(Image("06-flapping-mode.png"))
 
 # %% [markdown]
 # ## Is the zero mode the softest? It depends on the clamp
