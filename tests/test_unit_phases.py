@@ -245,4 +245,4 @@ def test_dipole_torque_at_hard_points_against_mpmath(moment):
             args = [mpmath.mpf(float(v)) for v in (theta, t, *p)]
             err = abs(mpmath.mpf(got) - exact(*args))
             worst = max(worst, float(err / (scale(*args) * U)))
-    assert worst <= 16, worst  # observed: see the report
+    assert worst <= 16, worst  # observed 1e-3 (normal); libm of a rounded 2 pi f t: 1.6e6
