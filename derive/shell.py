@@ -381,10 +381,11 @@ def dissipation_of_rates(rates):
                               + h**3 / 24 * viscous(sym2(rates[3:])))])
 
 
-def _dissipation_kernel(kind):
-    """D, its velocity gradient C u and the damping matrix C = J^T W J of an element, with J
-    the Jacobian of the forms (a first-order chain) and W the Hessian of D in the rates."""
-    dofs, parameters = element_args(kind)
+def _forms_jacobian(kind):
+    """(chain, forms' jets, Jacobian J (6 x n), velocities, rates J u, the viscous stress
+    W J u with W the Hessian of D in the rates, D at J u) of an element kind: a first-order
+    chain."""
+    dofs, _ = element_args(kind)
     velocities = tuple(s for slot in KINDS[kind] for s in VELOCITIES[slot]) + ANGLE_RATES
     chain = Chain(order=1)
     index = {s: i for i, s in enumerate(dofs)}
@@ -399,14 +400,21 @@ def _dissipation_kernel(kind):
                              for row in jacobian])
     (d,) = dissipation_of_rates(RATES)
     w = sp.hessian(d, RATES)
-    at = dict(zip(RATES, rates))
     stress = chain.name("S", [sum(w[k, l] * rates[l] for l in range(6)) for k in range(6)])
+    return chain, forms, jacobian, velocities, w, stress, d.xreplace(dict(zip(RATES, rates)))
+
+
+def _dissipation_kernel(kind):
+    """D, its velocity gradient C u and the damping matrix C = J^T W J of an element, with J
+    the Jacobian of the forms (a first-order chain) and W the Hessian of D in the rates."""
+    dofs, parameters = element_args(kind)
+    chain, _, jacobian, velocities, w, stress, value = _forms_jacobian(kind)
+    n = len(dofs)
     grad = [sp.Add(*(jacobian[k][i] * stress[k] for k in range(6))) for i in range(n)]
     wj = chain.name("WJ", [sp.Add(*(w[k, l] * jacobian[l][j] for l in range(6)))
                            for k in range(6) for j in range(n)])
     pairs = [(i, j) for i in range(n) for j in range(i, n)]
     damping = [sp.Add(*(jacobian[k][i] * wj[k * n + j] for k in range(6))) for i, j in pairs]
-    value = d.xreplace(at)
     return Kernel(
         f"dissipation_{kind}", dofs + velocities + parameters + (TAU,),
         (value, *grad, *damping),
@@ -415,6 +423,27 @@ def _dissipation_kernel(kind):
         f"C u) and the row-major upper triangle ({len(pairs)}) of the damping matrix C "
         "(D = u.C.u/2, Kelvin–Voigt with V = (tau/mu) C).",
         ("D",) + tuple(f"g{i}" for i in range(n)) + tuple(f"C{i}_{j}" for i, j in pairs),
+        tuple(chain.groups), array=True)
+
+
+def _force_kernel(kind):
+    """The forces a Newton iteration of the dynamics needs, without the matrices: the elastic
+    gradient J^T dE/dF and the viscous one C u = J^T W J u of an element, both through the
+    forms' Jacobian J (a first-order chain: E and D are functions of the forms)."""
+    dofs, parameters = element_args(kind)
+    chain, forms, jacobian, velocities, _, stress, _ = _forms_jacobian(kind)
+    n = len(dofs)
+    (element_energy,) = energy_of_forms(FORMS)
+    at = dict(zip(FORMS, (f.value for f in forms)))
+    elastic = chain.name("P", [sp.diff(element_energy, f).xreplace(at) for f in FORMS])
+    grad = [sp.Add(*(jacobian[k][i] * elastic[k] for k in range(6))) for i in range(n)]
+    viscous = [sp.Add(*(jacobian[k][i] * stress[k] for k in range(6))) for i in range(n)]
+    return Kernel(
+        f"force_{kind}", dofs + velocities + parameters + (TAU,), (*grad, *viscous),
+        f"Elastic gradient ({n}) and viscous force C u ({n}) of the {kind} element (dofs "
+        f"and their rates as in dissipation_{kind}): what element_{kind} and "
+        f"dissipation_{kind} give, without their matrices.",
+        tuple(f"g{i}" for i in range(n)) + tuple(f"Cu{i}" for i in range(n)),
         tuple(chain.groups), array=True)
 
 
@@ -657,6 +686,7 @@ def derive() -> Derivation:
     ratio, s, kappa = _claims(d, forms)
     _verdicts(d.claims)
     _reduction(d.claims)
+    _driven(d.claims)
     area = sp.sqrt(sym2(REFERENCE_FIRST_FORM).det()) / 2
     d.kernels.append(Kernel(
         "reference_face", (L0, L1, L2), REFERENCE_FIRST_FORM + (area,),
@@ -667,6 +697,7 @@ def derive() -> Derivation:
     d.kernels += _director_angle_kernels()
     d.kernels.append(_membrane_kernel())
     d.kernels += [_dissipation_kernel(kind) for kind in KINDS] + [_dipole_kernel()]
+    d.kernels += [_force_kernel(kind) for kind in KINDS]
     d.kernels.append(Kernel(
         "locking_ratio", (s, h, kappa, delta), (ratio / delta,),
         "Membrane over bending stiffness of the aged plate's Bonnet motion on flat facets of "
@@ -674,3 +705,49 @@ def derive() -> Derivation:
         "where it is small.", ("ratio",), array=True))
     d.expressions.update(element_energy=energy_of_forms(FORMS)[0], fundamental_forms=forms)
     return d
+
+
+# The reduction under the drive (issue 14, studies (2) and (3)), measured with the runtime
+# (`python -m enneper_sym.shell_study CASE`, benchmarks/shell-study.csv, 5 rings unless
+# stated; `shell_study.quality` for the modes' damping): quoted here.
+# Flapping mode: (rings, f Hz, Kelvin–Voigt t_relax s, Q = pi f t_relax).
+FLAPPING_QUALITY = ((5, 86.4641, 0.0018083, 0.4912), (10, 55.2416, 0.0046212, 0.8020),
+                    (20, 55.1608, 0.0046348, 0.8032))
+BONNET_QUALITY_20 = 3.302  # the Bonnet mode's Q at 20 rings, for comparison
+# flap-x1-5: paper-spinning's magnets (d = 5 cm) turning at the 5-ring mesh's flapping
+# frequency, 1.5 s at dt = 0.5 ms: (pendulum max |theta| rad, shell mean theta over the
+# last second rad, shell's late flapping amplitude mm, max residual mm, crossings).
+FLAP_DRIVE_5 = (86.4641, 0.0898, 0.44, 0.33, 7.1, 0)
+
+
+def _driven(claims):
+    q = "; ".join(f"{n} rings {f:.2f} Hz, t_relax {1e3 * t:.2f} ms, Q {k:.2f}"
+                  for n, f, t, k in FLAPPING_QUALITY)
+    fine = FLAPPING_QUALITY[-1][3]
+    claims.append(paper_claim(
+        "shell.flapping_quality", SECTION,
+        "the flapping mode is a standing wave a periodic drive can pump: underdamped with a "
+        "resonant gain Q = pi f t_relax above 1 under the sheet's own Kelvin–Voigt damping "
+        "(paper-free-aged's tau; 1 = yes)",
+        sp.Integer(1), sp.Integer(int(fine > 1)), expect="differs",
+        because=f"model's verdict: Q = {fine:.2f} converged in the mesh ({q}); the Bonnet "
+        f"mode's Q is {BONNET_QUALITY_20} at 20 rings. The viscosity that gives the Bonnet "
+        "mode t_relax ~ 1/6 s damps a membrane mode at 55 Hz in 4.6 ms (dissipation ~ "
+        "tau omega^2): a drive at its frequency gets no resonant gain, so flapping that "
+        "'emerged at high frequencies' is not a resonance of this sheet",
+        paper_text="a flapping mode ... resemblance to a standing wave"))
+    f, pendulum, offset, flapping, residual, crossings = FLAP_DRIVE_5
+    claims.append(paper_claim(
+        "shell.flapping_drive_spinning", SECTION,
+        "a drive at the flapping mode's frequency makes the flapping couple to the Bonnet "
+        "isometry and induces spinning (1 = the shell spins)",
+        sp.Integer(1), sp.Integer(int(crossings >= 2)), expect="differs",
+        because=f"model's verdict at 5 rings (the only mesh run so far; its flapping mode "
+        f"is at {f} Hz, 55 Hz converged): driven at {f} Hz with d = 5 cm the shell stays "
+        f"bounded ({crossings} crossings over the top in 1.5 s), its flapping amplitude "
+        f"steady at {flapping} mm, but its Bonnet angle settles {offset} rad off the "
+        f"preferred one, where the pendulum of the same drive stays within {pendulum} rad: "
+        "a rectified (time-averaged) force of the fast local response near the magnet "
+        f"(non-isometric residual up to {residual} mm), which the pendulum cannot have; "
+        "mesh dependence not yet checked",
+        paper_text="can couple to the Bonnet isometry, inducing spinning modes"))

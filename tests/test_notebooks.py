@@ -35,17 +35,13 @@ FIGURES = {
                            "06-frequency-vs-aging.png", "06-mesh-convergence.png"],
     "07-footage.py": ["07-frames.png", "07-tracking.png", "07-fit.png", "07-round-trip.png",
                       "07-spinning.png"],
-    "08-shell-dynamics.py": ["08-free-release.png", "08-reduction-convergence.png"],
+    "08-shell-dynamics.py": ["08-free-release.png", "08-reduction-convergence.png",
+                             "08-flapping-drive.png"],
 }
 
 
 def test_every_notebook_is_listed():
     assert sorted(p.name for p in NOTEBOOKS.glob("[0-9][0-9]-*.py")) == sorted(FIGURES)
-
-
-# Notebooks that still force the Agg backend (so show nothing inline); remove a name when
-# its notebook no longer does.
-FORCES_AGG = {"06-normal-modes.py"}
 
 
 @pytest.mark.parametrize("name", sorted(FIGURES))
@@ -61,5 +57,4 @@ def test_notebook_runs_and_saves_its_figures(name, tmp_path, monkeypatch):
         assert path.stat().st_size > 1000, f"{name} saved an empty {figure}"
     shown = sum("image/png" in output.get("data", {}) for cell in notebook.cells
                 for output in cell.get("outputs", ()))
-    if name not in FORCES_AGG:
-        assert shown >= len(FIGURES[name]), f"{name} shows {shown} figures inline"
+    assert shown >= len(FIGURES[name]), f"{name} shows {shown} figures inline"
