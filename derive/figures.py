@@ -7,7 +7,8 @@ region" (the 2:1 tongue f = 2 f0 + eps sigma_pm / (2 pi)); "the orientation angl
 our experiments is twice the Bonnet angle".
 
 A derivation does not run the model, so the model's numbers are stated here as data: from
-the shipped scenes paper-spinning (d = 5 cm, 10 s, transient 3 s) and paper-phase-diagram
+the shipped scenes paper-spinning (d = 5 cm, 10 s, transient 3 s; its locking at the tight
+references of enneper_sym.locking, chaotic where they disagree) and paper-phase-diagram
 (its 13 x 11 sweep, d = 4-7 cm, f = 1-6 Hz, at rtol 1e-8, atol 1e-10 with the exact
 drive), classified by enneper_sym.analysis, and the damped Floquet regions of
 enneper_sym.floquet. tests/test_figure_claims.py recomputes every
@@ -24,12 +25,15 @@ SECTION = "figures"
 Q = sp.Rational
 
 # Fig. 4: |n/m| after the transient at d = 5 cm, nearest fraction with denominator <= 8
-# (analysis.locking_ratio), of the Bonnet angle and of the camera's orientation angle.
+# (analysis.locking_ratio), of the Bonnet angle and of the camera's orientation angle, at the
+# tight references of enneper_sym.locking (rtol 1e-11 and 1e-12, starts 1e-10 rad apart):
+# CHAOTIC where their fractions differ. Values to 4 decimals where they agree.
+CHAOTIC = sp.Symbol("chaotic")
 LOCKING_F_HZ = (3, 4, 5, 6)
-LOCKING_THETA = (Q(1), Q(11, 7), Q(1, 2), Q(1, 2))
-LOCKING_THETA_VALUES = (0.973, 1.554, 0.486, 0.491)
-LOCKING_ORIENTATION = (Q(1, 2), Q(4, 5), Q(1, 4), Q(1, 4))
-LOCKING_ORIENTATION_VALUES = (0.487, 0.777, 0.243, 0.246)
+LOCKING_THETA = (Q(1), CHAOTIC, Q(7, 8), CHAOTIC)
+LOCKING_THETA_VALUES = (0.9732, None, 0.8748, None)
+LOCKING_ORIENTATION = (Q(1, 2), CHAOTIC, Q(3, 7), CHAOTIC)
+LOCKING_ORIENTATION_VALUES = (0.4866, None, 0.4374, None)
 # Fig. 3b: the d (cm) where the share of spinning frequencies falls through 1/2
 # (interpolated between 5.5 cm, 6/11, and 5.75 cm, 3/11), to the half centimetre; the last
 # d with a spinning point and the first from which every point is bounded.
@@ -54,9 +58,12 @@ def derive() -> Derivation:
         "Fig. 4: spinning at d = 5 cm locks as theta(t) = 2 pi (f/2)(n/m) t with n/m ~ 1/2; "
         "the model's |n/m| of the Bonnet angle at f = 3, 4, 5, 6 Hz",
         half, sp.Matrix(LOCKING_THETA), expect="differs",
-        because="n/m = 1/2 only at 5 and 6 Hz (0.486, 0.491); 3 Hz locks at 1 (0.973) and "
-        "4 Hz, the paper's own Fig. 3c case, at 11/7 (1.554): in the model spinning at "
-        "d = 5 cm is not one 1/2 lock across 3-6 Hz",
+        because="no 1/2 lock at any of the four: 3 Hz locks at 1 (0.9732) and 5 Hz at 7/8 "
+        "(0.8748), the same to 1e-5 at every tight reference; 4 Hz, the paper's own Fig. 3c "
+        "case, and 6 Hz are chaotic: the four references' n/m spread over 1.6-1.9 and "
+        "0.0-0.5, so a single run's n/m there reflects its roundoff, not the parameters (an "
+        "earlier version of this row read 11/7 and 1/2 off single runs at rtol 1e-9). In "
+        "the model spinning at d = 5 cm is not one 1/2 lock across 3-6 Hz",
         paper_text="n/m ~ 1/2 at every f"))
     claims.append(paper_claim(
         "figures.locking.orientation", SECTION,
@@ -64,11 +71,12 @@ def derive() -> Derivation:
         "orientation angle (psi = theta/2, ledger observables.orientation_vs_bonnet) at "
         "f = 3, 4, 5, 6 Hz",
         half, sp.Matrix(LOCKING_ORIENTATION), expect="differs",
-        because="read off the orientation angle the model's n/m halve (0.487, 0.777, 0.243, "
-        "0.246): n/m ~ 1/2 at 3 Hz only. Had the orientation angle been turned into a Bonnet "
-        "angle with the paper's 'orientation = twice the Bonnet angle' (theta = psi/2), n/m "
-        "would be a quarter of the model's (1/4, 0.39, 1/8, 1/8). Fig. 4 does not say which "
-        "angle it plots; in either reading the model has n/m ~ 1/2 in one band of f only",
+        because="read off the orientation angle the model's n/m halve (0.4866 at 3 Hz, "
+        "0.4374 = 3/7 at 5 Hz; 4 and 6 Hz chaotic): n/m ~ 1/2 at 3 Hz only. Had the "
+        "orientation angle been turned into a Bonnet angle with the paper's 'orientation = "
+        "twice the Bonnet angle' (theta = psi/2), n/m would be a quarter of the model's "
+        "(1/4 and 7/32). Fig. 4 does not say which angle it plots; in either reading the "
+        "model has n/m ~ 1/2 at one of the four frequencies at most",
         paper_text="n/m ~ 1/2 at every f"))
     claims.append(paper_claim(
         "figures.boundary", SECTION,

@@ -25,7 +25,7 @@
 import matplotlib.pyplot as plt
 import numpy as np
 
-from enneper_sym import analysis, drive, engine, floquet, scene, sweep
+from enneper_sym import drive, engine, floquet, locking, scene, sweep
 
 spinning_scene = scene.load("paper-spinning")
 sheet = spinning_scene.sheet
@@ -180,38 +180,53 @@ fig.savefig("04-orientation-traces.png", dpi=90, bbox_inches="tight")
 # angular velocity after the transient over pi f, as a fraction with small denominator)
 # and, dotted, the paper's n/m = 1/2 (the direction of rotation taken from the run).
 #
-# In the model n/m = 1/2 holds at 5 and 6 Hz only: 3 Hz locks at 1 and 4 Hz, the paper's
-# own Fig. 3c case, at 11/7. Which angle does the paper's Fig. 4 plot? The experiment
-# measures the silhouette's orientation angle, and the paper converts with "the orientation
-# angle is twice the Bonnet angle"; the derivation finds the reverse, psi = theta/2 (ledger
-# `observables.orientation_vs_bonnet`). The second table reads n/m off the camera's
-# orientation angle of the same runs: every ratio halves, so n/m ~ 1/2 appears at 3 Hz
-# instead (4/5 at 4 Hz, 1/4 at 5-6 Hz); a Bonnet angle obtained from it with the paper's
-# factor 2 would quarter them. In no reading is n/m ~ 1/2 across 3-6 Hz (ledger rows
+# A long driven run near the spinning boundary can be chaotic, and then its n/m says more
+# about roundoff than about the parameters. So each frequency runs at the four tight
+# references of `enneper_sym.locking` (rtol 1e-11 and 1e-12, and starts 1e-10 rad either
+# side of the preferred configuration): a frequency whose references disagree on n/m is
+# chaotic. The plot shows the rtol 1e-11 reference.
+#
+# In the model no frequency locks at n/m = 1/2: 3 Hz locks at 1 and 5 Hz at 7/8, the same at
+# every reference; 4 Hz (the paper's own Fig. 3c case) and 6 Hz are chaotic, their four
+# references spread over a range of n/m. Which angle does the paper's Fig. 4 plot? The
+# experiment measures the silhouette's orientation angle, and the paper converts with "the
+# orientation angle is twice the Bonnet angle"; the derivation finds the reverse,
+# psi = theta/2 (ledger `observables.orientation_vs_bonnet`). The second column reads n/m off
+# the camera's orientation angle of the same runs: every ratio halves, so n/m ~ 1/2 appears
+# at 3 Hz instead (3/7 at 5 Hz); a Bonnet angle obtained from it with the paper's factor 2
+# would quarter them. In no reading is n/m ~ 1/2 across 3-6 Hz (ledger rows
 # `figures.locking.bonnet`, `figures.locking.orientation`).
 
 # %%
 fig, ax = plt.subplots(figsize=(8, 5))
 table = []
 for i, f in enumerate((3.0, 4.0, 5.0, 6.0)):
-    run = engine.simulate(scene.load("paper-spinning", [f"effects.magnet.f={f!r}"]))
+    found = locking.of_scene("paper-spinning", [f"effects.magnet.f={f!r}"])
+    table.append((f, found))
+    run = engine.simulate(scene.load("paper-spinning", [
+        f"effects.magnet.f={f!r}", *locking.reference_settings()["reference"]]))
     transient = run.scene.time["transient"]
-    ratio, frac = analysis.locking_ratio(run.t, run.theta, f, transient)
-    psi_ratio, psi_frac = analysis.locking_ratio(run.t, run.observables["orientation"], f,
-                                                 transient)
-    table.append((f, ratio, frac, psi_ratio, psi_frac))
     color = f"C{i}"
-    ax.plot(run.t, run.theta, color=color, label=f"f = {f:g} Hz: n/m = {frac} ({ratio:.3f})")
+    what = "chaotic" if found.chaotic else f"n/m = {found.fraction} ({found.ratio:.4f})"
+    ax.plot(run.t, run.theta, color=color, label=f"f = {f:g} Hz: {what}")
     keep = run.t >= transient
     t0, th0 = run.t[keep][0], run.theta[keep][0]
+    sign = np.sign(run.theta[-1] - th0)
     line = lambda nm: th0 + 2 * np.pi * (f / 2) * nm * (run.t[keep] - t0)  # noqa: E731
-    ax.plot(run.t[keep], line(float(frac)), "--", color=color, lw=1)
-    ax.plot(run.t[keep], line(0.5 * np.sign(ratio)), ":", color="k", lw=0.8)
+    if not found.chaotic:
+        ax.plot(run.t[keep], line(sign * float(found.fraction)), "--", color=color, lw=1)
+    ax.plot(run.t[keep], line(0.5 * sign), ":", color="k", lw=0.8)
 ax.axvline(run.scene.time["transient"], color="0.5", lw=0.6)
 ax.set(xlabel="t (s)", ylabel="Bonnet angle theta (rad)",
        title="spinning at d = 5 cm: dashed n/m fits, dotted n/m = 1/2")
 ax.legend(fontsize=8)
 fig.savefig("04-phase-locking.png", dpi=90, bbox_inches="tight")
-print(f"{'f (Hz)':>7} {'n/m of theta':>16} {'n/m of the orientation angle':>30}")
-for f, ratio, frac, psi_ratio, psi_frac in table:
-    print(f"{f:>7g} {str(frac):>8} ({ratio:+.3f}) {str(psi_frac):>20} ({psi_ratio:+.3f})")
+print(f"{'f (Hz)':>7} {'|n/m| of theta':>16} {'|n/m| of the orientation angle':>32}  "
+      "|n/m| of theta at the four references")
+for f, found in table:
+    spread = ", ".join(f"{r:.4f}" for r in found.ratios)
+    if found.chaotic:
+        print(f"{f:>7g} {'chaotic':>16} {'chaotic':>32}  {spread}")
+    else:
+        print(f"{f:>7g} {str(found.fraction):>7} ({found.ratio:.4f}) "
+              f"{str(found.orientation_fraction):>22} ({found.orientation_ratio:.4f})  {spread}")

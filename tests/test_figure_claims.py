@@ -1,7 +1,7 @@
 """The figure-level claims of the ledger (derive/figures.py states the model's numbers as
 data, since a derivation may not run the model) recomputed with the runtime: if the model
-no longer says what the ledger says, this fails. ~10 s (the 143-point sweep, the Floquet
-classification of the spinning points)."""
+no longer says what the ledger says, this fails: the 143-point sweep, the Floquet
+classification of the spinning points, and Fig. 4's locking at four tight references each."""
 
 from __future__ import annotations
 
@@ -12,17 +12,14 @@ from fractions import Fraction
 import numpy as np
 import pytest
 
-from enneper_sym import analysis, drive, engine, floquet, scene, sweep
+from enneper_sym import drive, engine, floquet, locking, scene, sweep
 from enneper_sym.derive import figures
 
 
-def locking(f, angle="theta"):
-    """(ratio, fraction) of paper-spinning at f, read off theta or the camera's angle."""
-    run = engine.simulate(scene.load("paper-spinning", [f"effects.magnet.f={f!r}"]))
-    transient = run.scene.time["transient"]
-    series = run.theta if angle == "theta" else run.observables["orientation"]
-    ratio, frac = analysis.locking_ratio(run.t, series, f, transient)
-    return abs(ratio), abs(frac)
+@functools.cache
+def locking_at(f):
+    """paper-spinning's locking at f (Hz) at the four tight references."""
+    return locking.of_scene("paper-spinning", [f"effects.magnet.f={f!r}"])
 
 
 #: The settings the ledger's phase-diagram numbers were computed at (derive/figures.py).
@@ -40,15 +37,21 @@ def phase_diagram():
 def test_locking_ratio_of_the_bonnet_angle():
     for f, frac, value in zip(figures.LOCKING_F_HZ, figures.LOCKING_THETA,
                               figures.LOCKING_THETA_VALUES):
-        ratio, found = locking(float(f))
-        assert found == Fraction(str(frac)) and ratio == pytest.approx(value, abs=5e-3), f
+        found = locking_at(float(f))
+        assert found.chaotic == (frac == figures.CHAOTIC), (f, found)
+        if not found.chaotic:
+            assert found.fraction == Fraction(str(frac)), f
+            assert found.ratio == pytest.approx(value, abs=5e-5), f
 
 
 def test_locking_ratio_of_the_orientation_angle():
     for f, frac, value in zip(figures.LOCKING_F_HZ, figures.LOCKING_ORIENTATION,
                               figures.LOCKING_ORIENTATION_VALUES):
-        ratio, found = locking(float(f), "orientation")
-        assert found == Fraction(str(frac)) and ratio == pytest.approx(value, abs=5e-3), f
+        found = locking_at(float(f))
+        assert found.chaotic == (frac == figures.CHAOTIC), (f, found)
+        if not found.chaotic:
+            assert found.orientation_fraction == Fraction(str(frac)), f
+            assert found.orientation_ratio == pytest.approx(value, abs=5e-5), f
 
 
 def test_boundary_distance():

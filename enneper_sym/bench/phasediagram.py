@@ -22,14 +22,12 @@ from fractions import Fraction
 
 import numpy as np
 
-from enneper_sym import analysis, scene, sweep
+from enneper_sym import analysis, locking, scene, sweep
 
 SCENE = "paper-phase-diagram"
 RTOLS = (1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10)
 QUICK_RTOLS = (1e-4, 1e-6, 1e-8)
 MODELS = ("exact", "tabulated")
-REFERENCE_RTOL, SECOND_RTOL = 1e-11, 1e-12
-PERTURBATION = 1e-10  # rad, of the initial angle
 #: What a user needs: this share of the non-chaotic labels right, within this wall time.
 AGREEMENT, SECONDS = 0.99, 10.0
 
@@ -44,11 +42,9 @@ def _over(n: int, step: int = 1) -> list[str]:
     return out
 
 
-def _settings(rtol, model="exact", theta=None, locking=False):
-    sets = [f"solver.rtol={rtol!r}", f"solver.atol={rtol / 100!r}",
-            f'effects.magnet.drive_model="{model}"']
-    sets += [f"state.theta={theta!r}"] if theta is not None else []
-    return sets + (["sweep.locking=true"] if locking else [])
+def _settings(rtol, model="exact", with_locking=False):
+    sets = [*locking.tolerance_settings(rtol), f'effects.magnet.drive_model="{model}"']
+    return sets + (["sweep.locking=true"] if with_locking else [])
 
 
 def measure(over, sets) -> dict:
@@ -71,16 +67,13 @@ def _fractions(result) -> np.ndarray:
 def run(quick=False, log=print, n=None, rtols=None) -> dict:
     n = n or (12 if quick else 100)
     rtols = rtols or (QUICK_RTOLS if quick else RTOLS)
-    labels, locking = _over(n), _over(n, 2)
+    labels, locks = _over(n), _over(n, 2)
     log(f"  phase diagram {n}x{n}: references ...")
-    refs = {name: measure(labels, sets) for name, sets in (
-        ("reference", _settings(REFERENCE_RTOL)), ("second", _settings(SECOND_RTOL)),
-        ("plus", _settings(REFERENCE_RTOL, theta=PERTURBATION)),
-        ("minus", _settings(REFERENCE_RTOL, theta=-PERTURBATION)))}
-    lock_refs = {name: measure(locking, sets + ["sweep.locking=true"]) for name, sets in (
-        ("reference", _settings(REFERENCE_RTOL)), ("second", _settings(SECOND_RTOL)),
-        ("plus", _settings(REFERENCE_RTOL, theta=PERTURBATION)),
-        ("minus", _settings(REFERENCE_RTOL, theta=-PERTURBATION)))}
+    references = {name: sets + ['effects.magnet.drive_model="exact"']
+                  for name, sets in locking.reference_settings().items()}
+    refs = {name: measure(labels, sets) for name, sets in references.items()}
+    lock_refs = {name: measure(locks, sets + ["sweep.locking=true"])
+                 for name, sets in references.items()}
     ref = refs["reference"]["result"].regime
     by_tolerance = refs["second"]["result"].regime != ref
     by_perturbation = ((refs["plus"]["result"].regime != ref)
@@ -96,7 +89,7 @@ def run(quick=False, log=print, n=None, rtols=None) -> dict:
             log(f"  {model} rtol {rtol:g} ...")
             got = measure(labels, _settings(rtol, model))
             regime = got["result"].regime
-            lock = measure(locking, _settings(rtol, model, locking=True))
+            lock = measure(locks, _settings(rtol, model, with_locking=True))
             lock_differs = _fractions(lock["result"]) != lock_ref
             rows.append(dict(
                 model=model, rtol=rtol, seconds=got["seconds"], points=regime.size,
@@ -149,7 +142,7 @@ def plot(res, out) -> str:
     for ax in axes:
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=8)
-    fig.suptitle(f"{SCENE}: what accuracy costs (reference rtol {REFERENCE_RTOL:g}, exact "
+    fig.suptitle(f"{SCENE}: what accuracy costs (reference rtol {locking.REFERENCE_RTOL:g}, exact "
                  "drive)", fontsize=10)
     fig.tight_layout()
     name = "phasediagram.png"
