@@ -17,7 +17,7 @@ from sympy.printing.precedence import precedence
 from sympy.printing.pycode import PythonCodePrinter
 
 from .record import Claim, Derivation, Kernel, Pack
-from .unit_phases import cos_sin, sincos_source, unit_phase_form
+from .unit_phases import combination, cos_sin, cycle_sincos_source, sincos_source, unit_phase_form
 
 _CSE_PREFIX = "t"
 
@@ -64,6 +64,8 @@ def cancellation_free(expr):
 class NumbaPrinter(PythonCodePrinter):
     """Python printer for ``@numba.njit`` float code."""
 
+    sqrt_powers = False  # x**(k/2) as x**((k-1)/2) * sqrt(x) (CodegenConfig.sqrt_powers)
+
     def _print_Integer(self, expr):
         return repr(float(expr))
 
@@ -83,6 +85,10 @@ class NumbaPrinter(PythonCodePrinter):
             return f"math.sqrt({self._print(base)})"
         if exp == -sp.S.Half:
             return f"(1.0/math.sqrt({self._print(base)}))"
+        if self.sqrt_powers and exp.is_Rational and exp.q == 2:
+            whole = self._print(sp.Pow(base, (abs(exp.p) - 1) // 2, evaluate=False))
+            body = f"({whole}*math.sqrt({self._print(base)}))"
+            return body if exp > 0 else f"(1.0/{body})"
         if exp.is_Integer:
             n = int(exp)
             b = self.parenthesize(base, prec, strict=True)
@@ -114,6 +120,13 @@ class CodegenConfig:
     # Angles whose sin/cos of integer combinations are emitted as products of powers of the
     # unit phases e^{i angle}, from one sin and cos of each angle (see unit_phase_form).
     unit_phases: tuple[str, ...] = ()
+    # Angles 2 pi a b of two arguments, as (name, a, b), e.g. a rotor's phase 2 pi f t: unit
+    # phases too, their sincos taken of a b reduced in whole cycles (see cycle_sincos_source),
+    # so they keep their accuracy for any t.
+    cycle_phases: tuple[tuple[str, str, str], ...] = ()
+    # x**(k/2) as an integer power times math.sqrt(x) (one pow call is ~15 ns; LLVM shares
+    # the sqrt of a base among its powers), a few u from pow's result.
+    sqrt_powers: bool = False
     # Array loops: "plain", one loop calling the scalar kernel; "spans", a loop LLVM
     # vectorizes (flat stores into a C-contiguous out, inlined bodies, branch-free sincos);
     # "parallel", spans of parallel_min/2 points on numba's threads from parallel_min points
@@ -122,7 +135,7 @@ class CodegenConfig:
     parallel_min: int = 16384
 
     def __post_init__(self):
-        if self.fastmath and self.unit_phases:
+        if self.fastmath and (self.unit_phases or self.cycle_phases):
             raise ValueError("fastmath reassociates the exact range reduction of the unit "
                              "phases' sincos: choose one")
         if self.array_loops not in ARRAY_LOOPS:
@@ -161,23 +174,57 @@ def pack_constant(kernel: Kernel, pack: Pack) -> str:
     return f"{kernel.name}_{pack.name}".upper()
 
 
+def _cycles(kernel: Kernel, config: CodegenConfig) -> dict:
+    """{angle symbol: (a, b)} of the config's cycle phases whose factors the kernel takes."""
+    symbols = {str(s): s for s in kernel.symbols}
+    cycles = {}
+    for name, a, b in config.cycle_phases:
+        if a in symbols and b in symbols:
+            if name in symbols:
+                raise ValueError(f"kernel {kernel.name}: cycle phase {name!r} is an argument")
+            cycles[sp.Symbol(name, real=True)] = (symbols[a], symbols[b])
+    return cycles
+
+
+def _with_cycles(expr, cycles, angles):
+    """sin/cos of integer combinations of the angles and 2 pi a b written over the cycle
+    phases' symbols; other arguments are left as they are."""
+    def swap(trig):
+        arg = trig.args[0]
+        for w, (a, b) in cycles.items():
+            arg = arg.subs(a * b, w / (2 * sp.pi))
+        return trig.func(arg) if combination(arg, angles) is not None else trig
+
+    return expr.replace(lambda e: isinstance(e, (sp.sin, sp.cos)), swap)
+
+
 def _phase_form(kernel: Kernel, config: CodegenConfig, groups):
-    """The kernel's expressions in unit-phase form, or None if no angle's trig is in them."""
-    angles = [s for s in kernel.symbols if str(s) in config.unit_phases]
+    """(the kernel's expressions in unit-phase form, {cycle phase: (a, b)}), or None if no
+    angle's trig is in them."""
+    cycles = _cycles(kernel, config)
+    angles = [s for s in kernel.symbols if str(s) in config.unit_phases] + list(cycles)
     if not angles:
         return None
-    form = unit_phase_form([e for group in groups for e in group], angles)
+    expressions = [e for group in groups for e in group]
+    if cycles:
+        expressions = [_with_cycles(e, cycles, angles) for e in expressions]
+    form = unit_phase_form(expressions, angles)
     if not form.angles:
         return None
-    if kernel.into or any(isinstance(a, Pack) for a in kernel.args):
-        raise ValueError(f"kernel {kernel.name}: unit phases are emitted for kernels of plain "
-                         "arguments only")
-    return form
+    free = set().union(*(e.free_symbols for e in form.expressions),
+                       *(v.free_symbols for _, v in form.lines))
+    if free & set(cycles):
+        raise ValueError(f"kernel {kernel.name}: a cycle phase enters outside sin/cos")
+    packed = kernel.into or any(isinstance(a, Pack) for a in kernel.args)
+    if kernel.array and config.array_loops != "plain" and (packed or cycles):
+        raise ValueError(f"kernel {kernel.name}: span loops of unit phases take plain "
+                         "arguments and no cycle phases")
+    return form, cycles
 
 
-def _phase_arguments(kernel: Kernel, form) -> list[str]:
+def _phase_arguments(kernel: Kernel, form, cycles) -> list[str]:
     """The phase body's arguments: the kernel's, each angle as its (cos, sin), the angle
-    itself kept where it also enters outside trig functions."""
+    itself kept where it also enters outside trig functions; then the cycle phases'."""
     free = set().union(*(e.free_symbols for e in form.expressions),
                        *(v.free_symbols for _, v in form.lines))
     names = []
@@ -187,18 +234,25 @@ def _phase_arguments(kernel: Kernel, form) -> list[str]:
             names += [str(x) for x in cos_sin(symbol)]
         else:
             names.append(_identifier(symbol))
-    return names
+    return names + [str(x) for w in cycles if w in form.angles for x in cos_sin(w)]
 
 
-def _sincos_lines(form, indent: str, reduced: bool, index: str = "") -> list[str]:
+def _sincos_lines(form, cycles, indent: str, reduced: bool, index: str = "") -> list[str]:
     call = "_sincos_reduced" if reduced else "_sincos"
-    return [f"{indent}{sin}, {cos} = {call}({angle}{index})"
-            for angle in form.angles for cos, sin in [cos_sin(angle)]]
+    lines = []
+    for angle in form.angles:
+        cos, sin = cos_sin(angle)
+        if angle in cycles:
+            a, b = cycles[angle]
+            lines.append(f"{indent}{sin}, {cos} = _cycle_sincos({a}, {b})")
+        else:
+            lines.append(f"{indent}{sin}, {cos} = {call}({angle}{index})")
+    return lines
 
 
 def kernel_source(kernel: Kernel, printer: NumbaPrinter, config: CodegenConfig = DEFAULT):
-    """(source of the scalar kernel and of its array loop if ``kernel.array``, whether it
-    calls the unit phases' sincos)."""
+    """(source of the scalar kernel and of its array loop if ``kernel.array``, (whether it
+    calls the unit phases' sincos, whether it calls the cycle phases')))."""
     for symbol in kernel.symbols:
         _identifier(symbol)
     args = _signature(kernel)
@@ -206,7 +260,7 @@ def kernel_source(kernel: Kernel, printer: NumbaPrinter, config: CodegenConfig =
     groups = [[value for _, value in group] for group in kernel.stages] + [list(kernel.outputs)]
     if config.cancellation_free:
         groups = [[cancellation_free(e) for e in group] for group in groups]
-    form = _phase_form(kernel, config, groups)
+    form, cycles = _phase_form(kernel, config, groups) or (None, {})
     if form is not None:
         flat = iter(form.expressions)
         groups = [[next(flat) for _ in group] for group in groups]
@@ -238,25 +292,29 @@ def kernel_source(kernel: Kernel, printer: NumbaPrinter, config: CodegenConfig =
     scalars = [_identifier(s) for s in kernel.symbols]
     body = [f"    {sym} = {printer.doprint(value)}" for sym, value in replacements]
     body.append(f"    return {result}")
-    if form is not None:
+    packed = kernel.into or any(isinstance(a, Pack) for a in kernel.args)
+    if form is not None and not packed:
         # The body takes the phases; the kernel computes them (one sincos per angle).
-        phased = _phase_arguments(kernel, form)
+        phased = _phase_arguments(kernel, form, cycles)
         angles = ", ".join(str(a) for a in form.angles)
         lines = [config.decorator(inline=True), f"def _{kernel.name}_phases({', '.join(phased)}):",
                  f'    """{kernel.name} of the unit phases e^(i angle) of {angles}."""']
         lines += body + ["", "", decorator, f"def {kernel.name}({', '.join(args)}):",
                          f'    """{doc}"""']
-        lines += _sincos_lines(form, "    ", reduced=False)
+        lines += _sincos_lines(form, cycles, "    ", reduced=False)
         lines.append(f"    return _{kernel.name}_phases({', '.join(phased)})")
-    elif not (kernel.into or any(isinstance(a, Pack) for a in kernel.args)):
+    elif not packed:
         lines = [config.decorator(inline=spans), f"def {kernel.name}({', '.join(args)}):",
                  f'    """{doc}"""'] + body
     else:
         # The body takes scalars; the packed/into entry point unpacks and is inlined at its
         # call site (a call passing arrays costs reference counting on every evaluation).
+        # With unit phases the body starts with one sincos per angle.
         scalar_body = f"_{kernel.name}_scalars"
         lines = [decorator, f"def {scalar_body}({', '.join(scalars)}):",
-                 f'    """{kernel.name} on scalar arguments."""'] + body
+                 f'    """{kernel.name} on scalar arguments."""']
+        lines += _sincos_lines(form, cycles, "    ", reduced=False) if form else []
+        lines += body
         lines += ["", "", config.decorator(inline=True),
                   f"def {kernel.name}({', '.join(args)}):", f'    """{doc}"""']
         for pack in (a for a in kernel.args if isinstance(a, Pack)):
@@ -274,7 +332,8 @@ def kernel_source(kernel: Kernel, printer: NumbaPrinter, config: CodegenConfig =
         lines += ["", ""] + _span_loops(kernel, args, len(values), config, form)
     elif kernel.array:
         lines += ["", ""] + _array_loop(kernel, args, len(values), decorator)
-    return "\n".join(lines), form is not None
+    cycled = form is not None and any(w in form.angles for w in cycles)
+    return "\n".join(lines), (form is not None, cycled)
 
 
 def _per_point(kernel: Kernel, args: list[str]) -> list[str]:
@@ -338,8 +397,9 @@ def _span_loops(kernel: Kernel, args: list[str], width: int, config: CodegenConf
     lines += ["    far = 0"] if form else []
     lines.append(f"    for i in range({points[0]}.shape[0]):")
     if form:
-        lines += _sincos_lines(form, "        ", reduced=True, index="[i]")
-        call = f"_{kernel.name}_phases({_indexed(kernel, args, _phase_arguments(kernel, form))})"
+        lines += _sincos_lines(form, {}, "        ", reduced=True, index="[i]")
+        call = (f"_{kernel.name}_phases("
+                f"{_indexed(kernel, args, _phase_arguments(kernel, form, {}))})")
     else:
         call = f"{kernel.name}({_indexed(kernel, args)})"
     if width > 1:
@@ -396,6 +456,7 @@ def module_source(derivation: Derivation, origin: str, sources: dict[str, str],
     """
     config = config or config_for(derivation)
     printer = NumbaPrinter({"fully_qualified_modules": True, "standard": "python3"})
+    printer.sqrt_powers = config.sqrt_powers
     header = [
         f'"""{derivation.title}.',
         "",
@@ -419,7 +480,9 @@ def module_source(derivation: Derivation, origin: str, sources: dict[str, str],
     if config.array_loops == "parallel" and any(k.array for k in derivation.kernels):
         constants += [f"PARALLEL_MIN = {config.parallel_min}",
                       f"PARALLEL_SPAN = {max(1, config.parallel_min // 2)}  # points per task"]
-    if any(phases for _, phases in emitted):
+    if any(cycles for _, (_, cycles) in emitted):
+        body.insert(0, cycle_sincos_source(config.decorator(inline=True)))
+    if any(phases for _, (phases, _) in emitted):
         body.insert(0, sincos_source(config.decorator(), config.decorator(inline=True)))
     head = "\n".join(header)
     if constants:

@@ -168,6 +168,11 @@ def derive(moment: str = "normal") -> Derivation:
     rec = Derivation(
         name=dname,
         title=f"Point-dipole drive of the Bonnet angle (sheet moment {label[moment]})",
+        # The trig of the angles and of the rotor phase omega_D t = 2 pi f t from one sincos
+        # each (13 libm calls in the torque otherwise), the phase reduced in cycles of f t;
+        # |s|^-3, |s|^-5 from one sqrt (3 pow calls otherwise).
+        codegen=dict(unit_phases=("theta", "phi_m", "theta_bar"),
+                     cycle_phases=(("omega_D_t", "f", "t"),), sqrt_powers=True),
     )
     claims = rec.claims
     sec = f"{SECTION} ({moment})"

@@ -24,10 +24,16 @@ round's subtraction was exact), then fdlibm's ``__kernel_sin``/``__kernel_cos`` 
 forms, < 1 ulp on ``[-pi/4, pi/4]`` with the reduction's tail). It holds for
 ``|x| <= SINCOS_LIMIT = 2^20`` (the multiples of pi/2 are then exact products); the array
 loops count the points beyond, or not finite, and recompute them through ``math.sin``.
+
+Cycle phases. A phase ``2 pi a b`` of two arguments (a rotor's ``2 pi f t``) is reduced in
+whole cycles before the sincos: ``a b = p + e`` exactly (Dekker's two-product), ``p -
+round(p)`` exactly, so the angle is within ``2 pi u`` of the exact reduced one for any ``t``,
+where ``math.cos(2 pi f t)`` is off by ``|2 pi f t| u`` already in its rounded argument.
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import sympy as sp
@@ -93,6 +99,27 @@ def _sincos(x):
     if abs(x) <= SINCOS_LIMIT:
         return _sincos_reduced(x)
     return math.sin(x), math.cos(x)'''
+
+
+_CYCLE_SINCOS_BODY = '''
+def _cycle_sincos(a, b):
+    """(sin, cos) of 2 pi a b, reduced in whole cycles: a b = p + e exactly (Dekker's
+    product, Numba's math has no fma), p - round(p) is exact, so the angle handed on is
+    2 pi ((p - round(p)) + e), within 2 u pi of the exact reduced angle for any a b."""
+    p = a * b
+    x = 134217729.0 * a  # 2^27 + 1: splits a and b into 26-bit halves
+    a_hi = x - (x - a)
+    a_lo = a - a_hi
+    x = 134217729.0 * b
+    b_hi = x - (x - b)
+    b_lo = b - b_hi
+    e = ((a_hi * b_hi - p) + a_hi * b_lo + a_lo * b_hi) + a_lo * b_lo
+    return _sincos_reduced(TWO_PI * ((p - math.floor(p + 0.5)) + e))'''
+
+
+def cycle_sincos_source(inline: str) -> str:
+    """The sincos of the cycle phases 2 pi a b (after :func:`sincos_source`)."""
+    return f"TWO_PI = {2 * math.pi!r}\n\n\n" + inline + _CYCLE_SINCOS_BODY
 
 
 def sincos_source(plain: str, inline: str) -> str:

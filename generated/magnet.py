@@ -2,8 +2,8 @@
 
 GENERATED FILE: DO NOT EDIT. Regenerate with `enneper-sym regenerate`.
 Derivation: derive/magnet.py derive()
-Sources sha256: 48e1d414487acb2b (derive/__init__.py, derive/codegen.py, derive/geometry.py, derive/magnet.py, derive/phases.py, derive/record.py, derive/unit_phases.py)
-SymPy 1.14.0; CodegenConfig(cse=True, cancellation_free=True, fastmath=False, error_model='numpy', unit_phases=(), array_loops='plain', parallel_min=16384)
+Sources sha256: 5546ab04634f527e (derive/__init__.py, derive/codegen.py, derive/geometry.py, derive/magnet.py, derive/phases.py, derive/record.py, derive/unit_phases.py)
+SymPy 1.14.0; CodegenConfig(cse=True, cancellation_free=True, fastmath=False, error_model='numpy', unit_phases=('theta', 'phi_m', 'theta_bar'), cycle_phases=(('omega_D_t', 'f', 't'),), sqrt_powers=True, array_loops='plain', parallel_min=16384)
 """
 
 import math
@@ -15,62 +15,166 @@ DIPOLE_TORQUE_P = ('f', 'r_m', 'phi_m', 'theta_bar', 'c', 'R', 'd', 'm1', 'm2', 
 DIPOLE_TORQUE_HARMONICS_P = ('f', 'r_m', 'phi_m', 'theta_bar', 'c', 'R', 'd', 'm1', 'm2', 'mu0', 'a_h', 'a_t', 'a_z', 'b_h', 'b_t', 'b_z')
 
 
+SINCOS_LIMIT = 1048576.0
+INVPIO2 = 0.6366197723675814
+PIO2_1 = 1.5707963267341256
+PIO2_2 = 6.077100506303966e-11
+PIO2_2T = 2.0222662487959506e-21
+PIO2_3 = 2.0222662487111665e-21
+PIO2_3T = 8.4784276603689e-32
+S1 = -0.16666666666666632
+S2 = 0.00833333333332249
+S3 = -0.0001984126982985795
+S4 = 2.7557313707070068e-06
+S5 = -2.5050760253406863e-08
+S6 = 1.58969099521155e-10
+C1 = 0.0416666666666666
+C2 = -0.001388888888887411
+C3 = 2.480158728947673e-05
+C4 = -2.7557314351390663e-07
+C5 = 2.087572321298175e-09
+C6 = -1.1359647557788195e-11
+
+
+@numba.njit(cache=True, error_model="numpy", inline='always')
+def _sincos_reduced(x):
+    """(sin x, cos x) for |x| <= SINCOS_LIMIT, branch-free (LLVM vectorizes it); < 1 ulp."""
+    fn = math.floor(x * INVPIO2 + 0.5)
+    t = x - fn * PIO2_1
+    w = fn * PIO2_2
+    r = t - w
+    w = fn * PIO2_2T - ((t - r) - w)
+    y0 = r - w
+    # third round, within 2^-50 |x| of a multiple of pi/2 (where t - w above was exact)
+    w3 = fn * PIO2_3
+    r3 = r - w3
+    w3 = fn * PIO2_3T - ((r - r3) - w3)
+    y3 = r3 - w3
+    deep = abs(y0) < abs(x) * 8.881784197001252e-16
+    r = r3 if deep else r
+    w = w3 if deep else w
+    y0 = y3 if deep else y0
+    y1 = (r - y0) - w
+    z = y0 * y0
+    zz = z * z
+    v = z * y0
+    rs = S2 + z * (S3 + z * S4) + z * zz * (S5 + z * S6)
+    s = y0 - ((z * (0.5 * y1 - v * rs) - y1) - v * S1)
+    rc = z * (C1 + z * (C2 + z * C3)) + zz * zz * (C4 + z * (C5 + z * C6))
+    hz = 0.5 * z
+    u = 1.0 - hz
+    c = u + (((1.0 - u) - hz) + (z * rc - y0 * y1))
+    quadrant = int(fn) & 3
+    odd = (quadrant & 1) == 1
+    sin_x = c if odd else s
+    cos_x = s if odd else c
+    sin_x = -sin_x if quadrant >= 2 else sin_x
+    cos_x = -cos_x if (quadrant == 1) | (quadrant == 2) else cos_x
+    return sin_x, cos_x
+
+
+@numba.njit(cache=True, error_model="numpy")
+def _sincos(x):
+    """(sin x, cos x) for every x: _sincos_reduced within SINCOS_LIMIT, libm beyond."""
+    if abs(x) <= SINCOS_LIMIT:
+        return _sincos_reduced(x)
+    return math.sin(x), math.cos(x)
+
+
+TWO_PI = 6.283185307179586
+
+
+@numba.njit(cache=True, error_model="numpy", inline='always')
+def _cycle_sincos(a, b):
+    """(sin, cos) of 2 pi a b, reduced in whole cycles: a b = p + e exactly (Dekker's
+    product, Numba's math has no fma), p - round(p) is exact, so the angle handed on is
+    2 pi ((p - round(p)) + e), within 2 u pi of the exact reduced angle for any a b."""
+    p = a * b
+    x = 134217729.0 * a  # 2^27 + 1: splits a and b into 26-bit halves
+    a_hi = x - (x - a)
+    a_lo = a - a_hi
+    x = 134217729.0 * b
+    b_hi = x - (x - b)
+    b_lo = b - b_hi
+    e = ((a_hi * b_hi - p) + a_hi * b_lo + a_lo * b_hi) + a_lo * b_lo
+    return _sincos_reduced(TWO_PI * ((p - math.floor(p + 0.5)) + e))
+
+
 @numba.njit(cache=True, error_model="numpy")
 def _dipole_energy_scalars(theta, t, f, r_m, phi_m, theta_bar, c, R, d, m1, m2, mu0, a_h, a_t, a_z, b_h, b_t, b_z):
     """dipole_energy on scalar arguments."""
+    sin_theta, cos_theta = _sincos(theta)
+    sin_phi_m, cos_phi_m = _sincos(phi_m)
+    sin_theta_bar, cos_theta_bar = _sincos(theta_bar)
+    sin_omega_D_t, cos_omega_D_t = _cycle_sincos(f, t)
+    cos_2phi_m = (cos_phi_m*cos_phi_m) - (sin_phi_m*sin_phi_m)
+    sin_2phi_m = 2.0*cos_phi_m*sin_phi_m
+    cos_3phi_m = cos_2phi_m*cos_phi_m - sin_2phi_m*sin_phi_m
+    sin_3phi_m = cos_2phi_m*sin_phi_m + cos_phi_m*sin_2phi_m
+    cos_2theta_bar = (cos_theta_bar*cos_theta_bar) - (sin_theta_bar*sin_theta_bar)
+    sin_2theta_bar = 2.0*cos_theta_bar*sin_theta_bar
+    cos_3phi_m_2theta_bar = cos_2theta_bar*cos_3phi_m - sin_2theta_bar*sin_3phi_m
+    sin_3phi_m_2theta_bar = cos_2theta_bar*sin_3phi_m + cos_3phi_m*sin_2theta_bar
+    cos_theta_phi_m = cos_phi_m*cos_theta - sin_phi_m*sin_theta
+    sin_theta_phi_m = cos_phi_m*sin_theta + cos_theta*sin_phi_m
+    cos_theta_phi_m_theta_bar = cos_theta_bar*cos_theta_phi_m - sin_theta_bar*sin_theta_phi_m
+    sin_theta_phi_m_theta_bar = cos_theta_bar*sin_theta_phi_m + cos_theta_phi_m*sin_theta_bar
+    cos_2theta = (cos_theta*cos_theta) - (sin_theta*sin_theta)
+    sin_2theta = 2.0*cos_theta*sin_theta
+    cos_2theta_3phi_m = cos_2theta*cos_3phi_m - sin_2theta*sin_3phi_m
+    sin_2theta_3phi_m = cos_2theta*sin_3phi_m + cos_3phi_m*sin_2theta
+    cos_2theta_3phi_m_2theta_bar = cos_2theta_3phi_m*cos_2theta_bar - sin_2theta_3phi_m*sin_2theta_bar
+    sin_2theta_3phi_m_2theta_bar = cos_2theta_3phi_m*sin_2theta_bar + cos_2theta_bar*sin_2theta_3phi_m
+    cos_4phi_m = cos_3phi_m*cos_phi_m - sin_3phi_m*sin_phi_m
+    sin_4phi_m = cos_3phi_m*sin_phi_m + cos_phi_m*sin_3phi_m
+    cos_4phi_m_2theta_bar = cos_2theta_bar*cos_4phi_m - sin_2theta_bar*sin_4phi_m
+    cos_theta_2phi_m = cos_2phi_m*cos_theta - sin_2phi_m*sin_theta
+    sin_theta_2phi_m = cos_2phi_m*sin_theta + cos_theta*sin_2phi_m
+    cos_theta_2phi_m_theta_bar = cos_theta_2phi_m*cos_theta_bar - sin_theta_2phi_m*sin_theta_bar
     t0 = (R*R)
     t1 = (1.0/t0)
     t2 = (r_m*r_m*r_m*r_m)
-    t3 = theta + theta_bar
-    t4 = math.cos(2.0*phi_m + t3)
-    t5 = c*r_m
-    t6 = t5*math.sin(phi_m)
-    t7 = 2.0*theta_bar
-    t8 = 3.0*phi_m + t7
-    t9 = t8 + 2.0*theta
-    t10 = (0.3333333333333333)*t1
-    t11 = c*(r_m*r_m*r_m)*t10
-    t12 = -t11*math.sin(t8) - t6
-    t13 = (r_m*r_m)
-    t14 = math.sqrt(9.0*(R*R*R*R) - 6.0*t0*t13*math.cos(4.0*phi_m + t7) + t2)
-    t15 = 3.0*t0/(c*r_m*t14)
-    t16 = t15*(d + t10*t14*t5)
-    t17 = t11*math.sin(t9) + t12*t16 + t6
-    t18 = t5*math.cos(phi_m)
-    t19 = -t11*math.cos(t8) + t18
-    t20 = t11*math.cos(t9) + t16*t19 - t18
-    t21 = (c*c)*t1*t2*(t4*t4) + (t17*t17) + (t20*t20)
-    t22 = t21**-1.5
-    t23 = a_z*m2
-    t24 = m1/(t0 + t13)
-    t25 = t24*(-R + r_m)*(R + r_m)
-    t26 = t15*t19
-    t27 = t12*t15
-    t28 = a_h*t27 + a_t*t26
-    t29 = phi_m + t3
-    t30 = math.sin(t29)
-    t31 = R*r_m*t24
-    t32 = 2.0*m2*t31
-    t33 = t30*t32
-    t34 = a_h*t26 - a_t*t27
-    t35 = math.cos(t29)
-    t36 = t32*t35
-    t37 = c*t13*t4/R
-    t38 = m2*t17
-    t39 = m2*t20
-    t40 = 6.0*t31
-    t41 = (t17*t30*t40 + t20*t35*t40 - 3.0*t25*t37)/t21**2.5
-    t42 = 2.0*math.pi*f*t
-    t43 = (0.25)*mu0/math.pi
-    t44 = b_z*m2
-    t45 = b_h*t27 + b_t*t26
-    t46 = b_h*t26 - b_t*t27
-    return t43*(t22*(t23*t25 + t28*t33 + t34*t36) - t41*(-t23*t37 + t28*t38 + t34*t39))*math.cos(t42) + t43*(t22*(t25*t44 + t33*t45 + t36*t46) - t41*(-t37*t44 + t38*t45 + t39*t46))*math.sin(t42)
+    t3 = c*r_m
+    t4 = cos_phi_m*t3
+    t5 = (0.3333333333333333)*t1
+    t6 = c*(r_m*r_m*r_m)*t5
+    t7 = -cos_3phi_m_2theta_bar*t6 + t4
+    t8 = (r_m*r_m)
+    t9 = math.sqrt(9.0*(R*R*R*R) - 6.0*cos_4phi_m_2theta_bar*t0*t8 + t2)
+    t10 = 3.0*t0/(c*r_m*t9)
+    t11 = t10*(d + t3*t5*t9)
+    t12 = cos_2theta_3phi_m_2theta_bar*t6 + t11*t7 - t4
+    t13 = sin_phi_m*t3
+    t14 = -sin_3phi_m_2theta_bar*t6 - t13
+    t15 = sin_2theta_3phi_m_2theta_bar*t6 + t11*t14 + t13
+    t16 = (c*c)*(cos_theta_2phi_m_theta_bar*cos_theta_2phi_m_theta_bar)*t1*t2 + (t12*t12) + (t15*t15)
+    t17 = (1.0/(t16*math.sqrt(t16)))
+    t18 = a_z*m2
+    t19 = m1/(t0 + t8)
+    t20 = t19*(-R + r_m)*(R + r_m)
+    t21 = t10*t7
+    t22 = t10*t14
+    t23 = a_h*t21 - a_t*t22
+    t24 = R*r_m*t19
+    t25 = 2.0*m2*t24
+    t26 = cos_theta_phi_m_theta_bar*t25
+    t27 = a_h*t22 + a_t*t21
+    t28 = sin_theta_phi_m_theta_bar*t25
+    t29 = c*cos_theta_2phi_m_theta_bar*t8/R
+    t30 = m2*t12
+    t31 = m2*t15
+    t32 = 6.0*t24
+    t33 = (cos_theta_phi_m_theta_bar*t12*t32 + sin_theta_phi_m_theta_bar*t15*t32 - 3.0*t20*t29)/((t16*t16)*math.sqrt(t16))
+    t34 = (0.25)*mu0/math.pi
+    t35 = b_z*m2
+    t36 = b_h*t21 - b_t*t22
+    t37 = b_h*t22 + b_t*t21
+    return cos_omega_D_t*t34*(t17*(t18*t20 + t23*t26 + t27*t28) - t33*(-t18*t29 + t23*t30 + t27*t31)) + sin_omega_D_t*t34*(t17*(t20*t35 + t26*t36 + t28*t37) - t33*(-t29*t35 + t30*t36 + t31*t37))
 
 
 @numba.njit(cache=True, error_model="numpy", inline='always')
 def dipole_energy(theta, t, p):
-    """Point-dipole energy U(theta, t) (J) of the sheet and rotor magnets. 157 operations."""
+    """Point-dipole energy U(theta, t) (J) of the sheet and rotor magnets. 200 operations."""
     f = p[0]
     r_m = p[1]
     phi_m = p[2]
@@ -93,97 +197,116 @@ def dipole_energy(theta, t, p):
 @numba.njit(cache=True, error_model="numpy")
 def _dipole_torque_scalars(theta, t, f, r_m, phi_m, theta_bar, c, R, d, m1, m2, mu0, a_h, a_t, a_z, b_h, b_t, b_z):
     """dipole_torque on scalar arguments."""
-    t0 = theta + theta_bar
-    t1 = 2.0*phi_m + t0
-    t2 = math.cos(t1)
-    t3 = (R*R)
-    t4 = (1.0/t3)
-    t5 = (r_m*r_m*r_m*r_m)
-    t6 = (c*c)*t4*t5
-    t7 = c*r_m
-    t8 = t7*math.sin(phi_m)
-    t9 = 2.0*theta_bar
-    t10 = 3.0*phi_m + t9
-    t11 = t10 + 2.0*theta
-    t12 = c*math.sin(t11)
-    t13 = (r_m*r_m*r_m)
-    t14 = (0.3333333333333333)*t4
-    t15 = t13*t14
-    t16 = c*t15
-    t17 = -t16*math.sin(t10) - t8
-    t18 = (r_m*r_m)
-    t19 = math.sqrt(9.0*(R*R*R*R) - 6.0*t18*t3*math.cos(4.0*phi_m + t9) + t5)
-    t20 = 3.0*t3/(c*r_m*t19)
-    t21 = t20*(d + t14*t19*t7)
-    t22 = t12*t15 + t17*t21 + t8
-    t23 = t7*math.cos(phi_m)
-    t24 = math.cos(t11)
-    t25 = -t16*math.cos(t10) + t23
-    t26 = t16*t24 + t21*t25 - t23
-    t27 = (t2*t2)*t6 + (t22*t22) + (t26*t26)
-    t28 = t27**-1.5
-    t29 = phi_m + t0
-    t30 = m1/(t18 + t3)
-    t31 = t30*math.cos(t29)
-    t32 = t20*t25
-    t33 = t17*t20
-    t34 = a_h*t33 + a_t*t32
-    t35 = m2*t34
-    t36 = R*r_m
-    t37 = 2.0*t36
-    t38 = t35*t37
-    t39 = t30*math.sin(t29)
-    t40 = a_h*t32 - a_t*t33
-    t41 = m2*t40
-    t42 = t37*t41
-    t43 = t27**-2.5
-    t44 = math.sin(t1)
-    t45 = 3.0*t44
-    t46 = t2*t6
-    t47 = t13*t4
-    t48 = 2.0*t47
-    t49 = c*t24
-    t50 = t22*t49
-    t51 = t12*t26
-    t52 = t45*t46 - t48*t50 + t48*t51
-    t53 = a_z*m2
-    t54 = t30*(-R + r_m)*(R + r_m)
-    t55 = (1.0/R)
-    t56 = c*t18*t55
-    t57 = t53*t56
-    t58 = (0.6666666666666666)*t47
-    t59 = t49*t58
-    t60 = t12*t58
-    t61 = t54*t56
-    t62 = 6.0*t36
-    t63 = t39*t62
-    t64 = t31*t62
-    t65 = -3.0*t2*t61 + t22*t63 + t26*t64
-    t66 = t43*t65
-    t67 = m2*t22
-    t68 = m2*t26
-    t69 = -t2*t57 + t34*t67 + t40*t68
-    t70 = 4.0*t5*t55
-    t71 = t43*(-t12*t31*t70 + t22*t64 - t26*t63 + t39*t49*t70 + t45*t61)
-    t72 = (3.3333333333333335)*t47
-    t73 = t65*(5.0*t44*t46 - t50*t72 + t51*t72)/t27**3.5
-    t74 = 2.0*math.pi*f*t
-    t75 = (0.25)*mu0/math.pi
-    t76 = b_h*t33 + b_t*t32
-    t77 = m2*t76
-    t78 = t37*t77
-    t79 = b_h*t32 - b_t*t33
-    t80 = m2*t79
-    t81 = t37*t80
-    t82 = b_z*m2
-    t83 = t56*t82
-    t84 = -t2*t83 + t67*t76 + t68*t79
-    return -t75*(t28*(t31*t38 - t39*t42) + t43*t52*(t31*t42 + t38*t39 + t53*t54) - t66*(t35*t59 - t41*t60 + t44*t57) - t69*t71 - t69*t73)*math.cos(t74) - t75*(t28*(t31*t78 - t39*t81) + t43*t52*(t31*t81 + t39*t78 + t54*t82) - t66*(t44*t83 + t59*t77 - t60*t80) - t71*t84 - t73*t84)*math.sin(t74)
+    sin_theta, cos_theta = _sincos(theta)
+    sin_phi_m, cos_phi_m = _sincos(phi_m)
+    sin_theta_bar, cos_theta_bar = _sincos(theta_bar)
+    sin_omega_D_t, cos_omega_D_t = _cycle_sincos(f, t)
+    cos_2phi_m = (cos_phi_m*cos_phi_m) - (sin_phi_m*sin_phi_m)
+    sin_2phi_m = 2.0*cos_phi_m*sin_phi_m
+    cos_3phi_m = cos_2phi_m*cos_phi_m - sin_2phi_m*sin_phi_m
+    sin_3phi_m = cos_2phi_m*sin_phi_m + cos_phi_m*sin_2phi_m
+    cos_2theta_bar = (cos_theta_bar*cos_theta_bar) - (sin_theta_bar*sin_theta_bar)
+    sin_2theta_bar = 2.0*cos_theta_bar*sin_theta_bar
+    cos_3phi_m_2theta_bar = cos_2theta_bar*cos_3phi_m - sin_2theta_bar*sin_3phi_m
+    sin_3phi_m_2theta_bar = cos_2theta_bar*sin_3phi_m + cos_3phi_m*sin_2theta_bar
+    cos_theta_phi_m = cos_phi_m*cos_theta - sin_phi_m*sin_theta
+    sin_theta_phi_m = cos_phi_m*sin_theta + cos_theta*sin_phi_m
+    cos_theta_phi_m_theta_bar = cos_theta_bar*cos_theta_phi_m - sin_theta_bar*sin_theta_phi_m
+    sin_theta_phi_m_theta_bar = cos_theta_bar*sin_theta_phi_m + cos_theta_phi_m*sin_theta_bar
+    cos_theta_2phi_m = cos_2phi_m*cos_theta - sin_2phi_m*sin_theta
+    sin_theta_2phi_m = cos_2phi_m*sin_theta + cos_theta*sin_2phi_m
+    cos_theta_2phi_m_theta_bar = cos_theta_2phi_m*cos_theta_bar - sin_theta_2phi_m*sin_theta_bar
+    sin_theta_2phi_m_theta_bar = cos_theta_2phi_m*sin_theta_bar + cos_theta_bar*sin_theta_2phi_m
+    cos_2theta = (cos_theta*cos_theta) - (sin_theta*sin_theta)
+    sin_2theta = 2.0*cos_theta*sin_theta
+    cos_2theta_3phi_m = cos_2theta*cos_3phi_m - sin_2theta*sin_3phi_m
+    sin_2theta_3phi_m = cos_2theta*sin_3phi_m + cos_3phi_m*sin_2theta
+    cos_2theta_3phi_m_2theta_bar = cos_2theta_3phi_m*cos_2theta_bar - sin_2theta_3phi_m*sin_2theta_bar
+    sin_2theta_3phi_m_2theta_bar = cos_2theta_3phi_m*sin_2theta_bar + cos_2theta_bar*sin_2theta_3phi_m
+    cos_4phi_m = cos_3phi_m*cos_phi_m - sin_3phi_m*sin_phi_m
+    sin_4phi_m = cos_3phi_m*sin_phi_m + cos_phi_m*sin_3phi_m
+    cos_4phi_m_2theta_bar = cos_2theta_bar*cos_4phi_m - sin_2theta_bar*sin_4phi_m
+    t0 = (R*R)
+    t1 = (1.0/t0)
+    t2 = (r_m*r_m*r_m*r_m)
+    t3 = (c*c)*t1*t2
+    t4 = c*r_m
+    t5 = cos_phi_m*t4
+    t6 = (r_m*r_m*r_m)
+    t7 = (0.3333333333333333)*t1
+    t8 = t6*t7
+    t9 = c*t8
+    t10 = -cos_3phi_m_2theta_bar*t9 + t5
+    t11 = (r_m*r_m)
+    t12 = math.sqrt(9.0*(R*R*R*R) - 6.0*cos_4phi_m_2theta_bar*t0*t11 + t2)
+    t13 = 3.0*t0/(c*r_m*t12)
+    t14 = t13*(d + t12*t4*t7)
+    t15 = cos_2theta_3phi_m_2theta_bar*t9 + t10*t14 - t5
+    t16 = sin_phi_m*t4
+    t17 = c*sin_2theta_3phi_m_2theta_bar
+    t18 = -sin_3phi_m_2theta_bar*t9 - t16
+    t19 = t14*t18 + t16 + t17*t8
+    t20 = (cos_theta_2phi_m_theta_bar*cos_theta_2phi_m_theta_bar)*t3 + (t15*t15) + (t19*t19)
+    t21 = (1.0/(t20*math.sqrt(t20)))
+    t22 = m1/(t0 + t11)
+    t23 = cos_theta_phi_m_theta_bar*t22
+    t24 = t10*t13
+    t25 = t13*t18
+    t26 = a_h*t25 + a_t*t24
+    t27 = m2*t26
+    t28 = R*r_m
+    t29 = 2.0*t28
+    t30 = t27*t29
+    t31 = sin_theta_phi_m_theta_bar*t22
+    t32 = a_h*t24 - a_t*t25
+    t33 = m2*t32
+    t34 = t29*t33
+    t35 = (1.0/((t20*t20)*math.sqrt(t20)))
+    t36 = 3.0*sin_theta_2phi_m_theta_bar
+    t37 = cos_theta_2phi_m_theta_bar*t3
+    t38 = t1*t6
+    t39 = 2.0*t38
+    t40 = c*cos_2theta_3phi_m_2theta_bar
+    t41 = t19*t40
+    t42 = t15*t17
+    t43 = t36*t37 - t39*t41 + t39*t42
+    t44 = a_z*m2
+    t45 = t22*(-R + r_m)*(R + r_m)
+    t46 = (1.0/R)
+    t47 = c*t11*t46
+    t48 = t44*t47
+    t49 = (0.6666666666666666)*t38
+    t50 = t40*t49
+    t51 = t17*t49
+    t52 = t45*t47
+    t53 = 6.0*t28
+    t54 = t15*t53
+    t55 = t19*t53
+    t56 = -3.0*cos_theta_2phi_m_theta_bar*t52 + t23*t54 + t31*t55
+    t57 = t35*t56
+    t58 = m2*t15
+    t59 = m2*t19
+    t60 = -cos_theta_2phi_m_theta_bar*t48 + t26*t59 + t32*t58
+    t61 = 4.0*t2*t46
+    t62 = t35*(-t17*t23*t61 + t23*t55 + t31*t40*t61 - t31*t54 + t36*t52)
+    t63 = (3.3333333333333335)*t38
+    t64 = t56*(5.0*sin_theta_2phi_m_theta_bar*t37 - t41*t63 + t42*t63)/((t20*t20*t20)*math.sqrt(t20))
+    t65 = (0.25)*mu0/math.pi
+    t66 = b_h*t25 + b_t*t24
+    t67 = m2*t66
+    t68 = t29*t67
+    t69 = b_h*t24 - b_t*t25
+    t70 = m2*t69
+    t71 = t29*t70
+    t72 = b_z*m2
+    t73 = t47*t72
+    t74 = -cos_theta_2phi_m_theta_bar*t73 + t58*t69 + t59*t66
+    return -cos_omega_D_t*t65*(t21*(t23*t30 - t31*t34) + t35*t43*(t23*t34 + t30*t31 + t44*t45) - t57*(sin_theta_2phi_m_theta_bar*t48 + t27*t50 - t33*t51) - t60*t62 - t60*t64) - sin_omega_D_t*t65*(t21*(t23*t68 - t31*t71) + t35*t43*(t23*t71 + t31*t68 + t45*t72) - t57*(sin_theta_2phi_m_theta_bar*t73 + t50*t67 - t51*t70) - t62*t74 - t64*t74)
 
 
 @numba.njit(cache=True, error_model="numpy", inline='always')
 def dipole_torque(theta, t, p):
-    """Generalized torque Q = -dU/dtheta (N m) on the Bonnet angle. 242 operations."""
+    """Generalized torque Q = -dU/dtheta (N m) on the Bonnet angle. 287 operations."""
     f = p[0]
     r_m = p[1]
     phi_m = p[2]
@@ -213,96 +336,115 @@ def dipole_torque_array(theta, t, p, out):
 @numba.njit(cache=True, error_model="numpy")
 def _dipole_torque_harmonics_scalars(theta, f, r_m, phi_m, theta_bar, c, R, d, m1, m2, mu0, a_h, a_t, a_z, b_h, b_t, b_z):
     """dipole_torque_harmonics on scalar arguments."""
-    t0 = theta + theta_bar
-    t1 = 2.0*phi_m + t0
-    t2 = math.cos(t1)
-    t3 = (R*R)
-    t4 = (1.0/t3)
-    t5 = (r_m*r_m*r_m*r_m)
-    t6 = (c*c)*t4*t5
-    t7 = c*r_m
-    t8 = t7*math.sin(phi_m)
-    t9 = 2.0*theta_bar
-    t10 = 3.0*phi_m + t9
-    t11 = t10 + 2.0*theta
-    t12 = c*math.sin(t11)
-    t13 = (r_m*r_m*r_m)
-    t14 = (0.3333333333333333)*t4
-    t15 = t13*t14
-    t16 = c*t15
-    t17 = -t16*math.sin(t10) - t8
-    t18 = (r_m*r_m)
-    t19 = math.sqrt(9.0*(R*R*R*R) - 6.0*t18*t3*math.cos(4.0*phi_m + t9) + t5)
-    t20 = 3.0*t3/(c*r_m*t19)
-    t21 = t20*(d + t14*t19*t7)
-    t22 = t12*t15 + t17*t21 + t8
-    t23 = t7*math.cos(phi_m)
-    t24 = math.cos(t11)
-    t25 = -t16*math.cos(t10) + t23
-    t26 = t16*t24 + t21*t25 - t23
-    t27 = (t2*t2)*t6 + (t22*t22) + (t26*t26)
-    t28 = t27**-1.5
-    t29 = phi_m + t0
-    t30 = m1/(t18 + t3)
-    t31 = t30*math.cos(t29)
-    t32 = t20*t25
-    t33 = t17*t20
-    t34 = a_h*t33 + a_t*t32
-    t35 = m2*t34
-    t36 = R*r_m
-    t37 = 2.0*t36
-    t38 = t35*t37
-    t39 = t30*math.sin(t29)
-    t40 = a_h*t32 - a_t*t33
-    t41 = m2*t40
-    t42 = t37*t41
-    t43 = t27**-2.5
-    t44 = math.sin(t1)
-    t45 = 3.0*t44
-    t46 = t2*t6
-    t47 = t13*t4
-    t48 = 2.0*t47
-    t49 = c*t24
-    t50 = t22*t49
-    t51 = t12*t26
-    t52 = t45*t46 - t48*t50 + t48*t51
-    t53 = a_z*m2
-    t54 = t30*(-R + r_m)*(R + r_m)
-    t55 = (1.0/R)
-    t56 = c*t18*t55
-    t57 = t53*t56
-    t58 = (0.6666666666666666)*t47
-    t59 = t49*t58
-    t60 = t12*t58
-    t61 = t54*t56
-    t62 = 6.0*t36
-    t63 = t39*t62
-    t64 = t31*t62
-    t65 = -3.0*t2*t61 + t22*t63 + t26*t64
-    t66 = t43*t65
-    t67 = m2*t22
-    t68 = m2*t26
-    t69 = -t2*t57 + t34*t67 + t40*t68
-    t70 = 4.0*t5*t55
-    t71 = t43*(-t12*t31*t70 + t22*t64 - t26*t63 + t39*t49*t70 + t45*t61)
-    t72 = (3.3333333333333335)*t47
-    t73 = t65*(5.0*t44*t46 - t50*t72 + t51*t72)/t27**3.5
-    t74 = (0.25)*mu0/math.pi
-    t75 = b_h*t33 + b_t*t32
-    t76 = m2*t75
-    t77 = t37*t76
-    t78 = b_h*t32 - b_t*t33
-    t79 = m2*t78
-    t80 = t37*t79
-    t81 = b_z*m2
-    t82 = t56*t81
-    t83 = -t2*t82 + t67*t75 + t68*t78
-    return (-t74*(t28*(t31*t38 - t39*t42) + t43*t52*(t31*t42 + t38*t39 + t53*t54) - t66*(t35*t59 - t41*t60 + t44*t57) - t69*t71 - t69*t73), -t74*(t28*(t31*t77 - t39*t80) + t43*t52*(t31*t80 + t39*t77 + t54*t81) - t66*(t44*t82 + t59*t76 - t60*t79) - t71*t83 - t73*t83),)
+    sin_theta, cos_theta = _sincos(theta)
+    sin_phi_m, cos_phi_m = _sincos(phi_m)
+    sin_theta_bar, cos_theta_bar = _sincos(theta_bar)
+    cos_2phi_m = (cos_phi_m*cos_phi_m) - (sin_phi_m*sin_phi_m)
+    sin_2phi_m = 2.0*cos_phi_m*sin_phi_m
+    cos_3phi_m = cos_2phi_m*cos_phi_m - sin_2phi_m*sin_phi_m
+    sin_3phi_m = cos_2phi_m*sin_phi_m + cos_phi_m*sin_2phi_m
+    cos_2theta_bar = (cos_theta_bar*cos_theta_bar) - (sin_theta_bar*sin_theta_bar)
+    sin_2theta_bar = 2.0*cos_theta_bar*sin_theta_bar
+    cos_3phi_m_2theta_bar = cos_2theta_bar*cos_3phi_m - sin_2theta_bar*sin_3phi_m
+    sin_3phi_m_2theta_bar = cos_2theta_bar*sin_3phi_m + cos_3phi_m*sin_2theta_bar
+    cos_theta_phi_m = cos_phi_m*cos_theta - sin_phi_m*sin_theta
+    sin_theta_phi_m = cos_phi_m*sin_theta + cos_theta*sin_phi_m
+    cos_theta_phi_m_theta_bar = cos_theta_bar*cos_theta_phi_m - sin_theta_bar*sin_theta_phi_m
+    sin_theta_phi_m_theta_bar = cos_theta_bar*sin_theta_phi_m + cos_theta_phi_m*sin_theta_bar
+    cos_theta_2phi_m = cos_2phi_m*cos_theta - sin_2phi_m*sin_theta
+    sin_theta_2phi_m = cos_2phi_m*sin_theta + cos_theta*sin_2phi_m
+    cos_theta_2phi_m_theta_bar = cos_theta_2phi_m*cos_theta_bar - sin_theta_2phi_m*sin_theta_bar
+    sin_theta_2phi_m_theta_bar = cos_theta_2phi_m*sin_theta_bar + cos_theta_bar*sin_theta_2phi_m
+    cos_2theta = (cos_theta*cos_theta) - (sin_theta*sin_theta)
+    sin_2theta = 2.0*cos_theta*sin_theta
+    cos_2theta_3phi_m = cos_2theta*cos_3phi_m - sin_2theta*sin_3phi_m
+    sin_2theta_3phi_m = cos_2theta*sin_3phi_m + cos_3phi_m*sin_2theta
+    cos_2theta_3phi_m_2theta_bar = cos_2theta_3phi_m*cos_2theta_bar - sin_2theta_3phi_m*sin_2theta_bar
+    sin_2theta_3phi_m_2theta_bar = cos_2theta_3phi_m*sin_2theta_bar + cos_2theta_bar*sin_2theta_3phi_m
+    cos_4phi_m = cos_3phi_m*cos_phi_m - sin_3phi_m*sin_phi_m
+    sin_4phi_m = cos_3phi_m*sin_phi_m + cos_phi_m*sin_3phi_m
+    cos_4phi_m_2theta_bar = cos_2theta_bar*cos_4phi_m - sin_2theta_bar*sin_4phi_m
+    t0 = (R*R)
+    t1 = (1.0/t0)
+    t2 = (r_m*r_m*r_m*r_m)
+    t3 = (c*c)*t1*t2
+    t4 = c*r_m
+    t5 = cos_phi_m*t4
+    t6 = (r_m*r_m*r_m)
+    t7 = (0.3333333333333333)*t1
+    t8 = t6*t7
+    t9 = c*t8
+    t10 = -cos_3phi_m_2theta_bar*t9 + t5
+    t11 = (r_m*r_m)
+    t12 = math.sqrt(9.0*(R*R*R*R) - 6.0*cos_4phi_m_2theta_bar*t0*t11 + t2)
+    t13 = 3.0*t0/(c*r_m*t12)
+    t14 = t13*(d + t12*t4*t7)
+    t15 = cos_2theta_3phi_m_2theta_bar*t9 + t10*t14 - t5
+    t16 = sin_phi_m*t4
+    t17 = c*sin_2theta_3phi_m_2theta_bar
+    t18 = -sin_3phi_m_2theta_bar*t9 - t16
+    t19 = t14*t18 + t16 + t17*t8
+    t20 = (cos_theta_2phi_m_theta_bar*cos_theta_2phi_m_theta_bar)*t3 + (t15*t15) + (t19*t19)
+    t21 = (1.0/(t20*math.sqrt(t20)))
+    t22 = m1/(t0 + t11)
+    t23 = cos_theta_phi_m_theta_bar*t22
+    t24 = t10*t13
+    t25 = t13*t18
+    t26 = a_h*t25 + a_t*t24
+    t27 = m2*t26
+    t28 = R*r_m
+    t29 = 2.0*t28
+    t30 = t27*t29
+    t31 = sin_theta_phi_m_theta_bar*t22
+    t32 = a_h*t24 - a_t*t25
+    t33 = m2*t32
+    t34 = t29*t33
+    t35 = (1.0/((t20*t20)*math.sqrt(t20)))
+    t36 = 3.0*sin_theta_2phi_m_theta_bar
+    t37 = cos_theta_2phi_m_theta_bar*t3
+    t38 = t1*t6
+    t39 = 2.0*t38
+    t40 = c*cos_2theta_3phi_m_2theta_bar
+    t41 = t19*t40
+    t42 = t15*t17
+    t43 = t36*t37 - t39*t41 + t39*t42
+    t44 = a_z*m2
+    t45 = t22*(-R + r_m)*(R + r_m)
+    t46 = (1.0/R)
+    t47 = c*t11*t46
+    t48 = t44*t47
+    t49 = (0.6666666666666666)*t38
+    t50 = t40*t49
+    t51 = t17*t49
+    t52 = t45*t47
+    t53 = 6.0*t28
+    t54 = t15*t53
+    t55 = t19*t53
+    t56 = -3.0*cos_theta_2phi_m_theta_bar*t52 + t23*t54 + t31*t55
+    t57 = t35*t56
+    t58 = m2*t15
+    t59 = m2*t19
+    t60 = -cos_theta_2phi_m_theta_bar*t48 + t26*t59 + t32*t58
+    t61 = 4.0*t2*t46
+    t62 = t35*(-t17*t23*t61 + t23*t55 + t31*t40*t61 - t31*t54 + t36*t52)
+    t63 = (3.3333333333333335)*t38
+    t64 = t56*(5.0*sin_theta_2phi_m_theta_bar*t37 - t41*t63 + t42*t63)/((t20*t20*t20)*math.sqrt(t20))
+    t65 = (0.25)*mu0/math.pi
+    t66 = b_h*t25 + b_t*t24
+    t67 = m2*t66
+    t68 = t29*t67
+    t69 = b_h*t24 - b_t*t25
+    t70 = m2*t69
+    t71 = t29*t70
+    t72 = b_z*m2
+    t73 = t47*t72
+    t74 = -cos_theta_2phi_m_theta_bar*t73 + t58*t69 + t59*t66
+    return (-t65*(t21*(t23*t30 - t31*t34) + t35*t43*(t23*t34 + t30*t31 + t44*t45) - t57*(sin_theta_2phi_m_theta_bar*t48 + t27*t50 - t33*t51) - t60*t62 - t60*t64), -t65*(t21*(t23*t68 - t31*t71) + t35*t43*(t23*t71 + t31*t68 + t45*t72) - t57*(sin_theta_2phi_m_theta_bar*t73 + t50*t67 - t51*t70) - t62*t74 - t64*t74),)
 
 
 @numba.njit(cache=True, error_model="numpy", inline='always')
 def dipole_torque_harmonics(theta, p):
-    """The torque's harmonics (N m): Q(theta, t) = Qc cos(2 pi f t) + Qs sin(2 pi f t) with Qc = -dA/dtheta, Qs = -dB/dtheta (f is not used). Returns (Qc, Qs). 235 operations."""
+    """The torque's harmonics (N m): Q(theta, t) = Qc cos(2 pi f t) + Qs sin(2 pi f t) with Qc = -dA/dtheta, Qs = -dB/dtheta (f is not used). Returns (Qc, Qs). 285 operations."""
     f = p[0]
     r_m = p[1]
     phi_m = p[2]
@@ -331,33 +473,67 @@ def dipole_torque_harmonics_array(theta, p, out):
         out[i, 1] = v[1]
 
 
+@numba.njit(cache=True, error_model="numpy", inline='always')
+def _torque_of_harmonics_phases(t, f, Qc, Qs, cos_omega_D_t, sin_omega_D_t):
+    """torque_of_harmonics of the unit phases e^(i angle) of omega_D_t."""
+    return Qc*cos_omega_D_t + Qs*sin_omega_D_t
+
+
 @numba.njit(cache=True, error_model="numpy")
 def torque_of_harmonics(t, f, Qc, Qs):
-    """Q (N m) at time t from the harmonics Qc, Qs at the drive frequency f. 8 operations."""
-    t0 = 2.0*math.pi*f*t
-    return Qc*math.cos(t0) + Qs*math.sin(t0)
+    """Q (N m) at time t from the harmonics Qc, Qs at the drive frequency f. 3 operations."""
+    sin_omega_D_t, cos_omega_D_t = _cycle_sincos(f, t)
+    return _torque_of_harmonics_phases(t, f, Qc, Qs, cos_omega_D_t, sin_omega_D_t)
+
+
+@numba.njit(cache=True, error_model="numpy", inline='always')
+def _magnet_pose_phases(cos_theta, sin_theta, r_m, cos_phi_m, sin_phi_m, cos_theta_bar, sin_theta_bar, c, R, d):
+    """magnet_pose of the unit phases e^(i angle) of theta, phi_m, theta_bar."""
+    cos_2phi_m = (cos_phi_m*cos_phi_m) - (sin_phi_m*sin_phi_m)
+    sin_2phi_m = 2.0*cos_phi_m*sin_phi_m
+    cos_3phi_m = cos_2phi_m*cos_phi_m - sin_2phi_m*sin_phi_m
+    sin_3phi_m = cos_2phi_m*sin_phi_m + cos_phi_m*sin_2phi_m
+    cos_2theta_bar = (cos_theta_bar*cos_theta_bar) - (sin_theta_bar*sin_theta_bar)
+    sin_2theta_bar = 2.0*cos_theta_bar*sin_theta_bar
+    cos_3phi_m_2theta_bar = cos_2theta_bar*cos_3phi_m - sin_2theta_bar*sin_3phi_m
+    sin_3phi_m_2theta_bar = cos_2theta_bar*sin_3phi_m + cos_3phi_m*sin_2theta_bar
+    cos_theta_phi_m = cos_phi_m*cos_theta - sin_phi_m*sin_theta
+    sin_theta_phi_m = cos_phi_m*sin_theta + cos_theta*sin_phi_m
+    cos_theta_phi_m_theta_bar = cos_theta_bar*cos_theta_phi_m - sin_theta_bar*sin_theta_phi_m
+    sin_theta_phi_m_theta_bar = cos_theta_bar*sin_theta_phi_m + cos_theta_phi_m*sin_theta_bar
+    cos_2theta = (cos_theta*cos_theta) - (sin_theta*sin_theta)
+    sin_2theta = 2.0*cos_theta*sin_theta
+    cos_2theta_3phi_m = cos_2theta*cos_3phi_m - sin_2theta*sin_3phi_m
+    sin_2theta_3phi_m = cos_2theta*sin_3phi_m + cos_3phi_m*sin_2theta
+    cos_2theta_3phi_m_2theta_bar = cos_2theta_3phi_m*cos_2theta_bar - sin_2theta_3phi_m*sin_2theta_bar
+    sin_2theta_3phi_m_2theta_bar = cos_2theta_3phi_m*sin_2theta_bar + cos_2theta_bar*sin_2theta_3phi_m
+    cos_4phi_m = cos_3phi_m*cos_phi_m - sin_3phi_m*sin_phi_m
+    sin_4phi_m = cos_3phi_m*sin_phi_m + cos_phi_m*sin_3phi_m
+    cos_4phi_m_2theta_bar = cos_2theta_bar*cos_4phi_m - sin_2theta_bar*sin_4phi_m
+    cos_theta_2phi_m = cos_2phi_m*cos_theta - sin_2phi_m*sin_theta
+    sin_theta_2phi_m = cos_2phi_m*sin_theta + cos_theta*sin_2phi_m
+    cos_theta_2phi_m_theta_bar = cos_theta_2phi_m*cos_theta_bar - sin_theta_2phi_m*sin_theta_bar
+    t0 = c*r_m
+    t1 = cos_phi_m*t0
+    t2 = (R*R)
+    t3 = (0.3333333333333333)/t2
+    t4 = c*(r_m*r_m*r_m)*t3
+    t5 = sin_phi_m*t0
+    t6 = (r_m*r_m)
+    t7 = (1.0/(t2 + t6))
+    t8 = 2.0*R*r_m*t7
+    t9 = math.sqrt(9.0*(R*R*R*R) - 6.0*cos_4phi_m_2theta_bar*t2*t6 + (r_m*r_m*r_m*r_m))
+    t10 = d + t0*t3*t9
+    t11 = 3.0*t2/(c*r_m*t9)
+    t12 = t11*(-cos_3phi_m_2theta_bar*t4 + t1)
+    t13 = t11*(-sin_3phi_m_2theta_bar*t4 - t5)
+    return (-cos_2theta_3phi_m_2theta_bar*t4 + t1, -sin_2theta_3phi_m_2theta_bar*t4 - t5, c*cos_theta_2phi_m_theta_bar*t6/R, cos_theta_phi_m_theta_bar*t8, sin_theta_phi_m_theta_bar*t8, t7*(-R + r_m)*(R + r_m), t10*t12, t10*t13, 0.0, t12, t13, 0.0,)
 
 
 @numba.njit(cache=True, error_model="numpy")
 def magnet_pose(theta, r_m, phi_m, theta_bar, c, R, d):
-    """Sheet magnet position and moment direction, rotor centre and e_h (lab frame). Returns (Px, Py, Pz, nx, ny, nz, Sx, Sy, Sz, ehx, ehy, ehz). 76 operations."""
-    t0 = c*r_m
-    t1 = t0*math.cos(phi_m)
-    t2 = 2.0*theta_bar
-    t3 = 3.0*phi_m + t2
-    t4 = t3 + 2.0*theta
-    t5 = (R*R)
-    t6 = (0.3333333333333333)/t5
-    t7 = c*(r_m*r_m*r_m)*t6
-    t8 = t0*math.sin(phi_m)
-    t9 = (r_m*r_m)
-    t10 = theta + theta_bar
-    t11 = phi_m + t10
-    t12 = (1.0/(t5 + t9))
-    t13 = 2.0*R*r_m*t12
-    t14 = math.sqrt(9.0*(R*R*R*R) + (r_m*r_m*r_m*r_m) - 6.0*t5*t9*math.cos(4.0*phi_m + t2))
-    t15 = d + t0*t14*t6
-    t16 = 3.0*t5/(c*r_m*t14)
-    t17 = t16*(t1 - t7*math.cos(t3))
-    t18 = t16*(-t7*math.sin(t3) - t8)
-    return (t1 - t7*math.cos(t4), -t7*math.sin(t4) - t8, c*t9*math.cos(2.0*phi_m + t10)/R, t13*math.cos(t11), t13*math.sin(t11), t12*(-R + r_m)*(R + r_m), t15*t17, t15*t18, 0.0, t17, t18, 0.0,)
+    """Sheet magnet position and moment direction, rotor centre and e_h (lab frame). Returns (Px, Py, Pz, nx, ny, nz, Sx, Sy, Sz, ehx, ehy, ehz). 124 operations."""
+    sin_theta, cos_theta = _sincos(theta)
+    sin_phi_m, cos_phi_m = _sincos(phi_m)
+    sin_theta_bar, cos_theta_bar = _sincos(theta_bar)
+    return _magnet_pose_phases(cos_theta, sin_theta, r_m, cos_phi_m, sin_phi_m, cos_theta_bar, sin_theta_bar, c, R, d)

@@ -2,8 +2,8 @@
 
 GENERATED FILE: DO NOT EDIT. Regenerate with `enneper-sym regenerate`.
 Derivation: derive/magnet.py derive(moment='radial')
-Sources sha256: 48e1d414487acb2b (derive/__init__.py, derive/codegen.py, derive/geometry.py, derive/magnet.py, derive/phases.py, derive/record.py, derive/unit_phases.py)
-SymPy 1.14.0; CodegenConfig(cse=True, cancellation_free=True, fastmath=False, error_model='numpy', unit_phases=(), array_loops='plain', parallel_min=16384)
+Sources sha256: 5546ab04634f527e (derive/__init__.py, derive/codegen.py, derive/geometry.py, derive/magnet.py, derive/phases.py, derive/record.py, derive/unit_phases.py)
+SymPy 1.14.0; CodegenConfig(cse=True, cancellation_free=True, fastmath=False, error_model='numpy', unit_phases=('theta', 'phi_m', 'theta_bar'), cycle_phases=(('omega_D_t', 'f', 't'),), sqrt_powers=True, array_loops='plain', parallel_min=16384)
 """
 
 import math
@@ -15,69 +15,171 @@ DIPOLE_TORQUE_P = ('f', 'r_m', 'phi_m', 'theta_bar', 'c', 'R', 'd', 'm1', 'm2', 
 DIPOLE_TORQUE_HARMONICS_P = ('f', 'r_m', 'phi_m', 'theta_bar', 'c', 'R', 'd', 'm1', 'm2', 'mu0', 'a_h', 'a_t', 'a_z', 'b_h', 'b_t', 'b_z')
 
 
+SINCOS_LIMIT = 1048576.0
+INVPIO2 = 0.6366197723675814
+PIO2_1 = 1.5707963267341256
+PIO2_2 = 6.077100506303966e-11
+PIO2_2T = 2.0222662487959506e-21
+PIO2_3 = 2.0222662487111665e-21
+PIO2_3T = 8.4784276603689e-32
+S1 = -0.16666666666666632
+S2 = 0.00833333333332249
+S3 = -0.0001984126982985795
+S4 = 2.7557313707070068e-06
+S5 = -2.5050760253406863e-08
+S6 = 1.58969099521155e-10
+C1 = 0.0416666666666666
+C2 = -0.001388888888887411
+C3 = 2.480158728947673e-05
+C4 = -2.7557314351390663e-07
+C5 = 2.087572321298175e-09
+C6 = -1.1359647557788195e-11
+
+
+@numba.njit(cache=True, error_model="numpy", inline='always')
+def _sincos_reduced(x):
+    """(sin x, cos x) for |x| <= SINCOS_LIMIT, branch-free (LLVM vectorizes it); < 1 ulp."""
+    fn = math.floor(x * INVPIO2 + 0.5)
+    t = x - fn * PIO2_1
+    w = fn * PIO2_2
+    r = t - w
+    w = fn * PIO2_2T - ((t - r) - w)
+    y0 = r - w
+    # third round, within 2^-50 |x| of a multiple of pi/2 (where t - w above was exact)
+    w3 = fn * PIO2_3
+    r3 = r - w3
+    w3 = fn * PIO2_3T - ((r - r3) - w3)
+    y3 = r3 - w3
+    deep = abs(y0) < abs(x) * 8.881784197001252e-16
+    r = r3 if deep else r
+    w = w3 if deep else w
+    y0 = y3 if deep else y0
+    y1 = (r - y0) - w
+    z = y0 * y0
+    zz = z * z
+    v = z * y0
+    rs = S2 + z * (S3 + z * S4) + z * zz * (S5 + z * S6)
+    s = y0 - ((z * (0.5 * y1 - v * rs) - y1) - v * S1)
+    rc = z * (C1 + z * (C2 + z * C3)) + zz * zz * (C4 + z * (C5 + z * C6))
+    hz = 0.5 * z
+    u = 1.0 - hz
+    c = u + (((1.0 - u) - hz) + (z * rc - y0 * y1))
+    quadrant = int(fn) & 3
+    odd = (quadrant & 1) == 1
+    sin_x = c if odd else s
+    cos_x = s if odd else c
+    sin_x = -sin_x if quadrant >= 2 else sin_x
+    cos_x = -cos_x if (quadrant == 1) | (quadrant == 2) else cos_x
+    return sin_x, cos_x
+
+
+@numba.njit(cache=True, error_model="numpy")
+def _sincos(x):
+    """(sin x, cos x) for every x: _sincos_reduced within SINCOS_LIMIT, libm beyond."""
+    if abs(x) <= SINCOS_LIMIT:
+        return _sincos_reduced(x)
+    return math.sin(x), math.cos(x)
+
+
+TWO_PI = 6.283185307179586
+
+
+@numba.njit(cache=True, error_model="numpy", inline='always')
+def _cycle_sincos(a, b):
+    """(sin, cos) of 2 pi a b, reduced in whole cycles: a b = p + e exactly (Dekker's
+    product, Numba's math has no fma), p - round(p) is exact, so the angle handed on is
+    2 pi ((p - round(p)) + e), within 2 u pi of the exact reduced angle for any a b."""
+    p = a * b
+    x = 134217729.0 * a  # 2^27 + 1: splits a and b into 26-bit halves
+    a_hi = x - (x - a)
+    a_lo = a - a_hi
+    x = 134217729.0 * b
+    b_hi = x - (x - b)
+    b_lo = b - b_hi
+    e = ((a_hi * b_hi - p) + a_hi * b_lo + a_lo * b_hi) + a_lo * b_lo
+    return _sincos_reduced(TWO_PI * ((p - math.floor(p + 0.5)) + e))
+
+
 @numba.njit(cache=True, error_model="numpy")
 def _dipole_energy_scalars(theta, t, f, r_m, phi_m, theta_bar, c, R, d, m1, m2, mu0, a_h, a_t, a_z, b_h, b_t, b_z):
     """dipole_energy on scalar arguments."""
+    sin_theta, cos_theta = _sincos(theta)
+    sin_phi_m, cos_phi_m = _sincos(phi_m)
+    sin_theta_bar, cos_theta_bar = _sincos(theta_bar)
+    sin_omega_D_t, cos_omega_D_t = _cycle_sincos(f, t)
+    cos_2phi_m = (cos_phi_m*cos_phi_m) - (sin_phi_m*sin_phi_m)
+    sin_2phi_m = 2.0*cos_phi_m*sin_phi_m
+    cos_3phi_m = cos_2phi_m*cos_phi_m - sin_2phi_m*sin_phi_m
+    sin_3phi_m = cos_2phi_m*sin_phi_m + cos_phi_m*sin_2phi_m
+    cos_2theta_bar = (cos_theta_bar*cos_theta_bar) - (sin_theta_bar*sin_theta_bar)
+    sin_2theta_bar = 2.0*cos_theta_bar*sin_theta_bar
+    cos_3phi_m_2theta_bar = cos_2theta_bar*cos_3phi_m - sin_2theta_bar*sin_3phi_m
+    sin_3phi_m_2theta_bar = cos_2theta_bar*sin_3phi_m + cos_3phi_m*sin_2theta_bar
+    cos_2theta = (cos_theta*cos_theta) - (sin_theta*sin_theta)
+    sin_2theta = 2.0*cos_theta*sin_theta
+    cos_2theta_3phi_m = cos_2theta*cos_3phi_m - sin_2theta*sin_3phi_m
+    sin_2theta_3phi_m = cos_2theta*sin_3phi_m + cos_3phi_m*sin_2theta
+    cos_2theta_3phi_m_2theta_bar = cos_2theta_3phi_m*cos_2theta_bar - sin_2theta_3phi_m*sin_2theta_bar
+    sin_2theta_3phi_m_2theta_bar = cos_2theta_3phi_m*sin_2theta_bar + cos_2theta_bar*sin_2theta_3phi_m
+    cos_4phi_m = cos_3phi_m*cos_phi_m - sin_3phi_m*sin_phi_m
+    sin_4phi_m = cos_3phi_m*sin_phi_m + cos_phi_m*sin_3phi_m
+    cos_4phi_m_2theta_bar = cos_2theta_bar*cos_4phi_m - sin_2theta_bar*sin_4phi_m
+    cos_theta_2phi_m = cos_2phi_m*cos_theta - sin_2phi_m*sin_theta
+    sin_theta_2phi_m = cos_2phi_m*sin_theta + cos_theta*sin_2phi_m
+    cos_theta_2phi_m_theta_bar = cos_theta_2phi_m*cos_theta_bar - sin_theta_2phi_m*sin_theta_bar
     t0 = (r_m*r_m*r_m*r_m)
     t1 = (R*R)
     t2 = (1.0/t1)
-    t3 = math.cos(2.0*phi_m + theta + theta_bar)
-    t4 = t2*(t3*t3)
-    t5 = c*math.sin(phi_m)
-    t6 = r_m*t5
-    t7 = 2.0*theta_bar
-    t8 = 3.0*phi_m + t7
-    t9 = t8 + 2.0*theta
-    t10 = math.sin(t9)
-    t11 = c*(r_m*r_m*r_m)
-    t12 = (0.3333333333333333)*t2
-    t13 = t11*t12
-    t14 = -t13*math.sin(t8) - t6
-    t15 = (r_m*r_m)
-    t16 = math.sqrt(9.0*(R*R*R*R) + t0 - 6.0*t1*t15*math.cos(4.0*phi_m + t7))
-    t17 = (1.0/c)
-    t18 = 3.0*t1*t17/(r_m*t16)
-    t19 = t18*(c*r_m*t12*t16 + d)
-    t20 = t10*t13 + t14*t19 + t6
-    t21 = c*math.cos(phi_m)
-    t22 = r_m*t21
-    t23 = math.cos(t9)
-    t24 = -t13*math.cos(t8) + t22
-    t25 = t13*t23 + t19*t24 - t22
-    t26 = (c*c)*t0*t4 + (t20*t20) + (t25*t25)
-    t27 = t26**-1.5
-    t28 = m2*t3/R
-    t29 = a_z*t28
-    t30 = t15*t2
-    t31 = m1/(t30 + 1.0)
-    t32 = 2.0*r_m*t31
-    t33 = t18*t24
-    t34 = t14*t18
-    t35 = a_h*t33 - a_t*t34
-    t36 = c*t30
-    t37 = t21 - t23*t36
-    t38 = t17*t31
-    t39 = m2*t38
-    t40 = t37*t39
-    t41 = a_h*t34 + a_t*t33
-    t42 = -t10*t36 - t5
-    t43 = t39*t42
-    t44 = c*t15
-    t45 = m2*t20
-    t46 = m2*t25
-    t47 = 3.0*t38
-    t48 = (-6.0*t11*t31*t4 + t20*t42*t47 + t25*t37*t47)/t26**2.5
-    t49 = 2.0*math.pi*f*t
-    t50 = (0.25)*mu0/math.pi
-    t51 = b_z*t28
-    t52 = b_h*t33 - b_t*t34
-    t53 = b_h*t34 + b_t*t33
-    return t50*(t27*(t29*t32 + t35*t40 + t41*t43) - t48*(-t29*t44 + t35*t46 + t41*t45))*math.cos(t49) + t50*(t27*(t32*t51 + t40*t52 + t43*t53) - t48*(-t44*t51 + t45*t53 + t46*t52))*math.sin(t49)
+    t3 = (cos_theta_2phi_m_theta_bar*cos_theta_2phi_m_theta_bar)*t2
+    t4 = c*cos_phi_m
+    t5 = r_m*t4
+    t6 = c*(r_m*r_m*r_m)
+    t7 = (0.3333333333333333)*t2
+    t8 = t6*t7
+    t9 = -cos_3phi_m_2theta_bar*t8 + t5
+    t10 = (r_m*r_m)
+    t11 = math.sqrt(9.0*(R*R*R*R) - 6.0*cos_4phi_m_2theta_bar*t1*t10 + t0)
+    t12 = (1.0/c)
+    t13 = 3.0*t1*t12/(r_m*t11)
+    t14 = t13*(c*r_m*t11*t7 + d)
+    t15 = cos_2theta_3phi_m_2theta_bar*t8 + t14*t9 - t5
+    t16 = c*sin_phi_m
+    t17 = r_m*t16
+    t18 = -sin_3phi_m_2theta_bar*t8 - t17
+    t19 = sin_2theta_3phi_m_2theta_bar*t8 + t14*t18 + t17
+    t20 = (c*c)*t0*t3 + (t15*t15) + (t19*t19)
+    t21 = (1.0/(t20*math.sqrt(t20)))
+    t22 = cos_theta_2phi_m_theta_bar*m2/R
+    t23 = a_z*t22
+    t24 = t10*t2
+    t25 = m1/(t24 + 1.0)
+    t26 = 2.0*r_m*t25
+    t27 = t13*t9
+    t28 = t13*t18
+    t29 = a_h*t27 - a_t*t28
+    t30 = c*t24
+    t31 = -cos_2theta_3phi_m_2theta_bar*t30 + t4
+    t32 = t12*t25
+    t33 = m2*t32
+    t34 = t31*t33
+    t35 = a_h*t28 + a_t*t27
+    t36 = -sin_2theta_3phi_m_2theta_bar*t30 - t16
+    t37 = t33*t36
+    t38 = c*t10
+    t39 = m2*t15
+    t40 = m2*t19
+    t41 = 3.0*t32
+    t42 = (t15*t31*t41 + t19*t36*t41 - 6.0*t25*t3*t6)/((t20*t20)*math.sqrt(t20))
+    t43 = (0.25)*mu0/math.pi
+    t44 = b_z*t22
+    t45 = b_h*t27 - b_t*t28
+    t46 = b_h*t28 + b_t*t27
+    return cos_omega_D_t*t43*(t21*(t23*t26 + t29*t34 + t35*t37) - t42*(-t23*t38 + t29*t39 + t35*t40)) + sin_omega_D_t*t43*(t21*(t26*t44 + t34*t45 + t37*t46) - t42*(-t38*t44 + t39*t45 + t40*t46))
 
 
 @numba.njit(cache=True, error_model="numpy", inline='always')
 def dipole_energy(theta, t, p):
-    """Point-dipole energy U(theta, t) (J) of the sheet and rotor magnets. 161 operations."""
+    """Point-dipole energy U(theta, t) (J) of the sheet and rotor magnets. 195 operations."""
     f = p[0]
     r_m = p[1]
     phi_m = p[2]
@@ -100,99 +202,115 @@ def dipole_energy(theta, t, p):
 @numba.njit(cache=True, error_model="numpy")
 def _dipole_torque_scalars(theta, t, f, r_m, phi_m, theta_bar, c, R, d, m1, m2, mu0, a_h, a_t, a_z, b_h, b_t, b_z):
     """dipole_torque on scalar arguments."""
+    sin_theta, cos_theta = _sincos(theta)
+    sin_phi_m, cos_phi_m = _sincos(phi_m)
+    sin_theta_bar, cos_theta_bar = _sincos(theta_bar)
+    sin_omega_D_t, cos_omega_D_t = _cycle_sincos(f, t)
+    cos_2phi_m = (cos_phi_m*cos_phi_m) - (sin_phi_m*sin_phi_m)
+    sin_2phi_m = 2.0*cos_phi_m*sin_phi_m
+    cos_3phi_m = cos_2phi_m*cos_phi_m - sin_2phi_m*sin_phi_m
+    sin_3phi_m = cos_2phi_m*sin_phi_m + cos_phi_m*sin_2phi_m
+    cos_2theta_bar = (cos_theta_bar*cos_theta_bar) - (sin_theta_bar*sin_theta_bar)
+    sin_2theta_bar = 2.0*cos_theta_bar*sin_theta_bar
+    cos_3phi_m_2theta_bar = cos_2theta_bar*cos_3phi_m - sin_2theta_bar*sin_3phi_m
+    sin_3phi_m_2theta_bar = cos_2theta_bar*sin_3phi_m + cos_3phi_m*sin_2theta_bar
+    cos_theta_2phi_m = cos_2phi_m*cos_theta - sin_2phi_m*sin_theta
+    sin_theta_2phi_m = cos_2phi_m*sin_theta + cos_theta*sin_2phi_m
+    cos_theta_2phi_m_theta_bar = cos_theta_2phi_m*cos_theta_bar - sin_theta_2phi_m*sin_theta_bar
+    sin_theta_2phi_m_theta_bar = cos_theta_2phi_m*sin_theta_bar + cos_theta_bar*sin_theta_2phi_m
+    cos_2theta = (cos_theta*cos_theta) - (sin_theta*sin_theta)
+    sin_2theta = 2.0*cos_theta*sin_theta
+    cos_2theta_3phi_m = cos_2theta*cos_3phi_m - sin_2theta*sin_3phi_m
+    sin_2theta_3phi_m = cos_2theta*sin_3phi_m + cos_3phi_m*sin_2theta
+    cos_2theta_3phi_m_2theta_bar = cos_2theta_3phi_m*cos_2theta_bar - sin_2theta_3phi_m*sin_2theta_bar
+    sin_2theta_3phi_m_2theta_bar = cos_2theta_3phi_m*sin_2theta_bar + cos_2theta_bar*sin_2theta_3phi_m
+    cos_4phi_m = cos_3phi_m*cos_phi_m - sin_3phi_m*sin_phi_m
+    sin_4phi_m = cos_3phi_m*sin_phi_m + cos_phi_m*sin_3phi_m
+    cos_4phi_m_2theta_bar = cos_2theta_bar*cos_4phi_m - sin_2theta_bar*sin_4phi_m
     t0 = (R*R)
     t1 = (1.0/t0)
-    t2 = 2.0*phi_m + theta + theta_bar
-    t3 = math.cos(t2)
-    t4 = t1*(t3*t3)
-    t5 = (r_m*r_m*r_m*r_m)
-    t6 = (c*c)*t5
-    t7 = c*math.sin(phi_m)
-    t8 = r_m*t7
+    t2 = (cos_theta_2phi_m_theta_bar*cos_theta_2phi_m_theta_bar)*t1
+    t3 = (r_m*r_m*r_m*r_m)
+    t4 = (c*c)*t3
+    t5 = c*cos_phi_m
+    t6 = r_m*t5
+    t7 = (r_m*r_m*r_m)
+    t8 = t1*t7
     t9 = (0.3333333333333333)*c
-    t10 = 2.0*theta_bar
-    t11 = 3.0*phi_m + t10
-    t12 = t11 + 2.0*theta
-    t13 = math.sin(t12)
-    t14 = (r_m*r_m*r_m)
-    t15 = t1*t14
-    t16 = t13*t15
-    t17 = t15*t9
-    t18 = -t17*math.sin(t11) - t8
-    t19 = (r_m*r_m)
-    t20 = math.sqrt(9.0*(R*R*R*R) - 6.0*t0*t19*math.cos(4.0*phi_m + t10) + t5)
-    t21 = (1.0/c)
-    t22 = 3.0*t0*t21/(r_m*t20)
-    t23 = t22*(d + r_m*t1*t20*t9)
-    t24 = t16*t9 + t18*t23 + t8
-    t25 = c*math.cos(phi_m)
-    t26 = r_m*t25
-    t27 = math.cos(t12)
-    t28 = -t17*math.cos(t11) + t26
-    t29 = t17*t27 + t23*t28 - t26
-    t30 = (t24*t24) + (t29*t29) + t4*t6
-    t31 = t30**-1.5
-    t32 = (1.0/R)
-    t33 = a_z*t32
-    t34 = math.sin(t2)
-    t35 = t1*t19
-    t36 = (1.0/(t35 + 1.0))
-    t37 = m1*t36
-    t38 = 2.0*t37
-    t39 = m2*r_m*t38
-    t40 = t34*t39
-    t41 = t22*t28
-    t42 = t18*t22
-    t43 = a_h*t42 + a_t*t41
-    t44 = m2*t43
-    t45 = t27*t35*t38
-    t46 = a_h*t41 - a_t*t42
-    t47 = c*m2
-    t48 = t19*t47
-    t49 = t34*t48
-    t50 = t15*t27
-    t51 = (0.6666666666666666)*c
-    t52 = m2*t46
-    t53 = t30**-2.5
-    t54 = 6.0*t37
-    t55 = c*t35
-    t56 = t25 - t27*t55
-    t57 = t21*t37
-    t58 = t56*t57
-    t59 = -t13*t55 - t7
-    t60 = t57*t59
-    t61 = -c*t14*t4*t54 + 3.0*t24*t60 + 3.0*t29*t58
-    t62 = t53*t61
-    t63 = t3*t34
-    t64 = t1*t6*t63
-    t65 = 2.0*c
-    t66 = t24*t27
-    t67 = t15*t66
-    t68 = t16*t29
-    t69 = 3.0*t64 - t65*t67 + t65*t68
-    t70 = t3*t33
-    t71 = m2*t24
-    t72 = m2*t29
-    t73 = t43*t71 + t46*t72 - t48*t70
-    t74 = t35*t54
-    t75 = t53*(12.0*c*t15*t37*t63 + t13*t29*t74 - t16*t38*t56 + t38*t50*t59 - t66*t74)
-    t76 = (3.3333333333333335)*c
-    t77 = t61*(5.0*t64 - t67*t76 + t68*t76)/t30**3.5
-    t78 = 2.0*math.pi*f*t
-    t79 = (0.25)*mu0/math.pi
-    t80 = b_z*t32
-    t81 = b_h*t42 + b_t*t41
-    t82 = m2*t81
-    t83 = b_h*t41 - b_t*t42
-    t84 = (0.6666666666666666)*t47
-    t85 = t3*t80
-    t86 = -t48*t85 + t71*t81 + t72*t83
-    return -t79*(t31*(2.0*m1*m2*t1*t13*t19*t36*t46 - t33*t40 - t44*t45) + t53*t69*(t39*t70 + t44*t60 + t52*t58) - t62*(-t16*t51*t52 + t33*t49 + t44*t50*t51) - t73*t75 - t73*t77)*math.cos(t78) - t79*(t31*(2.0*m1*m2*t1*t13*t19*t36*t83 - t40*t80 - t45*t82) + t53*t69*(m2*t58*t83 + t39*t85 + t60*t82) - t62*(-t16*t83*t84 + t49*t80 + t50*t81*t84) - t75*t86 - t77*t86)*math.sin(t78)
+    t10 = t8*t9
+    t11 = -cos_3phi_m_2theta_bar*t10 + t6
+    t12 = (r_m*r_m)
+    t13 = math.sqrt(9.0*(R*R*R*R) - 6.0*cos_4phi_m_2theta_bar*t0*t12 + t3)
+    t14 = (1.0/c)
+    t15 = 3.0*t0*t14/(r_m*t13)
+    t16 = t15*(d + r_m*t1*t13*t9)
+    t17 = cos_2theta_3phi_m_2theta_bar*t10 + t11*t16 - t6
+    t18 = c*sin_phi_m
+    t19 = r_m*t18
+    t20 = sin_2theta_3phi_m_2theta_bar*t8
+    t21 = -sin_3phi_m_2theta_bar*t10 - t19
+    t22 = t16*t21 + t19 + t20*t9
+    t23 = (t17*t17) + t2*t4 + (t22*t22)
+    t24 = (1.0/(t23*math.sqrt(t23)))
+    t25 = (1.0/R)
+    t26 = a_z*t25
+    t27 = t1*t12
+    t28 = (1.0/(t27 + 1.0))
+    t29 = m1*t28
+    t30 = 2.0*t29
+    t31 = m2*r_m*t30
+    t32 = sin_theta_2phi_m_theta_bar*t31
+    t33 = t11*t15
+    t34 = t15*t21
+    t35 = a_h*t34 + a_t*t33
+    t36 = m2*t35
+    t37 = cos_2theta_3phi_m_2theta_bar*t27*t30
+    t38 = a_h*t33 - a_t*t34
+    t39 = (1.0/((t23*t23)*math.sqrt(t23)))
+    t40 = cos_theta_2phi_m_theta_bar*sin_theta_2phi_m_theta_bar
+    t41 = t1*t4*t40
+    t42 = 2.0*c
+    t43 = cos_2theta_3phi_m_2theta_bar*t22
+    t44 = t43*t8
+    t45 = t17*t20
+    t46 = 3.0*t41 - t42*t44 + t42*t45
+    t47 = cos_theta_2phi_m_theta_bar*t26
+    t48 = m2*t38
+    t49 = c*t27
+    t50 = -cos_2theta_3phi_m_2theta_bar*t49 + t5
+    t51 = t14*t29
+    t52 = t50*t51
+    t53 = -sin_2theta_3phi_m_2theta_bar*t49 - t18
+    t54 = t51*t53
+    t55 = c*m2
+    t56 = t12*t55
+    t57 = sin_theta_2phi_m_theta_bar*t56
+    t58 = cos_2theta_3phi_m_2theta_bar*t8
+    t59 = (0.6666666666666666)*c
+    t60 = 6.0*t29
+    t61 = -c*t2*t60*t7 + 3.0*t17*t52 + 3.0*t22*t54
+    t62 = t39*t61
+    t63 = m2*t17
+    t64 = m2*t22
+    t65 = t35*t64 + t38*t63 - t47*t56
+    t66 = t27*t60
+    t67 = t39*(12.0*c*t29*t40*t8 + sin_2theta_3phi_m_2theta_bar*t17*t66 - t20*t30*t50 + t30*t53*t58 - t43*t66)
+    t68 = (3.3333333333333335)*c
+    t69 = t61*(5.0*t41 - t44*t68 + t45*t68)/((t23*t23*t23)*math.sqrt(t23))
+    t70 = (0.25)*mu0/math.pi
+    t71 = b_z*t25
+    t72 = b_h*t34 + b_t*t33
+    t73 = m2*t72
+    t74 = b_h*t33 - b_t*t34
+    t75 = cos_theta_2phi_m_theta_bar*t71
+    t76 = (0.6666666666666666)*t55
+    t77 = -t56*t75 + t63*t74 + t64*t72
+    return -cos_omega_D_t*t70*(t24*(2.0*m1*m2*sin_2theta_3phi_m_2theta_bar*t1*t12*t28*t38 - t26*t32 - t36*t37) + t39*t46*(t31*t47 + t36*t54 + t48*t52) - t62*(-t20*t48*t59 + t26*t57 + t36*t58*t59) - t65*t67 - t65*t69) - sin_omega_D_t*t70*(t24*(2.0*m1*m2*sin_2theta_3phi_m_2theta_bar*t1*t12*t28*t74 - t32*t71 - t37*t73) + t39*t46*(m2*t52*t74 + t31*t75 + t54*t73) - t62*(-t20*t74*t76 + t57*t71 + t58*t72*t76) - t67*t77 - t69*t77)
 
 
 @numba.njit(cache=True, error_model="numpy", inline='always')
 def dipole_torque(theta, t, p):
-    """Generalized torque Q = -dU/dtheta (N m) on the Bonnet angle. 271 operations."""
+    """Generalized torque Q = -dU/dtheta (N m) on the Bonnet angle. 307 operations."""
     f = p[0]
     r_m = p[1]
     phi_m = p[2]
@@ -222,98 +340,114 @@ def dipole_torque_array(theta, t, p, out):
 @numba.njit(cache=True, error_model="numpy")
 def _dipole_torque_harmonics_scalars(theta, f, r_m, phi_m, theta_bar, c, R, d, m1, m2, mu0, a_h, a_t, a_z, b_h, b_t, b_z):
     """dipole_torque_harmonics on scalar arguments."""
+    sin_theta, cos_theta = _sincos(theta)
+    sin_phi_m, cos_phi_m = _sincos(phi_m)
+    sin_theta_bar, cos_theta_bar = _sincos(theta_bar)
+    cos_2phi_m = (cos_phi_m*cos_phi_m) - (sin_phi_m*sin_phi_m)
+    sin_2phi_m = 2.0*cos_phi_m*sin_phi_m
+    cos_3phi_m = cos_2phi_m*cos_phi_m - sin_2phi_m*sin_phi_m
+    sin_3phi_m = cos_2phi_m*sin_phi_m + cos_phi_m*sin_2phi_m
+    cos_2theta_bar = (cos_theta_bar*cos_theta_bar) - (sin_theta_bar*sin_theta_bar)
+    sin_2theta_bar = 2.0*cos_theta_bar*sin_theta_bar
+    cos_3phi_m_2theta_bar = cos_2theta_bar*cos_3phi_m - sin_2theta_bar*sin_3phi_m
+    sin_3phi_m_2theta_bar = cos_2theta_bar*sin_3phi_m + cos_3phi_m*sin_2theta_bar
+    cos_theta_2phi_m = cos_2phi_m*cos_theta - sin_2phi_m*sin_theta
+    sin_theta_2phi_m = cos_2phi_m*sin_theta + cos_theta*sin_2phi_m
+    cos_theta_2phi_m_theta_bar = cos_theta_2phi_m*cos_theta_bar - sin_theta_2phi_m*sin_theta_bar
+    sin_theta_2phi_m_theta_bar = cos_theta_2phi_m*sin_theta_bar + cos_theta_bar*sin_theta_2phi_m
+    cos_2theta = (cos_theta*cos_theta) - (sin_theta*sin_theta)
+    sin_2theta = 2.0*cos_theta*sin_theta
+    cos_2theta_3phi_m = cos_2theta*cos_3phi_m - sin_2theta*sin_3phi_m
+    sin_2theta_3phi_m = cos_2theta*sin_3phi_m + cos_3phi_m*sin_2theta
+    cos_2theta_3phi_m_2theta_bar = cos_2theta_3phi_m*cos_2theta_bar - sin_2theta_3phi_m*sin_2theta_bar
+    sin_2theta_3phi_m_2theta_bar = cos_2theta_3phi_m*sin_2theta_bar + cos_2theta_bar*sin_2theta_3phi_m
+    cos_4phi_m = cos_3phi_m*cos_phi_m - sin_3phi_m*sin_phi_m
+    sin_4phi_m = cos_3phi_m*sin_phi_m + cos_phi_m*sin_3phi_m
+    cos_4phi_m_2theta_bar = cos_2theta_bar*cos_4phi_m - sin_2theta_bar*sin_4phi_m
     t0 = (R*R)
     t1 = (1.0/t0)
-    t2 = 2.0*phi_m + theta + theta_bar
-    t3 = math.cos(t2)
-    t4 = t1*(t3*t3)
-    t5 = (r_m*r_m*r_m*r_m)
-    t6 = (c*c)*t5
-    t7 = c*math.sin(phi_m)
-    t8 = r_m*t7
+    t2 = (cos_theta_2phi_m_theta_bar*cos_theta_2phi_m_theta_bar)*t1
+    t3 = (r_m*r_m*r_m*r_m)
+    t4 = (c*c)*t3
+    t5 = c*cos_phi_m
+    t6 = r_m*t5
+    t7 = (r_m*r_m*r_m)
+    t8 = t1*t7
     t9 = (0.3333333333333333)*c
-    t10 = 2.0*theta_bar
-    t11 = 3.0*phi_m + t10
-    t12 = t11 + 2.0*theta
-    t13 = math.sin(t12)
-    t14 = (r_m*r_m*r_m)
-    t15 = t1*t14
-    t16 = t13*t15
-    t17 = t15*t9
-    t18 = -t17*math.sin(t11) - t8
-    t19 = (r_m*r_m)
-    t20 = math.sqrt(9.0*(R*R*R*R) - 6.0*t0*t19*math.cos(4.0*phi_m + t10) + t5)
-    t21 = (1.0/c)
-    t22 = 3.0*t0*t21/(r_m*t20)
-    t23 = t22*(d + r_m*t1*t20*t9)
-    t24 = t16*t9 + t18*t23 + t8
-    t25 = c*math.cos(phi_m)
-    t26 = r_m*t25
-    t27 = math.cos(t12)
-    t28 = -t17*math.cos(t11) + t26
-    t29 = t17*t27 + t23*t28 - t26
-    t30 = (t24*t24) + (t29*t29) + t4*t6
-    t31 = t30**-1.5
-    t32 = (1.0/R)
-    t33 = a_z*t32
-    t34 = math.sin(t2)
-    t35 = t1*t19
-    t36 = (1.0/(t35 + 1.0))
-    t37 = m1*t36
-    t38 = 2.0*t37
-    t39 = m2*r_m*t38
-    t40 = t34*t39
-    t41 = t22*t28
-    t42 = t18*t22
-    t43 = a_h*t42 + a_t*t41
-    t44 = m2*t43
-    t45 = t27*t35*t38
-    t46 = a_h*t41 - a_t*t42
-    t47 = c*m2
-    t48 = t19*t47
-    t49 = t34*t48
-    t50 = t15*t27
-    t51 = (0.6666666666666666)*c
-    t52 = m2*t46
-    t53 = t30**-2.5
-    t54 = 6.0*t37
-    t55 = c*t35
-    t56 = t25 - t27*t55
-    t57 = t21*t37
-    t58 = t56*t57
-    t59 = -t13*t55 - t7
-    t60 = t57*t59
-    t61 = -c*t14*t4*t54 + 3.0*t24*t60 + 3.0*t29*t58
-    t62 = t53*t61
-    t63 = t3*t34
-    t64 = t1*t6*t63
-    t65 = 2.0*c
-    t66 = t24*t27
-    t67 = t15*t66
-    t68 = t16*t29
-    t69 = 3.0*t64 - t65*t67 + t65*t68
-    t70 = t3*t33
-    t71 = m2*t24
-    t72 = m2*t29
-    t73 = t43*t71 + t46*t72 - t48*t70
-    t74 = t35*t54
-    t75 = t53*(12.0*c*t15*t37*t63 + t13*t29*t74 - t16*t38*t56 + t38*t50*t59 - t66*t74)
-    t76 = (3.3333333333333335)*c
-    t77 = t61*(5.0*t64 - t67*t76 + t68*t76)/t30**3.5
-    t78 = (0.25)*mu0/math.pi
-    t79 = b_z*t32
-    t80 = b_h*t42 + b_t*t41
-    t81 = m2*t80
-    t82 = b_h*t41 - b_t*t42
-    t83 = (0.6666666666666666)*t47
-    t84 = t3*t79
-    t85 = -t48*t84 + t71*t80 + t72*t82
-    return (-t78*(t31*(2.0*m1*m2*t1*t13*t19*t36*t46 - t33*t40 - t44*t45) + t53*t69*(t39*t70 + t44*t60 + t52*t58) - t62*(-t16*t51*t52 + t33*t49 + t44*t50*t51) - t73*t75 - t73*t77), -t78*(t31*(2.0*m1*m2*t1*t13*t19*t36*t82 - t40*t79 - t45*t81) + t53*t69*(m2*t58*t82 + t39*t84 + t60*t81) - t62*(-t16*t82*t83 + t49*t79 + t50*t80*t83) - t75*t85 - t77*t85),)
+    t10 = t8*t9
+    t11 = -cos_3phi_m_2theta_bar*t10 + t6
+    t12 = (r_m*r_m)
+    t13 = math.sqrt(9.0*(R*R*R*R) - 6.0*cos_4phi_m_2theta_bar*t0*t12 + t3)
+    t14 = (1.0/c)
+    t15 = 3.0*t0*t14/(r_m*t13)
+    t16 = t15*(d + r_m*t1*t13*t9)
+    t17 = cos_2theta_3phi_m_2theta_bar*t10 + t11*t16 - t6
+    t18 = c*sin_phi_m
+    t19 = r_m*t18
+    t20 = sin_2theta_3phi_m_2theta_bar*t8
+    t21 = -sin_3phi_m_2theta_bar*t10 - t19
+    t22 = t16*t21 + t19 + t20*t9
+    t23 = (t17*t17) + t2*t4 + (t22*t22)
+    t24 = (1.0/(t23*math.sqrt(t23)))
+    t25 = (1.0/R)
+    t26 = a_z*t25
+    t27 = t1*t12
+    t28 = (1.0/(t27 + 1.0))
+    t29 = m1*t28
+    t30 = 2.0*t29
+    t31 = m2*r_m*t30
+    t32 = sin_theta_2phi_m_theta_bar*t31
+    t33 = t11*t15
+    t34 = t15*t21
+    t35 = a_h*t34 + a_t*t33
+    t36 = m2*t35
+    t37 = cos_2theta_3phi_m_2theta_bar*t27*t30
+    t38 = a_h*t33 - a_t*t34
+    t39 = (1.0/((t23*t23)*math.sqrt(t23)))
+    t40 = cos_theta_2phi_m_theta_bar*sin_theta_2phi_m_theta_bar
+    t41 = t1*t4*t40
+    t42 = 2.0*c
+    t43 = cos_2theta_3phi_m_2theta_bar*t22
+    t44 = t43*t8
+    t45 = t17*t20
+    t46 = 3.0*t41 - t42*t44 + t42*t45
+    t47 = cos_theta_2phi_m_theta_bar*t26
+    t48 = m2*t38
+    t49 = c*t27
+    t50 = -cos_2theta_3phi_m_2theta_bar*t49 + t5
+    t51 = t14*t29
+    t52 = t50*t51
+    t53 = -sin_2theta_3phi_m_2theta_bar*t49 - t18
+    t54 = t51*t53
+    t55 = c*m2
+    t56 = t12*t55
+    t57 = sin_theta_2phi_m_theta_bar*t56
+    t58 = cos_2theta_3phi_m_2theta_bar*t8
+    t59 = (0.6666666666666666)*c
+    t60 = 6.0*t29
+    t61 = -c*t2*t60*t7 + 3.0*t17*t52 + 3.0*t22*t54
+    t62 = t39*t61
+    t63 = m2*t17
+    t64 = m2*t22
+    t65 = t35*t64 + t38*t63 - t47*t56
+    t66 = t27*t60
+    t67 = t39*(12.0*c*t29*t40*t8 + sin_2theta_3phi_m_2theta_bar*t17*t66 - t20*t30*t50 + t30*t53*t58 - t43*t66)
+    t68 = (3.3333333333333335)*c
+    t69 = t61*(5.0*t41 - t44*t68 + t45*t68)/((t23*t23*t23)*math.sqrt(t23))
+    t70 = (0.25)*mu0/math.pi
+    t71 = b_z*t25
+    t72 = b_h*t34 + b_t*t33
+    t73 = m2*t72
+    t74 = b_h*t33 - b_t*t34
+    t75 = cos_theta_2phi_m_theta_bar*t71
+    t76 = (0.6666666666666666)*t55
+    t77 = -t56*t75 + t63*t74 + t64*t72
+    return (-t70*(t24*(2.0*m1*m2*sin_2theta_3phi_m_2theta_bar*t1*t12*t28*t38 - t26*t32 - t36*t37) + t39*t46*(t31*t47 + t36*t54 + t48*t52) - t62*(-t20*t48*t59 + t26*t57 + t36*t58*t59) - t65*t67 - t65*t69), -t70*(t24*(2.0*m1*m2*sin_2theta_3phi_m_2theta_bar*t1*t12*t28*t74 - t32*t71 - t37*t73) + t39*t46*(m2*t52*t74 + t31*t75 + t54*t73) - t62*(-t20*t74*t76 + t57*t71 + t58*t72*t76) - t67*t77 - t69*t77),)
 
 
 @numba.njit(cache=True, error_model="numpy", inline='always')
 def dipole_torque_harmonics(theta, p):
-    """The torque's harmonics (N m): Q(theta, t) = Qc cos(2 pi f t) + Qs sin(2 pi f t) with Qc = -dA/dtheta, Qs = -dB/dtheta (f is not used). Returns (Qc, Qs). 264 operations."""
+    """The torque's harmonics (N m): Q(theta, t) = Qc cos(2 pi f t) + Qs sin(2 pi f t) with Qc = -dA/dtheta, Qs = -dB/dtheta (f is not used). Returns (Qc, Qs). 305 operations."""
     f = p[0]
     r_m = p[1]
     phi_m = p[2]
@@ -342,39 +476,69 @@ def dipole_torque_harmonics_array(theta, p, out):
         out[i, 1] = v[1]
 
 
+@numba.njit(cache=True, error_model="numpy", inline='always')
+def _torque_of_harmonics_phases(t, f, Qc, Qs, cos_omega_D_t, sin_omega_D_t):
+    """torque_of_harmonics of the unit phases e^(i angle) of omega_D_t."""
+    return Qc*cos_omega_D_t + Qs*sin_omega_D_t
+
+
 @numba.njit(cache=True, error_model="numpy")
 def torque_of_harmonics(t, f, Qc, Qs):
-    """Q (N m) at time t from the harmonics Qc, Qs at the drive frequency f. 8 operations."""
-    t0 = 2.0*math.pi*f*t
-    return Qc*math.cos(t0) + Qs*math.sin(t0)
+    """Q (N m) at time t from the harmonics Qc, Qs at the drive frequency f. 3 operations."""
+    sin_omega_D_t, cos_omega_D_t = _cycle_sincos(f, t)
+    return _torque_of_harmonics_phases(t, f, Qc, Qs, cos_omega_D_t, sin_omega_D_t)
+
+
+@numba.njit(cache=True, error_model="numpy", inline='always')
+def _magnet_pose_phases(cos_theta, sin_theta, r_m, cos_phi_m, sin_phi_m, cos_theta_bar, sin_theta_bar, c, R, d):
+    """magnet_pose of the unit phases e^(i angle) of theta, phi_m, theta_bar."""
+    cos_2phi_m = (cos_phi_m*cos_phi_m) - (sin_phi_m*sin_phi_m)
+    sin_2phi_m = 2.0*cos_phi_m*sin_phi_m
+    cos_3phi_m = cos_2phi_m*cos_phi_m - sin_2phi_m*sin_phi_m
+    sin_3phi_m = cos_2phi_m*sin_phi_m + cos_phi_m*sin_2phi_m
+    cos_2theta_bar = (cos_theta_bar*cos_theta_bar) - (sin_theta_bar*sin_theta_bar)
+    sin_2theta_bar = 2.0*cos_theta_bar*sin_theta_bar
+    cos_3phi_m_2theta_bar = cos_2theta_bar*cos_3phi_m - sin_2theta_bar*sin_3phi_m
+    sin_3phi_m_2theta_bar = cos_2theta_bar*sin_3phi_m + cos_3phi_m*sin_2theta_bar
+    cos_2theta = (cos_theta*cos_theta) - (sin_theta*sin_theta)
+    sin_2theta = 2.0*cos_theta*sin_theta
+    cos_2theta_3phi_m = cos_2theta*cos_3phi_m - sin_2theta*sin_3phi_m
+    sin_2theta_3phi_m = cos_2theta*sin_3phi_m + cos_3phi_m*sin_2theta
+    cos_2theta_3phi_m_2theta_bar = cos_2theta_3phi_m*cos_2theta_bar - sin_2theta_3phi_m*sin_2theta_bar
+    sin_2theta_3phi_m_2theta_bar = cos_2theta_3phi_m*sin_2theta_bar + cos_2theta_bar*sin_2theta_3phi_m
+    cos_4phi_m = cos_3phi_m*cos_phi_m - sin_3phi_m*sin_phi_m
+    sin_4phi_m = cos_3phi_m*sin_phi_m + cos_phi_m*sin_3phi_m
+    cos_4phi_m_2theta_bar = cos_2theta_bar*cos_4phi_m - sin_2theta_bar*sin_4phi_m
+    cos_theta_2phi_m = cos_2phi_m*cos_theta - sin_2phi_m*sin_theta
+    sin_theta_2phi_m = cos_2phi_m*sin_theta + cos_theta*sin_2phi_m
+    cos_theta_2phi_m_theta_bar = cos_theta_2phi_m*cos_theta_bar - sin_theta_2phi_m*sin_theta_bar
+    t0 = c*cos_phi_m
+    t1 = r_m*t0
+    t2 = (R*R)
+    t3 = (1.0/t2)
+    t4 = (0.3333333333333333)*c*t3
+    t5 = (r_m*r_m*r_m)*t4
+    t6 = c*sin_phi_m
+    t7 = r_m*t6
+    t8 = (r_m*r_m)
+    t9 = cos_theta_2phi_m_theta_bar/R
+    t10 = t3*t8
+    t11 = c*t10
+    t12 = (1.0/c)
+    t13 = (1.0/(t10 + 1.0))
+    t14 = t12*t13
+    t15 = math.sqrt(9.0*(R*R*R*R) - 6.0*cos_4phi_m_2theta_bar*t2*t8 + (r_m*r_m*r_m*r_m))
+    t16 = d + r_m*t15*t4
+    t17 = 3.0*t12*t2/(r_m*t15)
+    t18 = t17*(-cos_3phi_m_2theta_bar*t5 + t1)
+    t19 = t17*(-sin_3phi_m_2theta_bar*t5 - t7)
+    return (-cos_2theta_3phi_m_2theta_bar*t5 + t1, -sin_2theta_3phi_m_2theta_bar*t5 - t7, c*t8*t9, t14*(-cos_2theta_3phi_m_2theta_bar*t11 + t0), t14*(-sin_2theta_3phi_m_2theta_bar*t11 - t6), 2.0*r_m*t13*t9, t16*t18, t16*t19, 0.0, t18, t19, 0.0,)
 
 
 @numba.njit(cache=True, error_model="numpy")
 def magnet_pose(theta, r_m, phi_m, theta_bar, c, R, d):
-    """Sheet magnet position and moment direction, rotor centre and e_h (lab frame). Returns (Px, Py, Pz, nx, ny, nz, Sx, Sy, Sz, ehx, ehy, ehz). 79 operations."""
-    t0 = c*math.cos(phi_m)
-    t1 = r_m*t0
-    t2 = 2.0*theta_bar
-    t3 = 3.0*phi_m + t2
-    t4 = t3 + 2.0*theta
-    t5 = math.cos(t4)
-    t6 = (R*R)
-    t7 = (1.0/t6)
-    t8 = (0.3333333333333333)*c*t7
-    t9 = (r_m*r_m*r_m)*t8
-    t10 = c*math.sin(phi_m)
-    t11 = r_m*t10
-    t12 = math.sin(t4)
-    t13 = (r_m*r_m)
-    t14 = math.cos(2.0*phi_m + theta + theta_bar)/R
-    t15 = t13*t7
-    t16 = c*t15
-    t17 = (1.0/c)
-    t18 = (1.0/(t15 + 1.0))
-    t19 = t17*t18
-    t20 = math.sqrt(9.0*(R*R*R*R) + (r_m*r_m*r_m*r_m) - 6.0*t13*t6*math.cos(4.0*phi_m + t2))
-    t21 = d + r_m*t20*t8
-    t22 = 3.0*t17*t6/(r_m*t20)
-    t23 = t22*(t1 - t9*math.cos(t3))
-    t24 = t22*(-t11 - t9*math.sin(t3))
-    return (t1 - t5*t9, -t11 - t12*t9, c*t13*t14, t19*(t0 - t16*t5), t19*(-t10 - t12*t16), 2.0*r_m*t14*t18, t21*t23, t21*t24, 0.0, t23, t24, 0.0,)
+    """Sheet magnet position and moment direction, rotor centre and e_h (lab frame). Returns (Px, Py, Pz, nx, ny, nz, Sx, Sy, Sz, ehx, ehy, ehz). 118 operations."""
+    sin_theta, cos_theta = _sincos(theta)
+    sin_phi_m, cos_phi_m = _sincos(phi_m)
+    sin_theta_bar, cos_theta_bar = _sincos(theta_bar)
+    return _magnet_pose_phases(cos_theta, sin_theta, r_m, cos_phi_m, sin_phi_m, cos_theta_bar, sin_theta_bar, c, R, d)

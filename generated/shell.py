@@ -2,8 +2,8 @@
 
 GENERATED FILE: DO NOT EDIT. Regenerate with `enneper-sym regenerate`.
 Derivation: derive/shell.py derive()
-Sources sha256: e45e197edb1a21c5 (derive/__init__.py, derive/codegen.py, derive/dimensions.py, derive/energy.py, derive/geometry.py, derive/magnet.py, derive/phases.py, derive/record.py, derive/shell.py, derive/unit_phases.py)
-SymPy 1.14.0; CodegenConfig(cse=True, cancellation_free=True, fastmath=False, error_model='numpy', unit_phases=(), array_loops='plain', parallel_min=16384)
+Sources sha256: 9ef12a5a5e9192d5 (derive/__init__.py, derive/codegen.py, derive/dimensions.py, derive/energy.py, derive/geometry.py, derive/magnet.py, derive/phases.py, derive/record.py, derive/shell.py, derive/unit_phases.py)
+SymPy 1.14.0; CodegenConfig(cse=True, cancellation_free=True, fastmath=False, error_model='numpy', unit_phases=(), cycle_phases=(), sqrt_powers=False, array_loops='plain', parallel_min=16384)
 """
 
 import math

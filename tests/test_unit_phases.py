@@ -196,3 +196,53 @@ def test_config_refuses_fastmath_with_unit_phases_and_unknown_loops():
         codegen.CodegenConfig(fastmath=True, unit_phases=("phi",))
     with pytest.raises(ValueError, match="array_loops"):
         codegen.CodegenConfig(array_loops="simd")
+
+
+def _torque_points():
+    """(theta, t) next to multiples of pi/2 in theta and in 2 pi f t, at large t, at a large
+    theta and beyond the sincos's range in theta (libm there)."""
+    halves = [float(mpmath.mpf(m) * mpmath.pi / 2) for m in range(-4, 5)]
+    thetas = sorted({*halves, *(math.nextafter(x, math.inf) for x in halves),
+                     *(math.nextafter(x, -math.inf) for x in halves), 0.4, 1e3 + 0.1,
+                     2 * SINCOS_LIMIT + 0.5})
+    quarters = [k / (4 * F) for k in (0, 1, 2, 3, 5, 40, 4 * 10**5 + 1)]  # 2 pi f t = k pi/2
+    times = sorted({*quarters, *(math.nextafter(x, math.inf) for x in quarters),
+                    *(math.nextafter(x, -math.inf) for x in quarters if x), 0.0123, 9.87,
+                    1e4 + 0.0371, 3.3e6 + 0.0177, 7e8 + 0.09})
+    return [(th, t) for th in thetas for t in times]
+
+
+F = 4.0  # Hz: 2 pi f t = k pi / 2 at t = k / (4 f), exactly in doubles
+# (phi_m, theta_bar, rotor plane a, b): on the axes and off them
+PLACEMENTS = [(0.0, 0.0, (1.0, 0.0, 0.0), (0.0, 0.0, 1.0)),
+              (float(mpmath.pi / 2), -0.3, (1.0, 0.0, 0.0), (0.0, 1.0, 0.0)),
+              (2.5, 1.1, (0.6, 0.0, 0.8), (0.0, 1.0, 0.0))]
+
+
+@pytest.mark.parametrize("moment", ["normal", "radial"])
+def test_dipole_torque_at_hard_points_against_mpmath(moment):
+    """The torque kernel (packed parameters, unit phases of theta, phi_m, theta_bar and the
+    rotor phase 2 pi f t reduced in cycles) within a few u of the torque -dU/dtheta of the
+    drive's model at 40 digits, on the same double inputs, where its trig arguments sit next
+    to multiples of pi/2 and where t is large (a rounded 2 pi f t is |2 pi f t| u off)."""
+    from enneper_sym.derive import magnet
+
+    module = importlib.import_module("enneper_sym.generated."
+                                     + ("magnet" if moment == "normal" else "magnet_radial"))
+    torque = -sp.diff(magnet.model(moment)["U"], magnet.theta)
+    symbols = (magnet.theta, magnet.t, magnet.f, *magnet.PLACEMENT, magnet.m1, magnet.m2,
+               magnet.mu0, *magnet.PLANE)
+    assert module.DIPOLE_TORQUE_P == tuple(str(s) for s in symbols[2:])
+    exact = sp.lambdify(symbols, torque, "mpmath")
+    scale = sp.lambdify(symbols, _absolute(torque), "mpmath")
+    mpmath.mp.dps = 40
+    worst = 0.0
+    for phi_m, theta_bar, a, b in PLACEMENTS:
+        p = np.array((F, 0.1, phi_m, theta_bar, 0.9, 0.1, 0.05, 0.18, 32.0, 4e-7 * math.pi,
+                      *a, *b))
+        for theta, t in _torque_points():
+            got = module.dipole_torque(theta, t, p)
+            args = [mpmath.mpf(float(v)) for v in (theta, t, *p)]
+            err = abs(mpmath.mpf(got) - exact(*args))
+            worst = max(worst, float(err / (scale(*args) * U)))
+    assert worst <= 16, worst  # observed 1e-3 (normal); libm of a rounded 2 pi f t: 1.6e6
