@@ -8,8 +8,9 @@ every geometry kernel of both orders, evaluated from its derivation record (the 
 near r = 0, at large r/R, within ulps of theta = m pi, at angles of 1e5 and beyond the
 sincos's range (where the loops recompute through libm). The bound is a multiple of the unit
 roundoff u times the expression with every sum taken in absolute value, the scale of a
-floating-point evaluation's forward error; outputs that vanish at theta = m pi, phi = 0 keep
-their relative accuracy next to it.
+floating-point evaluation's forward error. The references are SymPy's lambdify to mpmath
+with its common-subexpression elimination (exact algebra; ~30x fewer mpmath operations).
+Outputs that vanish at theta = m pi, phi = 0 keep their relative accuracy next to it.
 """
 
 from __future__ import annotations
@@ -100,8 +101,9 @@ def test_every_geometry_kernel_at_hard_points_against_mpmath(order):
         # the vectorized loop agrees bit for bit with the scalar kernel (same operations)
         scalar = np.array([getattr(module, kernel.name)(*p, C, R) for p in zip(r, phi, theta)])
         assert np.array_equal(got, scalar.reshape(got.shape), equal_nan=True), kernel.name
-        exact = sp.lambdify(kernel.args, list(kernel.outputs), "mpmath")
-        scale = sp.lambdify(kernel.args, [_absolute(e) for e in kernel.outputs], "mpmath")
+        exact = sp.lambdify(kernel.args, list(kernel.outputs), "mpmath", cse=True)
+        scale = sp.lambdify(kernel.args, [_absolute(e) for e in kernel.outputs], "mpmath",
+                            cse=True)
         worst = 0.0
         for i, point in enumerate(zip(r, phi, theta)):
             args = [mpmath.mpf(float(v)) for v in (*point, C, R)]
@@ -127,7 +129,7 @@ def test_outputs_vanishing_at_theta_m_pi_keep_relative_accuracy(order):
             at_m_pi = {derivation.phi: 0, derivation.theta: m * sp.pi}
             vanishing = [k for k, e in enumerate(map(sp.sympify, kernel.outputs))
                          if e.has(derivation.theta) and sp.simplify(e.subs(at_m_pi)) == 0]
-            exact = sp.lambdify(kernel.args, list(kernel.outputs), "mpmath")
+            exact = sp.lambdify(kernel.args, list(kernel.outputs), "mpmath", cse=True)
             for theta in thetas:
                 got = np.atleast_1d(getattr(module, kernel.name)(0.5 * R, 0.0, theta, C, R))
                 want = exact(*(mpmath.mpf(v) for v in (0.5 * R, 0.0, theta, C, R)))
@@ -233,8 +235,8 @@ def test_dipole_torque_at_hard_points_against_mpmath(moment):
     symbols = (magnet.theta, magnet.t, magnet.f, *magnet.PLACEMENT, magnet.m1, magnet.m2,
                magnet.mu0, *magnet.PLANE)
     assert module.DIPOLE_TORQUE_P == tuple(str(s) for s in symbols[2:])
-    exact = sp.lambdify(symbols, torque, "mpmath")
-    scale = sp.lambdify(symbols, _absolute(torque), "mpmath")
+    exact = sp.lambdify(symbols, torque, "mpmath", cse=True)
+    scale = sp.lambdify(symbols, _absolute(torque), "mpmath", cse=True)
     mpmath.mp.dps = 40
     worst = 0.0
     for phi_m, theta_bar, a, b in PLACEMENTS:
