@@ -227,8 +227,10 @@ def test_ctrl_c_keeps_the_finished_chunks_and_resume_finishes(tmp_path):
     traceback, the chunks are kept; --resume computes only the rest, and the table is the
     one an uninterrupted sweep gives."""
     out = tmp_path / "o"
+    # long enough (~0.6 s a chunk idle) that the interrupt lands while chunks remain, also
+    # when a loaded machine delays this process's polling
     over, sets = ["effects.magnet.d=4cm:7cm:16", "effects.magnet.f=2:6:4"], [
-        "time.duration=40.0", "sweep.locking=true"]
+        "time.duration=120.0", "sweep.locking=true"]
     args = ["sweep", "paper-phase-diagram", "--over", over[0], "--over", over[1], "--set",
             sets[0], "--set", sets[1], "--quiet", "--out", str(out)]
     proc = subprocess.Popen(CLI + args, stderr=subprocess.PIPE, text=True)
