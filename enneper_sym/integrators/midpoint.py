@@ -47,6 +47,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sps
 import scipy.sparse.linalg as spla
+from threadpoolctl import threadpool_limits
 
 from . import (MESSAGES, STATUS_MAX_STEPS, STATUS_NEWTON, STATUS_NONFINITE,
                STATUS_STEP_UNDERFLOW, STATUS_SUCCESS, Solution, _number)
@@ -90,15 +91,42 @@ def _extrapolated(rates, steps, step):
     return out
 
 
+DEPTH = 8  # iterates Anderson's mixing combines
+STALE = 8  # iterations on an earlier step's factorization before a new one
+MIN_STEP = 1e-4  # the smallest step, relative to dt, that Newton's failures may cut to
+
+
+def _mixed(history, massive):
+    """The next iterate of the chord dq -> dq + delta under Anderson's mixing (Walker and
+    Ni, SIAM J. Numer. Anal. 49, 2011): the combination of the last iterates whose increments
+    cancel best (least squares, the massive and massless dofs each on their own scale), a
+    chord step from there. On a linear problem it is GMRES with the factorization as the
+    preconditioner; the chord's Jacobian lacks the discrete gradient's correction and dC/dq,
+    which are not small at the shell's large rotations per step."""
+    dq, delta = history[-1]
+    if len(history) == 1:
+        return dq + delta
+    weight = 1 / np.maximum(_blocks(np.abs(delta), massive), np.finfo(float).tiny)
+    dx = np.stack([b[0] - a[0] for a, b in zip(history, history[1:])], 1)
+    df = np.stack([b[1] - a[1] for a, b in zip(history, history[1:])], 1)
+    gamma = np.linalg.lstsq(df * weight[:, None], delta * weight, rcond=None)[0]
+    return dq + delta - (dx + df) @ gamma
+
+
+# one BLAS thread: the loop's vectors (10^4 entries at 20 rings) make OpenBLAS thread its
+# level-1 calls and SuperLU's, which on a shared machine costs milliseconds a dot product
+@threadpool_limits.wrap(limits=1, user_api="blas")
 def solve_midpoint(system: SecondOrderSystem, q0, v0, t_span, *, dt, t_eval=None,
                    rtol=None, atol=1e-9, max_steps=100_000, newton_tol=1e-8,
-                   max_newton=30, contraction=0.6, metric=None, progress=None) -> Solution:
+                   max_newton=40, depth=DEPTH, stale=STALE, metric=None,
+                   progress=None) -> Solution:
     """Integrate from (q0, v0) over ``t_span``. ``dt``: the (first) step; ``rtol``: adaptive
     steps to that tolerance (None: fixed). ``t_eval``: save times (default t1); ``y`` has the
     rows (q, v). ``progress(t)`` after every accepted step. ``newton_tol``: the Newton
     increment relative to the step's max |dq| (plus the state's roundoff), on the massive
-    and the massless dofs apart; ``contraction``: the ratio of successive increments above
-    which the chord factorizes anew. ``metric``:
+    and the massless dofs apart; ``depth``: the iterates Anderson's mixing combines (0: the
+    plain chord); ``stale``: the iterations a step spends on a factorization from an earlier
+    step before it factorizes anew at its iterate. ``metric``:
     the discrete gradient's (n,) diagonal (default: the mass, its mean on massless dofs)."""
     t0, t1 = (_number("t_span", t) for t in t_span)
     h = _number("dt", dt, low=0, strict=True)
@@ -139,6 +167,7 @@ def solve_midpoint(system: SecondOrderSystem, q0, v0, t_span, *, dt, t_eval=None
         energy0 = system.energy(q, tm)
         floor = 256 * np.finfo(float).eps * _blocks(np.abs(q), massive)
         converged, fresh, refresh = False, False, lu is None
+        history = []  # this factorization's (dq, chord increment) pairs, for the mixing
         for it in range(max_newton):
             qm = q + dq / 2
             grad, cu = system.force(qm, dq / step, tm)
@@ -154,27 +183,28 @@ def solve_midpoint(system: SecondOrderSystem, q0, v0, t_span, *, dt, t_eval=None
                 residual = residual + cu
             if not np.isfinite(residual).all():
                 break
-            if refresh:
+            if refresh or (not fresh and it == stale):  # slow on an earlier step's matrix
                 lu = None  # one factorization in memory at a time
                 hessian, c = system.jacobian(qm, tm)
                 jac = sps.diags(2 / step**2 * mass) + hessian / 2
                 if c is not None:
                     jac = jac + c / step
-                lu, refresh, fresh = factorize(jac), False, True
+                lu, refresh, fresh, history = factorize(jac), False, True, []
                 nlu += 1
             delta = lu.solve(-residual)
-            dq = dq + delta
             size = np.abs(delta).max()
             # relative to the step, above the roundoff of the state, massive and massless
             # dofs apart (their units differ)
-            if (np.abs(delta) <= newton_tol * _blocks(np.abs(dq), massive) + floor).all():
+            if (np.abs(delta) <= newton_tol * _blocks(np.abs(dq + delta), massive)
+                    + floor).all():
+                dq = dq + delta
                 converged = True
                 break
-            if it and size > 10 * previous:
+            if history and size > 10 * previous:
                 break  # diverging: the step again, with a new factorization or shorter
-            if it and size > contraction * previous:
-                refresh = True  # slow: a new factorization at this iterate
             previous = size
+            history = (history + [(dq, delta)])[-(depth + 1):]
+            dq = _mixed(history, massive)
         if not converged:
             if not fresh and np.isfinite(dq).all():  # first a new factorization, same step
                 lu, refresh = None, True
@@ -182,7 +212,9 @@ def solve_midpoint(system: SecondOrderSystem, q0, v0, t_span, *, dt, t_eval=None
             h = step / 4
             nrejected += 1
             lu = None
-            if h < 1e-12 * max(abs(t1 - t0), 1.0):
+            # a step far below dt resolves its increments no better than the state's roundoff
+            # (v = 2 dq/h - v0 turns that into noise): Newton has failed
+            if h < MIN_STEP * dt:
                 status = STATUS_NEWTON if np.isfinite(dq).all() else STATUS_NONFINITE
                 break
             continue
