@@ -347,13 +347,17 @@ def _shell_section(sh, png) -> list[str]:
     mesh = ["rings", "dt", "dofs", "f0", "t_relax", "f0_mesh_error", "t_relax_mesh_error",
             "balance", "seconds"]
     limit = acc["limit"]
+
+    def precise(rows):  # f0 and t_relax to 6 digits: their step differences are ~1e-3
+        return [dict(r, **{k: f"{r[k]:.6g}" for k in ("f0", "t_relax")}) for r in rows]
+
     return ["## The shell in time", "", " ".join(shell.__doc__.split("\n\n", 1)[1].split()), "",
             _shell_target(sh["timing"]), "", f"![shell]({png})", "",
             f"Against the step ({acc['rings']} rings; the limit dt -> 0: f0 "
             f"{limit['f0']:.5f} Hz, t_relax {limit['t_relax']:.5f} s):", "",
-            _table(acc["by_step"], cols), "",
+            _table(precise(acc["by_step"]), cols), "",
             f"Against the mesh (the Bonnet mode's mesh limit {acc['extrapolated'][0]} Hz, "
-            f"{acc['extrapolated'][1]} s):", "", _table(acc["by_mesh"], mesh), ""]
+            f"{acc['extrapolated'][1]} s):", "", _table(precise(acc["by_mesh"]), mesh), ""]
 
 
 def _trajectory_line(tr) -> str:

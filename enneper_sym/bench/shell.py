@@ -8,7 +8,8 @@ its first ``QUICK_STEPS`` steps, the 1 s extrapolated linearly and said so); wal
 the observables apart). Accuracy: ``shell_dynamics.free_release`` from the same theta0 over
 0.6 s, the damped pendulum fitted to the Bonnet angle: its f0 and t_relax against the step
 (at 10 rings; 5, and without 1 ms, with --quick), with the limit dt -> 0 by Richardson at
-order 2 from the two finest steps and the observed order, and against the mesh (5, 10, 20
+order 2 from the two finest steps (an assumption: the orders say whether it holds) and the
+observed order from three consecutive steps (no limit assumed), and against the mesh (5, 10, 20
 rings; 5, 10 with --quick) at ``DT``, beside the Bonnet mode's values extrapolated in the
 mesh (derive/shell.py ``RELEASE_EXTRAPOLATED``); the energy balance's largest drift
 (kinetic + elastic + dissipated, relative to the start's).
@@ -28,7 +29,7 @@ from enneper_sym.mesh import disk
 from enneper_sym.shell import CLAMP_RADIUS, Shell
 
 RINGS = 20
-DT = 4e-3  # s; justified by the step table (the error it gives against the mesh's)
+DT = 4e-3  # s, the target's step; what it costs in accuracy: the step table
 DURATION = 1.0  # s of simulated time, the target's
 TARGET_S = 60.0
 QUICK_STEPS = 25
@@ -91,11 +92,12 @@ def accuracy(quick=False, log=print) -> dict:
     for row in by_step:
         for k in ("f0", "t_relax"):
             row[f"{k}_step_error"] = row[k] / limit[k] - 1
-    for a, b in zip(by_step, by_step[1:]):
+    # observed orders from three consecutive steps (no limit assumed), on the finest of them
+    for a, b, c in zip(by_step, by_step[1:], by_step[2:]):
         for k in ("f0", "t_relax"):
-            ea, eb = abs(a[f"{k}_step_error"]), abs(b[f"{k}_step_error"])
-            b[f"{k}_order"] = (math.log(ea / eb) / math.log(a["dt"] / b["dt"])
-                               if ea > 0 and eb > 0 else math.nan)
+            coarse, fine_ = abs(a[k] - b[k]), abs(b[k] - c[k])
+            c[f"{k}_order"] = (math.log(coarse / fine_) / math.log(a["dt"] / b["dt"])
+                               if coarse > 0 and fine_ > 0 else math.nan)
     by_mesh = []
     for n in (5, 10) if quick else (5, 10, RINGS):
         row = next((r for r in by_step if r["rings"] == n and r["dt"] == DT), None)

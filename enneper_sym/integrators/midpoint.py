@@ -16,17 +16,25 @@ gbar.dq = V(q1, t_m) - V(q0, t_m) exactly. Dotted with dq the step is the energy
     T1 - T0 + [V(q1, t_m) - V(q0, t_m)] = -dq.C(q_m).dq/h   (the dissipated energy),
 
 exact up to the Newton tolerance: :attr:`Solution.balance` accumulates its terms. Newton
-(chord) on the Jacobian (2/h^2) m + H(q_m)/2 + C(q_m)/h, the part of the exact one that
-dominates (the discrete gradient's correction and dC/dq are O(dq) smaller). A Newton
+(chord) on the Jacobian (2/h^2) m + H(q_m)/2 + C(q_m)/h, without the discrete gradient's
+correction and dC/dq: on the shell's release from pi/2 at 4 ms those are not small (along
+a smooth direction, 0.65 of the chord's Jacobian for the correction at the peak rate, 0.9 of
+C/h for dC/dq in the first step's overdamped transient), so the plain chord contracts by
+only ~0.5 an iteration even on a fresh factorization. Anderson's mixing of the last
+``depth`` iterates (:func:`_mixed`) takes the place of the plain chord step. A Newton
 iteration needs only the forces (grad V and C u, ``force``); the matrices (``jacobian``)
-only when the chord factorizes, which it does at the first step and when the iteration
-contracts slowly (the factorization is kept across steps: the Jacobian changes little from
-one step to the next). The predictor extrapolates the mean rates dq/h of the last three
-steps (a parabola in time: an error O(h^4) in dq, against O(h^2) for the last step's rate).
-Newton stops when the increment is below ``newton_tol`` times the step's max |dq|, on the
-massive and the massless dofs apart (their units differ): 1e-8 leaves the energy balance
-at ~1e-11 relative over 30 steps of the 10-ring shell, 1e-12 of the motion in the state,
-far below the rule's own error (~(omega h)^2/12 per period).
+only when the chord factorizes: at the first step, after ``stale`` iterations on an earlier
+step's factorization, and again for a step that a fresh one did not converge (the
+factorization is kept across steps while it serves). The predictor extrapolates the mean
+rates dq/h of the last three steps (a parabola in time: an error O(h^4) in dq, against
+O(h^2) for the last step's rate). Newton stops when the increment is below ``newton_tol``
+times the step's max |dq|, on the massive and the massless dofs apart (their units differ),
+and the iterate's energy error residual.dq is below ``newton_tol`` times the sum of the
+step's |flows| (inertia.dq, gbar.dq, C u.dq): on a stale factorization the increment alone
+underestimates the error (a 3-ring driven run: 2e-12 J a step on stale factorizations,
+1e-15 J on fresh ones). 1e-9 leaves the energy balance at ~1e-10 relative over the shell
+runs of the tests and the bench (the tests assert 1e-9), far below the rule's own error
+(~(omega h)^2/12 per period).
 
 Error estimate: the midpoint rule's local error in q is h^3 q'''/12; q''' from the change
 of the steps' mean accelerations (v1 - v0)/h, on the massive dofs, in the norm
@@ -36,7 +44,9 @@ reported, ``max_error``). Steps land on the save times.
 Why not a compiled template loop: the cost is in the element kernels and the sparse LU
 (SuperLU), which the callbacks and SciPy already run in compiled code; the loop does a
 handful of array operations per Newton iteration, and a Numba loop cannot call SciPy's
-factorization.
+factorization. It runs with one BLAS thread: at 10^4 dofs OpenBLAS threads its dot
+products, and on the shared 2-core machine a threaded dot product took ~8 ms against
+~5 us.
 """
 
 from __future__ import annotations
@@ -92,7 +102,10 @@ def _extrapolated(rates, steps, step):
 
 
 DEPTH = 8  # iterates Anderson's mixing combines
-STALE = 8  # iterations on an earlier step's factorization before a new one
+# iterations on an earlier step's factorization before a new one: about what a factorization
+# costs in iterations at 20 rings (~28); over the 1 s release there 8 / 16 / 24 / 32 gave
+# 9.8 / 12.4 / 14.4 / 15.4 iterations and 0.49 / 0.22 / 0.13 / 0.11 factorizations a step
+STALE = 24
 MIN_STEP = 1e-4  # the smallest step, relative to dt, that Newton's failures may cut to
 
 
@@ -107,18 +120,21 @@ def _mixed(history, massive):
     if len(history) == 1:
         return dq + delta
     weight = 1 / np.maximum(_blocks(np.abs(delta), massive), np.finfo(float).tiny)
-    dx = np.stack([b[0] - a[0] for a, b in zip(history, history[1:])], 1)
-    df = np.stack([b[1] - a[1] for a, b in zip(history, history[1:])], 1)
-    gamma = np.linalg.lstsq(df * weight[:, None], delta * weight, rcond=None)[0]
-    return dq + delta - (dx + df) @ gamma
+    dx = np.diff(np.array([pair[0] for pair in history]), axis=0)  # (depth, n)
+    df = np.diff(np.array([pair[1] for pair in history]), axis=0)
+    scaled = df * weight
+    # the normal equations of the small least-squares problem (a third of lstsq's time on
+    # the (n, depth) matrix), their near-null directions cut
+    gamma = np.linalg.lstsq(scaled @ scaled.T, scaled @ (delta * weight), rcond=1e-14)[0]
+    return dq + delta - gamma @ (dx + df)
 
 
 # one BLAS thread: the loop's vectors (10^4 entries at 20 rings) make OpenBLAS thread its
 # level-1 calls and SuperLU's, which on a shared machine costs milliseconds a dot product
 @threadpool_limits.wrap(limits=1, user_api="blas")
 def solve_midpoint(system: SecondOrderSystem, q0, v0, t_span, *, dt, t_eval=None,
-                   rtol=None, atol=1e-9, max_steps=100_000, newton_tol=1e-8,
-                   max_newton=40, depth=DEPTH, stale=STALE, metric=None,
+                   rtol=None, atol=1e-9, max_steps=100_000, newton_tol=1e-9,
+                   max_newton=50, depth=DEPTH, stale=STALE, metric=None,
                    progress=None) -> Solution:
     """Integrate from (q0, v0) over ``t_span``. ``dt``: the (first) step; ``rtol``: adaptive
     steps to that tolerance (None: fixed). ``t_eval``: save times (default t1); ``y`` has the
@@ -178,7 +194,10 @@ def solve_midpoint(system: SecondOrderSystem, q0, v0, t_span, *, dt, t_eval=None
             # below the roundoff of the difference the correction is noise: leave it out
             noise = 64 * np.finfo(float).eps * (abs(energy0) + abs(energy1) + abs(grad @ dq))
             gbar = grad + (slack / norm * g * dq if norm > 0 and abs(slack) > noise else 0.0)
-            residual = 2 / step**2 * mass * (dq - step * v) + gbar
+            inertia = 2 / step**2 * mass * (dq - step * v)
+            residual = inertia + gbar
+            # the iterate's energy balance: residual.dq = its error, against the step's flows
+            flows = np.array([inertia @ dq, gbar @ dq, 0.0 if cu is None else cu @ dq])
             if cu is not None:
                 residual = residual + cu
             if not np.isfinite(residual).all():
@@ -195,16 +214,17 @@ def solve_midpoint(system: SecondOrderSystem, q0, v0, t_span, *, dt, t_eval=None
             size = np.abs(delta).max()
             # relative to the step, above the roundoff of the state, massive and massless
             # dofs apart (their units differ)
-            if (np.abs(delta) <= newton_tol * _blocks(np.abs(dq + delta), massive)
-                    + floor).all():
-                dq = dq + delta
-                converged = True
-                break
-            if history and size > 10 * previous:
+            done = ((np.abs(delta) <= newton_tol * _blocks(np.abs(dq + delta), massive)
+                     + floor).all()
+                    and abs(flows.sum()) <= newton_tol * np.abs(flows).sum())
+            if not done and history and size > 10 * previous:
                 break  # diverging: the step again, with a new factorization or shorter
             previous = size
             history = (history + [(dq, delta)])[-(depth + 1):]
-            dq = _mixed(history, massive)
+            dq = _mixed(history, massive)  # also the last: its error is below the increment's
+            if done:
+                converged = True
+                break
         if not converged:
             if not fresh and np.isfinite(dq).all():  # first a new factorization, same step
                 lu, refresh = None, True
