@@ -30,9 +30,10 @@ from .output import staged
 from .scene import Scene, SceneError
 from .shell import Shell
 
-# Wall time per free dof and step, measured with 5 and 10 rings (2 Newton factorizations
-# and ~7 assemblies per step) on the loaded 2-core machine: an upper estimate.
-SECONDS_PER_DOF_STEP = 2.5e-4
+# Wall time per free dof and step of the release from pi/2 (`enneper-sym bench --only shell`,
+# 5 to 20 rings, 1 to 8 ms, load ~3 on the 2-core machine: 1.5e-5 to 4.3e-5): an upper
+# estimate.
+SECONDS_PER_DOF_STEP = 5e-5
 COLUMNS = ("t", "theta", "residual", "flapping", "kinetic", "elastic", "dissipated", "work")
 
 
