@@ -213,6 +213,12 @@ def test_a_failing_point_is_recorded_and_the_exit_status_says_so(capsys, tmp_pat
     assert rows[2].split(",")[1] == "failed" and "Too many steps" in rows[2]
 
 
+def _interruptible():
+    """Ctrl-C as a terminal delivers it: a suite started in the background (``&`` in a
+    non-interactive shell) ignores SIGINT, and a child would inherit that."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def _wait_for(predicate, timeout):
     end = time.monotonic() + timeout
     while time.monotonic() < end:
@@ -227,13 +233,12 @@ def test_ctrl_c_keeps_the_finished_chunks_and_resume_finishes(tmp_path):
     traceback, the chunks are kept; --resume computes only the rest, and the table is the
     one an uninterrupted sweep gives."""
     out = tmp_path / "o"
-    # long enough (~0.6 s a chunk idle) that the interrupt lands while chunks remain, also
-    # when a loaded machine delays this process's polling
     over, sets = ["effects.magnet.d=4cm:7cm:16", "effects.magnet.f=2:6:4"], [
-        "time.duration=120.0", "sweep.locking=true"]
+        "time.duration=40.0", "sweep.locking=true"]
     args = ["sweep", "paper-phase-diagram", "--over", over[0], "--over", over[1], "--set",
             sets[0], "--set", sets[1], "--quiet", "--out", str(out)]
-    proc = subprocess.Popen(CLI + args, stderr=subprocess.PIPE, text=True)
+    proc = subprocess.Popen(CLI + args, stderr=subprocess.PIPE, text=True,
+                            preexec_fn=_interruptible)
     chunks = out / "chunks"
     started = _wait_for(lambda: len(list(chunks.glob("chunk-*.npz"))) >= 2, 300)
     proc.send_signal(signal.SIGINT)
@@ -272,7 +277,7 @@ def test_a_3000_by_3000_sweep_says_how_long_before_it_starts(tmp_path):
     proc = subprocess.Popen(CLI + ["sweep", "paper-phase-diagram", "--over",
                                    "effects.magnet.d=4cm:7cm:3000", "--over",
                                    "effects.magnet.f=1:6:3000", "--quiet", "--out", str(out)],
-                            stderr=subprocess.PIPE, text=True)
+                            stderr=subprocess.PIPE, text=True, preexec_fn=_interruptible)
     line = proc.stderr.readline()
     proc.send_signal(signal.SIGINT)
     _, rest = proc.communicate(timeout=120)
