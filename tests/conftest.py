@@ -7,7 +7,9 @@ take minutes cold: the shell's element Hessians (typing costs ~2 ms per emitted 
 and they have tens of thousands), the sweep engine's parallel loops. So each file is one unit
 (its module fixtures run once), and the files that compile the same heavy kernels form one
 unit, in file order: test_kernels.py's shell case compiles the shell first, the notebooks that
-run the shell in their own kernels (06, 08) then load it from the cache.
+run the shell in their own kernels (06, 08) then load it from the cache. The byte-identity
+test of every emitted file goes with them: it derives the shell (~85 s) among the others in
+parallel processes, and the shell case reuses that record instead of deriving it again.
 """
 
 from __future__ import annotations
@@ -20,13 +22,14 @@ GROUPS = {
     "sweep": {"test_bench.py", "test_drive_table.py", "test_sweep.py"},
 }
 SHELL_NOTEBOOKS = ("06-", "08-")
+EVERY_FILE = "test_emitted_files_are_the_committed_ones"
 
 
 def group_of(item) -> str:
     name = item.path.name
     param = str(item.callspec.params.get("name", "")) if hasattr(item, "callspec") else ""
-    if (name == "test_kernels.py" and param == "shell") or (
-            name == "test_notebooks.py" and param.startswith(SHELL_NOTEBOOKS)):
+    if (name == "test_kernels.py" and (param == "shell" or item.originalname == EVERY_FILE)) \
+            or (name == "test_notebooks.py" and param.startswith(SHELL_NOTEBOOKS)):
         return "shell"
     return next((group for group, files in GROUPS.items() if name in files), name)
 

@@ -6,8 +6,10 @@ which `regenerate` wrote under whatever seed it had (byte-identical output acros
 Every kernel of every module is evaluated at random points against a lambdify of the
 record's expressions (SymPy's NumPy printer, stages as assignments in order), without CSE,
 the cancellation-free rewrite or the generator's printer: what the generator adds must not
-change the values beyond roundoff. A worker that runs one derivation's kernel test alone
-(tests/conftest.py sends the shell's to the worker of the shell tests) derives just that one.
+change the values beyond roundoff. tests/conftest.py sends the byte-identity test and the
+shell's kernel test to the worker of the shell tests (the shell's record comes from the
+former's run of every derivation); a worker running the other kernel tests derives just
+those.
 """
 
 from __future__ import annotations
