@@ -238,6 +238,9 @@ def test_every_emitted_integrator_module_hits_the_cache_in_a_new_process():
 
 
 def test_the_sparse_midpoint_stepper_imports_no_model_module():
+    """Its own package, the standard library and the numerical ones only (threadpoolctl
+    holds BLAS to one thread in the stepper)."""
     path = ROOT / "enneper_sym" / "integrators" / "midpoint.py"
     for module, level in _imports(path):
-        assert level == 1 or _top(module) in STDLIB | {"numpy", "scipy"}, module
+        assert level == 1 or _top(module) in STDLIB | {"numpy", "scipy", "threadpoolctl"}, \
+            module
