@@ -124,6 +124,12 @@ SCHEMA: dict[str, dict[str, Field]] = {
         # point stops once its regime is decided (the second crossing over the top after
         # the transient).
         "locking": Q("bool", default=False),
+        # A driven point whose stroboscopic samples (theta mod 2 pi, omega, at whole drive
+        # periods) repeat to this many rad (omega: times 2 pi f) at a lag of at most
+        # SETTLE_LAGS periods, twice running, is on a periodic orbit: its crossings to come
+        # follow from its last cycle and the label is decided there (sweep_kernel). 0: off.
+        # Not with the locking ratio (every point runs to its end).
+        "settle": Q("quantity", "rad", 0.0, 0, None),
     },
     # Normal modes of the discrete shell of the scene's sheet (`enneper-sym modes`).
     "modes": {

@@ -10,7 +10,8 @@ others and with at most one key whose effect is derived (a sheet parameter: its 
 stiffness, damping); any other grid builds and validates each point's scene (slow, still
 correct). The points are cut into chunks (:func:`chunk_size`, from the number of points
 only, so that a resumed sweep finds the same chunks), and a chunk is integrated and
-classified in one compiled parallel loop (:mod:`enneper_sym.sweep_kernel`): its tables of
+classified in one compiled parallel loop (:mod:`enneper_sym.sweep_kernel`; with
+``sweep.settle`` a label-only point also stops on a periodic orbit): its tables of
 the drive (one per distinct drive geometry and tolerance) and its output times are built
 per chunk. Chunks run in this process (``workers = 1``, the loop using every core), in
 local processes, or as tasks on a dask.distributed cluster; each finished chunk goes into a
@@ -66,6 +67,8 @@ ESTIMATE_FROM = 512
 BYTES_PER_POINT = 8 * 16
 CSV_BLOCK = 65536
 REGIMES = ("failed", "bounded", "spinning")
+#: The methods whose points can settle (sweep.settle): paused at each drive period exactly.
+SETTLING_METHODS = ("dopri5", "dop853")
 
 
 def parse_over(spec: str, source: str = "--over") -> tuple[str, np.ndarray]:
@@ -162,6 +165,7 @@ class Plan:
     drive: bool
     tabulated: bool
     snapshots: tuple
+    settle: float = 0.0  # rad: label-only points stop on a periodic orbit (sweep_kernel)
     rows: np.ndarray | None = None  # every point's row, for a grid that is not composed
     notes: list = field(default_factory=list)
 
@@ -206,7 +210,8 @@ class Plan:
         from . import drive_table, sweep_kernel
 
         h = hashlib.sha256(json.dumps([self.name, self.over, self.overrides, self.method,
-                                       self.locking, self.chunk, self.snapshots]).encode())
+                                       self.locking, self.chunk, self.snapshots,
+                                       self.settle]).encode())
         for array in [self.base] + [a.rows for a in self.axes] + (
                 [] if self.rows is None else [self.rows]):
             h.update(np.ascontiguousarray(array).tobytes())
@@ -261,7 +266,10 @@ def plan(base: str, over, overrides=(), source: str = "--over") -> Plan:
              "damping" in base_scene.effects, "magnet" in base_scene.effects,
              "magnet" in base_scene.effects
              and base_scene.effects["magnet"]["drive_model"] == "tabulated",
-             tuple(base_scene.observables["snapshots"]))
+             tuple(base_scene.observables["snapshots"]), _settle(base_scene, method, label))
+    if p.locking and base_scene.sweep["settle"] > 0:
+        p.notes.append("sweep.settle has no effect with sweep.locking: every point runs to "
+                       "its end")
     columns = [set(a.columns) for a in axes]
     overlap = any(columns[i] & columns[j] for i in range(len(axes))
                   for j in range(i + 1, len(axes)))
@@ -275,6 +283,19 @@ def plan(base: str, over, overrides=(), source: str = "--over") -> Plan:
         for corner in itertools.product(*({a.values[0], a.values[-1]} for a in axes)):
             _point(load, dict(zip(keys, corner)), method)
     return p
+
+
+def _settle(sc, method, label) -> float:
+    """The settle tolerance of a label-only driven sweep (0 otherwise); refused for a method
+    other than the explicit pairs, which pause exactly at each drive period."""
+    settle = sc.sweep["settle"]
+    if settle > 0 and method not in SETTLING_METHODS:
+        raise SceneError(label, "sweep.settle", f"needs an explicit pair "
+                         f"({', '.join(SETTLING_METHODS)}), not {method}: set solver.method "
+                         "or sweep.settle = 0")
+    if sc.sweep["locking"] or "magnet" not in sc.effects:
+        return 0.0
+    return settle
 
 
 def _differs(rows, row0):
@@ -367,7 +388,7 @@ def integrate(plan: Plan, index: np.ndarray) -> dict:
               tables, starts, table_of, f, col("rtol").ravel(), col("atol").ravel(),
               col("max_steps", np.int64).ravel(), col("duration").ravel(),
               col("transient").ravel(), col("dt").ravel())
-    setup = (stop, ev, t_evals, t_starts, t_of, plan.locking)
+    setup = (stop, ev, t_evals, t_starts, t_of, plan.locking, float(plan.settle))
     sweep_kernel.KERNELS[plan.method](integrators.TABLEAUS[plan.method], points, setup, out_i,
                                       out_f)
     out = {name: out_i[:, k] for k, name in enumerate(sweep_kernel.RESULTS_INT)}

@@ -16,10 +16,24 @@ Inputs: ``points`` = (``y0`` (n, 2), the effects' parameter arrays ``elastic`` (
 ``rtol``, ``atol``, ``max_steps``, ``duration``, ``transient``, ``dt`` (n,)); ``setup`` =
 (the terminal count, 0 or SPINNING_CROSSINGS; the over_top event as (component, level,
 period) rows; the output times of the locking ratio, ragged the same way: ``t_evals``,
-``t_eval_start``, ``t_eval_of``, empty without it; whether to compute it). Results:
+``t_eval_start``, ``t_eval_of``, empty without it; whether to compute it; ``settle``, rad,
+0 for off). Results:
 ``out_i`` (n, 4) = status, nfev, nsteps, crossings after the transient; ``out_f`` (n, 2) =
 where the run ended, locking ratio (NaN when not asked, failed, or fewer than MIN_SAMPLES
 samples).
+
+Settled points (``setup``'s last entry ``settle`` > 0, label only, a drive, an explicit
+pair): the run pauses at each whole drive period k/f (the loop's exact pause, so its steps
+are the single run's) and keeps the state there (the pair's own interpolant). When the
+samples j and j - 1 both repeat the samples p periods before them (theta modulo 2 pi to
+``settle`` rad, omega to ``settle`` 2 pi f rad/s) for some p <= SETTLE_LAGS, the point is
+on a periodic orbit of p drive periods (the equation is periodic in time with the drive):
+every crossing over the top of its last cycle recurs every p periods, so the crossings
+after the transient up to the duration are those already counted and those recurrences,
+and the run stops there with status SETTLED (crossings capped at the terminal count, as a
+run that goes on would stop). Chaotic or quasi-periodic points never settle and run as
+before. Whether a label so decided is the one the whole run gives is measured, not
+assumed: the phase-diagram bench against references that run every point through.
 """
 
 from __future__ import annotations
@@ -35,6 +49,11 @@ from enneper_sym.analysis import MIN_SAMPLES, least_squares_slope
 _pendulum = integrators.module_of("pendulum")
 RESULTS_INT = ("status", "nfev", "nsteps", "crossings")
 RESULTS_FLOAT = ("t_end", "locking_ratio")
+#: A settled point's status: its label decided on a periodic orbit (see the module doc).
+SETTLED = 3
+#: The longest period (in drive periods) a settled orbit is looked for at: the locking
+#: ratios' denominators (analysis.locking_fraction) go to 8.
+SETTLE_LAGS = 8
 
 
 @numba.njit(cache=True, error_model="numpy")
@@ -63,7 +82,7 @@ def _inputs(i, points, setup):
     builds them for its scene."""
     (y0, elastic, damping, drive, tables, table_start, table_of, f, rtol, atol, max_steps,
      duration, transient, dt) = points
-    stop, ev, t_evals, t_eval_start, t_eval_of, _ = setup
+    stop, ev, t_evals, t_eval_start, t_eval_of, _, _ = setup
     effects = (elastic[i], _row(damping, i), _row(drive, i),
                _table(tables, table_start, table_of, f, i))
     control = _pendulum.Control(rtol[i], atol[i], 0.0, np.inf, 0.0, max_steps[i])
@@ -99,10 +118,104 @@ def _classify(res, i, points, setup, out_i, out_f):
     out_f[i, 1] = ratio
 
 
+@numba.njit(cache=True, error_model="numpy")
+def _repeats(samples, j, p, tol_theta, tol_omega):
+    """Sample j is sample j - p: theta modulo 2 pi, omega."""
+    d = samples[j, 0] - samples[j - p, 0]
+    d -= 2.0 * math.pi * round(d / (2.0 * math.pi))
+    return abs(d) <= tol_theta and abs(samples[j, 1] - samples[j - p, 1]) <= tol_omega
+
+
+@numba.njit(cache=True, error_model="numpy")
+def _period_of(samples, j, tol_theta, tol_omega):
+    """The least lag p <= SETTLE_LAGS at which samples j and j - 1 both repeat, or 0."""
+    for p in range(1, min(SETTLE_LAGS, j - 1) + 1):
+        if _repeats(samples, j, p, tol_theta, tol_omega) and \
+                _repeats(samples, j - 1, p, tol_theta, tol_omega):
+            return p
+    return 0
+
+
+@numba.njit(cache=True, error_model="numpy")
+def _recurrences(crossings, n, t_sample, cycle, t_end, transient, duration):
+    """How many times the crossings of the last cycle (t_sample - cycle, t_sample] recur
+    after t_end (where the run stopped: later ones are not counted yet), at or after the
+    transient and up to the duration, every cycle."""
+    count = 0
+    for j in range(n):
+        c = crossings[j]
+        if c <= t_sample - cycle or c > t_sample:
+            continue
+        first = max(1, math.floor((t_end - c) / cycle) + 1, math.ceil((transient - c) / cycle))
+        last = math.floor((duration - c) / cycle)
+        count += max(0, last - first + 1)
+    return count
+
+
+@numba.njit(cache=True, error_model="numpy")
+def _settled(tab, i, points, setup, out_i, out_f):
+    """Point i run in drive periods until it settles on a periodic orbit or ends."""
+    y0, effects, _, _, _, _ = _inputs(i, points, setup)
+    f, rtol, atol, max_steps = points[7][i], points[8][i], points[9][i], points[10][i]
+    duration, transient = points[11][i], points[12][i]
+    stop, ev, settle = setup[0], setup[1], setup[6]
+    period = 1.0 / f
+    n_samples = int(math.floor(duration * f * (1.0 + 1e-12)))
+    times = np.arange(1, n_samples + 1) * period
+    samples = np.empty((n_samples + 1, 2))
+    samples[0] = y0
+    crossings = np.empty(16)
+    n_cross, after, nfev, nsteps, k = 0, 0, 0, 0, 0
+    y, t, h, err_old = y0.copy(), 0.0, 0.0, 1e-4
+    tol_omega = settle * 2.0 * math.pi * f
+    while True:
+        control = _pendulum.Control(rtol, atol, 0.0, np.inf, 0.0, max_steps - nsteps)
+        save = _pendulum.Save(times[k:].copy(), False, True)
+        events = _pendulum.Events(ev[0].astype(np.int64), ev[1].copy(), ev[2].copy(),
+                                  np.full(1, stop - after, dtype=np.int64), np.full(1, transient))
+        t_pause = times[k] if k < n_samples else np.inf
+        res = _pendulum.adaptive_erk(tab, y, t, duration, t_pause, h, err_old, control, save,
+                                     events, effects)
+        nfev += res.nfev
+        nsteps += res.nsteps
+        for j in range(res.ev_t.shape[0]):
+            if res.ev_kind[j] == 0:
+                if n_cross == crossings.shape[0]:
+                    crossings = np.concatenate((crossings, np.empty(n_cross)))
+                crossings[n_cross] = res.ev_t[j]
+                n_cross += 1
+                if res.ev_t[j] >= transient:
+                    after += 1
+        y, t, h, err_old = res.y_final, res.t_final, res.h_next, res.err_old
+        status, p = res.status, 0
+        for j in range(res.t.shape[0]):
+            samples[k + 1] = res.y[j]
+            k += 1
+            if p == 0:
+                p = _period_of(samples, k, settle, tol_omega)
+        if status == _pendulum.STATUS_PAUSED and p > 0:
+            ahead = _recurrences(crossings, n_cross, k * period, p * period, t, transient,
+                                 duration)
+            after, status = min(after + ahead, stop), SETTLED
+        if status != _pendulum.STATUS_PAUSED:
+            break
+    out_i[i, 0] = status
+    out_i[i, 1] = nfev
+    out_i[i, 2] = nsteps
+    out_i[i, 3] = after
+    out_f[i, 0] = t
+    out_f[i, 1] = np.nan
+
+
 @numba.njit(cache=True, error_model="numpy", parallel=True)
 def adaptive(tab, points, setup, out_i, out_f):
-    """The explicit embedded pairs (dopri5, dop853): adaptive_erk per point."""
+    """The explicit embedded pairs (dopri5, dop853): adaptive_erk per point (settled
+    points in drive periods, see the module doc)."""
+    settle = setup[6] > 0.0 and setup[0] > 0
     for i in numba.prange(out_i.shape[0]):
+        if settle and points[7][i] > 0.0:
+            _settled(tab, i, points, setup, out_i, out_f)
+            continue
         y0, effects, control, save, events, _ = _inputs(i, points, setup)
         res = _pendulum.adaptive_erk(tab, y0, 0.0, points[11][i], np.inf, 0.0, 1e-4, control,
                                      save, events, effects)

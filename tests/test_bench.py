@@ -139,8 +139,8 @@ def test_phase_diagram_and_drive_parts_on_a_tiny_grid(tmp_path, monkeypatch):
     from enneper_sym.bench import drive, phasediagram
 
     res = phasediagram.run(n=4, rtols=(1e-5,))
-    assert [(r["model"], r["rtol"]) for r in res["rows"]] == [("exact", 1e-5),
-                                                            ("tabulated", 1e-5)]
+    assert [(r["model"], r["rtol"], r["settle"]) for r in res["rows"]] == [
+        (m, 1e-5, s) for m in ("exact", "tabulated") for s in phasediagram.SETTLES]
     assert res["points"] == 16 and 0 <= res["chaotic"] <= res["points"]
     assert all(0 <= r["differ_share"] <= 1 and r["failed"] == 0 for r in res["rows"])
     monkeypatch.setattr(drive, "EVALUATIONS", 1000)

@@ -12,7 +12,8 @@ KERNELS = {"normal": magnet, "radial": magnet_radial}
 
 
 def _drive(d="5 cm", moment="normal"):
-    s = scene.load("paper-phase-diagram", [f'effects.magnet.d="{d}"',
+    s = scene.load("paper-phase-diagram", ['effects.magnet.drive_model="exact"',
+                                           f'effects.magnet.d="{d}"',
                                            f'effects.magnet.moment="{"tangent" if moment == "radial" else "normal"}"'])
     return engine.effects_of(s)[2]
 

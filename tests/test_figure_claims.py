@@ -23,7 +23,8 @@ def locking_at(f):
 
 
 #: The settings the ledger's phase-diagram numbers were computed at (derive/figures.py).
-CLAIMS_SETTINGS = ["solver.rtol=1e-8", "solver.atol=1e-10", 'effects.magnet.drive_model="exact"']
+CLAIMS_SETTINGS = ["solver.rtol=1e-8", "solver.atol=1e-10", 'effects.magnet.drive_model="exact"',
+                   "sweep.settle=0.0"]
 
 
 @functools.cache

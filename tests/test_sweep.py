@@ -12,13 +12,16 @@ import time
 
 import numpy as np
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
-from enneper_sym import analysis, cli, engine, scene, sweep
+from enneper_sym import analysis, cli, engine, scene, sweep, sweep_kernel
 from enneper_sym.scene import SceneError
 
 OVER = ["effects.magnet.d=4 cm:7 cm:2", "effects.magnet.f=1:6:2"]
 GRID6 = ["effects.magnet.d=4 cm:7 cm:6", "effects.magnet.f=1:6:6"]
 SHORT = ["time.duration=4.0", "time.transient=1.0"]
+LOCKED = ["effects.magnet.d=4.67 cm:4.73 cm:3", "effects.magnet.f=5.29:5.45:3"]
 CLI = [sys.executable, "-m", "enneper_sym.cli"]
 
 
@@ -112,7 +115,7 @@ def test_the_sweep_engine_and_single_runs_agree_bit_for_bit(model):
     least-squares slope of the same samples) is equal bit for bit. Label only, a point stops
     at its second crossing after the transient: exactly the single run's second one."""
     over = GRID6 if model == "exact" else OVER
-    sets = SHORT + [f'effects.magnet.drive_model="{model}"']
+    sets = SHORT + [f'effects.magnet.drive_model="{model}"', "sweep.settle=0.0"]
     full = sweep.run(sweep.plan("paper-phase-diagram", over, sets + ["sweep.locking=true"]),
                      progress=False)
     label = sweep.run(sweep.plan("paper-phase-diagram", over, sets), progress=False)
@@ -133,6 +136,54 @@ def test_the_sweep_engine_and_single_runs_agree_bit_for_bit(model):
         else:
             assert label.t_end[i] == full.t_end[i] == 4.0
     assert {r["regime"] for r in full.rows()} == {"spinning", "bounded"} or model != "exact"
+
+
+def test_settled_points_keep_their_whole_runs_label():
+    """sweep.settle: a label-only point stops once its samples at whole drive periods
+    repeat (a periodic orbit); its regime and its crossings after the transient (capped at
+    the terminal count) are those of its whole single run, at every point of the grid, and
+    the settled ones stop sooner than they would at their crossings or their end."""
+    regimes = set()
+    for over in (GRID6, LOCKED):  # the plane, and a patch of locked spinning orbits
+        settled = sweep.run(sweep.plan("paper-phase-diagram", over, ["sweep.settle=1e-6"]),
+                            progress=False)
+        plain = sweep.run(sweep.plan("paper-phase-diagram", over, ["sweep.settle=0.0"]),
+                          progress=False)
+        assert settled.failed == 0
+        stopped = settled.status == sweep_kernel.SETTLED
+        assert np.all(settled.nfev[stopped] < plain.nfev[stopped])
+        assert np.all(settled.t_end[stopped] < plain.t_end[stopped])
+        transient = settled.plan.base[sweep.COLUMNS["transient"]][0]
+        for i, row in enumerate(settled.rows()):
+            run = _single([], {k: row[k] for k in settled.plan.keys})
+            crossings = run.solution.t_events[0]
+            after = int(np.count_nonzero(crossings >= transient))
+            assert row["regime"] == run.summary()["regime"]
+            assert row["crossings"] == min(after, analysis.SPINNING_CROSSINGS)
+        regimes |= set(settled.regime[stopped].tolist())
+    assert regimes == {1, 2}  # bounded and spinning orbits both settle
+
+
+@given(st.lists(st.floats(0.0, 1.0), min_size=1, max_size=6), st.floats(0.05, 1.0),
+       st.floats(0.0, 3.0), st.floats(0.0, 10.0), st.floats(0.0, 10.0))
+def test_recurrences_count_what_a_longer_run_would_cross(phases, cycle, t_sample, transient,
+                                                          duration):
+    """The crossings of the last cycle recurring after the stop, after the transient and up
+    to the duration, against listing the recurrences one by one."""
+    crossings = np.array([t_sample - cycle * (1 - x) for x in phases] + [t_sample - 2 * cycle])
+    t_end = t_sample + 0.01 * cycle
+    brute = sum(1 for c in crossings if t_sample - cycle < c <= t_sample
+                for q in range(1, int(duration / cycle) + 3) if t_end < c + q * cycle <= duration
+                and c + q * cycle >= transient)
+    assert sweep_kernel._recurrences(crossings, crossings.size, t_sample, cycle, t_end,
+                                     transient, duration) == brute
+
+
+def test_settle_needs_an_explicit_pair():
+    with pytest.raises(SceneError, match="sweep.settle.*needs an explicit pair"):
+        sweep.plan("paper-phase-diagram", OVER, SHORT + ["sweep.settle=1e-6",
+                                                         'solver.method="rk4"',
+                                                         "solver.dt=0.001"])
 
 
 def test_local_processes_and_a_dask_cluster_give_the_same_results():

@@ -55,7 +55,7 @@ def _theta(name, duration, sets):
 
 
 def run(quick=False, repeats=3) -> dict:
-    s = scene.load("paper-phase-diagram")
+    s = scene.load("paper-phase-diagram", ['effects.magnet.drive_model="exact"'])
     elastic, damping = (s.sheet.inertia, s.sheet.stiffness), (s.sheet.damping,)
     drive = engine.effects_of(s)[2]
     exact_ns = ns_per_evaluation(equation.make_effects(elastic, damping, drive=drive), repeats)

@@ -59,6 +59,7 @@ def sweep_breakdown(n=100):
     import numpy as np
 
     from enneper_sym import output, sweep as sweeps
+    from enneper_sym.sweep_kernel import SETTLED
 
     over = [f"effects.magnet.d=4cm:7cm:{n}", f"effects.magnet.f=1:6:{n}"]
     t0 = time.perf_counter()
@@ -79,7 +80,8 @@ def sweep_breakdown(n=100):
     return dict(points=plan.size, plan_s=t1 - t0, load_s=t2 - t1, run_s=t3 - t2, cpu_s=cpu,
                 write_s=t4 - t3, nfev=nfev, ns_per_rhs=1e9 * cpu / (nfev * plan.size),
                 threads=_threads(), method=plan.method,
-                stopped=int(np.count_nonzero(result.status == 2)))
+                stopped=int(np.count_nonzero(result.status == 2)),
+                settled=int(np.count_nonzero(result.status == SETTLED)))
 
 
 def _threads():

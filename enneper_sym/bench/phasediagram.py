@@ -3,8 +3,10 @@
 The d-f grid of ``paper-phase-diagram`` (N x N over its d and f ranges) swept by the sweep
 engine (in this process, its compiled loop on every core; compile excluded) at rtol 1e-4 ..
 1e-10 (atol = rtol / 100, the scene's ratio), with the exact and the tabulated drive (at
-the scene's drive_tolerance): the fraction of points whose regime label differs from a
-tight reference (rtol 1e-11, exact drive), against wall time. Locking ratios (their n/m,
+the scene's drive_tolerance), each with every point run until its label is decided by its
+crossings (settle 0) and with the points that settle on a periodic orbit stopped there
+(``sweep.settle``, 1e-6 rad): the fraction of points whose regime label differs from a
+tight reference (rtol 1e-11, exact drive, settle 0), against wall time. Locking ratios (their n/m,
 denominator <= 8) the same way, on every other point of the grid in each direction (they
 need the whole run; a label stops at its second crossing).
 
@@ -23,11 +25,14 @@ from fractions import Fraction
 import numpy as np
 
 from enneper_sym import analysis, locking, scene, sweep
+from enneper_sym.sweep_kernel import SETTLED
 
 SCENE = "paper-phase-diagram"
 RTOLS = (1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10)
-QUICK_RTOLS = (1e-4, 1e-6, 1e-8)
+QUICK_RTOLS = (1e-6, 1e-8)
 MODELS = ("exact", "tabulated")
+SETTLES = (0.0, 1e-6)  # rad (sweep.settle): off, and the setting measured for shipping
+QUICK_SETTLES = (1e-6,)
 #: What a user needs: this share of the non-chaotic labels right, within this wall time.
 AGREEMENT, SECONDS = 0.99, 10.0
 
@@ -42,8 +47,9 @@ def _over(n: int, step: int = 1) -> list[str]:
     return out
 
 
-def _settings(rtol, model="exact", with_locking=False):
-    sets = [*locking.tolerance_settings(rtol), f'effects.magnet.drive_model="{model}"']
+def _settings(rtol, model="exact", with_locking=False, settle=0.0):
+    sets = [*locking.tolerance_settings(rtol), f'effects.magnet.drive_model="{model}"',
+            f"sweep.settle={settle!r}"]
     return sets + (["sweep.locking=true"] if with_locking else [])
 
 
@@ -67,9 +73,10 @@ def _fractions(result) -> np.ndarray:
 def run(quick=False, log=print, n=None, rtols=None) -> dict:
     n = n or (12 if quick else 100)
     rtols = rtols or (QUICK_RTOLS if quick else RTOLS)
+    settles = QUICK_SETTLES if quick else SETTLES
     labels, locks = _over(n), _over(n, 2)
     log(f"  phase diagram {n}x{n}: references ...")
-    references = {name: sets + ['effects.magnet.drive_model="exact"']
+    references = {name: sets + ['effects.magnet.drive_model="exact"', "sweep.settle=0.0"]
                   for name, sets in locking.reference_settings().items()}
     refs = {name: measure(labels, sets) for name, sets in references.items()}
     lock_refs = {name: measure(locks, sets + ["sweep.locking=true"])
@@ -87,23 +94,26 @@ def run(quick=False, log=print, n=None, rtols=None) -> dict:
     for model in MODELS:
         for rtol in rtols:
             log(f"  {model} rtol {rtol:g} ...")
-            got = measure(labels, _settings(rtol, model))
-            regime = got["result"].regime
             lock = measure(locks, _settings(rtol, model, with_locking=True))
             lock_differs = _fractions(lock["result"]) != lock_ref
-            rows.append(dict(
-                model=model, rtol=rtol, seconds=got["seconds"], points=regime.size,
-                nfev=float(np.mean(got["result"].nfev)),
-                differ=int(np.count_nonzero((regime != ref) & ~chaotic)),
-                differ_share=float(np.mean((regime != ref)[~chaotic])),
-                differ_strict_share=float(np.mean((regime != ref)[~by_tolerance])),
-                failed=got["result"].failed,
-                locking_seconds=lock["seconds"], locking_points=lock_ref.size,
-                locking_differ_share=float(np.mean(lock_differs[~lock_chaotic]))))
+            for settle in settles:
+                got = measure(labels, _settings(rtol, model, settle=settle))
+                regime = got["result"].regime
+                rows.append(dict(
+                    model=model, rtol=rtol, settle=settle, seconds=got["seconds"],
+                    points=regime.size, nfev=float(np.mean(got["result"].nfev)),
+                    settled=int(np.count_nonzero(got["result"].status == SETTLED)),
+                    differ=int(np.count_nonzero((regime != ref) & ~chaotic)),
+                    differ_share=float(np.mean((regime != ref)[~chaotic])),
+                    differ_strict_share=float(np.mean((regime != ref)[~by_tolerance])),
+                    failed=got["result"].failed,
+                    locking_seconds=lock["seconds"], locking_points=lock_ref.size,
+                    locking_differ_share=float(np.mean(lock_differs[~lock_chaotic]))))
     scene_ = scene.load(SCENE)
     shipped = dict(rtol=scene_.solver["rtol"], atol=scene_.solver["atol"],
                    model=scene_.effects["magnet"]["drive_model"],
-                   drive_tolerance=scene_.effects["magnet"]["drive_tolerance"])
+                   drive_tolerance=scene_.effects["magnet"]["drive_tolerance"],
+                   settle=scene_.sweep["settle"])
     ok = [r for r in rows if 1 - r["differ_share"] >= AGREEMENT]
     choice = min(ok, key=lambda r: r["seconds"]) if ok else None
     return dict(grid=f"{n}x{n}", locking_grid=f"{lock_ref.size} points", rows=rows,
@@ -120,14 +130,16 @@ def plot(res, out) -> str:
 
     fig = figure(figsize=(10, 4.2))
     axes = fig.subplots(1, 2)
-    for model, style in zip(MODELS, ("o-", "s--")):
-        sel = [r for r in res["rows"] if r["model"] == model]
+    for (model, settle), style in zip([(m, s) for m in MODELS for s in SETTLES],
+                                      ("o-", "o:", "s--", "s-.")):
+        sel = [r for r in res["rows"] if r["model"] == model and r["settle"] == settle]
+        label = f"{model} drive" + (f", settle {settle:g}" if settle else "")
         axes[0].semilogy([r["seconds"] for r in sel],
-                         [max(100 * r["differ_share"], 1e-2) for r in sel], style,
-                         label=f"{model} drive")
-        axes[1].semilogy([r["locking_seconds"] for r in sel],
-                         [max(100 * r["locking_differ_share"], 1e-2) for r in sel], style,
-                         label=f"{model} drive")
+                         [max(100 * r["differ_share"], 1e-2) for r in sel], style, label=label)
+        if settle == SETTLES[0]:  # the locking ratio runs every point through
+            axes[1].semilogy([r["locking_seconds"] for r in sel],
+                             [max(100 * r["locking_differ_share"], 1e-2) for r in sel], style,
+                             label=f"{model} drive")
         for r in sel:
             axes[0].annotate(f"{r['rtol']:.0e}", (r["seconds"], max(100 * r["differ_share"],
                                                                     1e-2)),

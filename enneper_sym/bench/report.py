@@ -282,14 +282,16 @@ def _targets(res) -> list[str]:
                 f"{b['plan_s']:.2f} s, loading the compiled loop {b['load_s']:.2f} s, "
                 f"integration {b['run_s']:.2f} s wall ({b['cpu_s']:.2f} s of the threads; "
                 f"{b['nfev']:.0f} evaluations a point, {b['ns_per_rhs']:.0f} ns each with the "
-                f"loop's work; {b['stopped']} points stopped once their label was decided), "
+                f"loop's work; {b['stopped']} points stopped at their deciding crossing, "
+                f"{b.get('settled', 0)} settled on a periodic orbit), "
                 f"writing {b['write_s']:.2f} s; the rest of the command's wall time is the "
                 "interpreter and imports.")
     pd = res.get("phasediagram")
     if pd:
         shipped = pd["shipped"]
         row = next((r for r in pd["rows"] if r["model"] == shipped["model"]
-                    and r["rtol"] == shipped["rtol"]), None)
+                    and r["rtol"] == shipped["rtol"]
+                    and r.get("settle", 0.0) == shipped.get("settle", 0.0)), None)
         if row is None:
             lines.append(f"- phase-diagram labels at the shipped settings (rtol "
                          f"{shipped['rtol']:g}, {shipped['model']} drive): not in the "
@@ -298,7 +300,8 @@ def _targets(res) -> list[str]:
             share = 1 - row["differ_share"]
             lines.append(
                 f"- phase-diagram labels at the shipped settings (rtol {shipped['rtol']:g}, "
-                f"{shipped['model']} drive), {pd['grid']}: {100 * share:.2f} % of the "
+                f"{shipped['model']} drive, settle {shipped.get('settle', 0.0):g} rad), "
+                f"{pd['grid']}: {100 * share:.2f} % of the "
                 f"{pd['points'] - pd['chaotic']} non-chaotic points as the reference (rtol "
                 f"1e-11, exact) labels them (target >= 99 %: "
                 f"{'met' if share >= 0.99 else 'MISSED'}), in {row['seconds']:.1f} s of "
@@ -558,22 +561,24 @@ def _phasediagram_section(pd, png) -> list[str]:
              f"Locking ratios on {pd['locking_grid']}: {pd['locking_chaotic']} chaotic.", ""]
     if png:
         lines += [f"![{png}]({png})", ""]
-    lines += [_table(pd["rows"], ["model", "rtol", "seconds", "nfev", "differ",
-                                  "differ_share", "differ_strict_share", "failed",
+    lines += [_table(pd["rows"], ["model", "rtol", "settle", "seconds", "nfev", "settled",
+                                  "differ", "differ_share", "differ_strict_share", "failed",
                                   "locking_seconds", "locking_differ_share"],
-                     ["drive", "rtol", "wall (s)", "evaluations a point",
+                     ["drive", "rtol", "settle (rad)", "wall (s)", "evaluations a point",
+                      "points settled",
                       "labels differing (non-chaotic)", "share", "share, chaotic by "
                       "tolerance only", "failed", "locking: wall (s)",
                       "locking: n/m differing (non-chaotic)"]), ""]
     if choice:
         lines.append(f"The cheapest setting with >= {100 * phasediagram.AGREEMENT:g} % of the "
                      f"non-chaotic labels right: rtol {choice['rtol']:g} with the "
-                     f"{choice['model']} drive ({choice['seconds']:.1f} s, "
+                     f"{choice['model']} drive, settle {choice.get('settle', 0.0):g} rad "
+                     f"({choice['seconds']:.1f} s, "
                      f"{100 * (1 - choice['differ_share']):.2f} %).")
     else:
         lines.append(f"No measured setting has >= {100 * phasediagram.AGREEMENT:g} % of the "
                      "non-chaotic labels right.")
     lines += [f"Shipped in paper-phase-diagram.toml: rtol {shipped['rtol']:g}, atol "
               f"{shipped['atol']:g}, the {shipped['model']} drive (drive_tolerance "
-              f"{shipped['drive_tolerance']:g}).", ""]
+              f"{shipped['drive_tolerance']:g}), settle {shipped.get('settle', 0.0):g} rad.", ""]
     return lines

@@ -10,7 +10,7 @@ the observables apart). Accuracy: ``shell_dynamics.free_release`` from the same 
 (at 10 rings; 5, and without 1 ms, with --quick), with the limit dt -> 0 by Richardson at
 order 2 from the two finest steps (an assumption: the orders say whether it holds) and the
 observed order from three consecutive steps (no limit assumed), and against the mesh (5, 10, 20
-rings; 5, 10 with --quick) at ``DT``, beside the Bonnet mode's values extrapolated in the
+rings; 5 alone with --quick) at ``DT``, beside the Bonnet mode's values extrapolated in the
 mesh (derive/shell.py ``RELEASE_EXTRAPOLATED``); the energy balance's largest drift
 (kinetic + elastic + dissipated, relative to the start's).
 """
@@ -99,7 +99,7 @@ def accuracy(quick=False, log=print) -> dict:
             c[f"{k}_order"] = (math.log(coarse / fine_) / math.log(a["dt"] / b["dt"])
                                if coarse > 0 and fine_ > 0 else math.nan)
     by_mesh = []
-    for n in (5, 10) if quick else (5, 10, RINGS):
+    for n in (5,) if quick else (5, 10, RINGS):
         row = next((r for r in by_step if r["rings"] == n and r["dt"] == DT), None)
         if row is None:
             row = _release(sheet, n, DT, log)
