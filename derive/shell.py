@@ -721,6 +721,24 @@ BONNET_QUALITY_20 = 3.302  # the Bonnet mode's Q at 20 rings, for comparison
 # frequency, 1.5 s at dt = 0.5 ms: (pendulum max |theta| rad, shell mean theta over the
 # last second rad, shell's late flapping amplitude mm, max residual mm, crossings).
 FLAP_DRIVE_5 = (86.4641, 0.0898, 0.44, 0.33, 7.1, 0)
+# The paper's driven scenes (study 2) and its 1-6 Hz at a small rotor distance (study 3),
+# dt 2 ms, 6 s (10 s for spinning-5): case -> (f Hz, d m, pendulum regime, pendulum max
+# |theta| rad, shell regime, shell max |theta| rad, shell max non-isometric residual m,
+# shell's flapping amplitude over the last fifth m), as benchmarks/shell-study.csv has them.
+DRIVEN = {
+    "bounded-5": (1.0, 0.07, "bounded", 0.964316, "bounded", 0.589646, 0.00622278, 0.00029791),
+    "spinning-5": (4.0, 0.05, "spinning", 194.439, "bounded", 0.729241, 0.0123779, 0.00079342),
+    "spinning-10": (4.0, 0.05, "spinning", 119.098, "bounded", 0.659378, 0.00989085,
+                    0.00120251),  # 10 rings, 6 s
+    "low-1hz-d4-5": (1.0, 0.04, "bounded", 3.01419, "bounded", 0.750231, 0.00990063,
+                     0.000531774),
+    "low-2hz-d4-5": (2.0, 0.04, "spinning", 68.6503, "bounded", 0.695424, 0.0105179,
+                     0.000498599),
+    "low-4hz-d4-5": (4.0, 0.04, "spinning", 47.1097, "bounded", 0.77529, 0.0132846,
+                     0.000592312),
+    "low-6hz-d4-5": (6.0, 0.04, "spinning", 115.184, "bounded", 0.992426, 0.0140172,
+                     0.000719946),
+}
 
 
 def _driven(claims):
@@ -754,3 +772,43 @@ def _driven(claims):
         f"(non-isometric residual up to {residual} mm), which the pendulum cannot have; "
         "mesh dependence not yet checked",
         paper_text="can couple to the Bonnet isometry, inducing spinning modes"))
+    _driven_regimes(claims)
+
+
+def _driven_regimes(claims):
+    b, s, s10 = DRIVEN["bounded-5"], DRIVEN["spinning-5"], DRIVEN["spinning-10"]
+    same = b[2] == b[4] and s[2] == s[4] and s10[2] == s10[4]
+    claims.append(paper_claim(
+        "shell.driven_regimes", SECTION,
+        "the paper's driven scenes keep their regimes when the sheet is the full shell: "
+        "paper-bounded (1 Hz, d = 7 cm) bounded and paper-spinning (4 Hz, d = 5 cm) spinning, "
+        "as the reduced pendulum has them (1 = both)",
+        sp.Integer(1), sp.Integer(int(same)), expect="differs",
+        because=f"model's verdict at 5 rings (dt 2 ms): paper-bounded is bounded in both, the "
+        f"shell's Bonnet angle swinging to {b[5]:.2f} rad against the pendulum's {b[3]:.2f}; "
+        f"paper-spinning spins as the pendulum ({s[3]:.0f} rad turned in 10 s) and stays "
+        f"bounded as the shell (|theta| <= {s[5]:.2f} rad, no crossing over the top), and so "
+        f"at 10 rings, where the modes have converged (6 s: |theta| <= {s10[5]:.2f} rad, "
+        f"residual {1e3 * s10[6]:.1f} mm): the sheet magnet's pull bends the edge it is glued "
+        f"to off the family, by up to {1e3 * s[6]:.1f} mm (the shell's non-isometric "
+        "residual), where the pendulum is isometric by construction; the drive's work goes "
+        "into that local bending and its viscous loss. With our Y = 1 MPa estimate the magnet's "
+        "force (~0.5 N at 5 cm, coaxial dipoles) bends the 3 mm plate by a centimetre or so "
+        "(cantilever estimate F L^2 / D ~ 3 cm over the 6 cm radius)",
+        paper_text="Fig. 3c: bounded oscillations at f = 1 Hz, d = 7 cm; spinning at f = 4 Hz, "
+                   "d = 5 cm"))
+    low = {k: v for k, v in DRIVEN.items() if k.startswith("low-")}
+    rows = "; ".join(f"{v[0]:g} Hz: pendulum {v[2]} (|theta| to {v[3]:.3g} rad), shell {v[4]} "
+                     f"(to {v[5]:.2f} rad, residual {1e3 * v[6]:.1f} mm, flapping "
+                     f"{1e3 * v[7]:.2f} mm late)" for v in low.values())
+    claims.append(paper_claim(
+        "shell.small_d_spinning", SECTION,
+        "at the paper's small rotor distance (d = 4 cm) a drive in its 1-6 Hz spins the sheet "
+        "(the full shell; 1 = it spins at one of the frequencies run)",
+        sp.Integer(1), sp.Integer(int(any(v[4] == "spinning" for v in low.values()))),
+        expect="differs",
+        because=f"model's verdict at 5 rings, dt 2 ms, 6 s: {rows}. The shell never goes over "
+        "the top, whatever the pendulum does; its flapping amplitude stays steady (no growth: "
+        "the mode's Q is ~0.8, shell.flapping_quality), so flapping does not induce spinning "
+        "either; the edge under the magnet bends instead (see shell.driven_regimes)",
+        paper_text="spinning for small d (Fig. 3b)"))

@@ -109,11 +109,11 @@ def _drive(f, d=None, duration=None, transient=None):
 
 CASES = {
     # (2) the paper's driven scenes as they ship.
-    # bounded: 3 s after the scene's transient decide it (no crossing) at half the cost
+    # 3 s after the scene's transient decide the regime (no crossing) at half the cost
     "bounded-5": lambda: ("paper-bounded", 5, 2e-3, ["time.duration=6.0"]),
     "spinning-5": lambda: ("paper-spinning", 5, 2e-3, ()),
-    "bounded-10": lambda: ("paper-bounded", 10, 2e-3, ()),
-    "spinning-10": lambda: ("paper-spinning", 10, 2e-3, ()),
+    "bounded-10": lambda: ("paper-bounded", 10, 2e-3, ["time.duration=6.0"]),
+    "spinning-10": lambda: ("paper-spinning", 10, 2e-3, ["time.duration=6.0"]),
     # (3) the drive at the 5-ring shell's flapping frequency and its subharmonics (and the
     # parametric 2 f_flap), d = 5 cm, a step that resolves the mode (0.5 ms: ~36 per period).
     **{f"flap-{label}-5": (lambda k=k: ("paper-spinning", 5, 5e-4,

@@ -26,7 +26,8 @@ Settled points (``setup``'s last entry ``settle`` > 0, label only, a drive, an e
 pair): the run pauses at each whole drive period k/f (the loop's exact pause, so its steps
 are the single run's) and keeps the state there (the pair's own interpolant). When the
 samples j and j - 1 both repeat the samples p periods before them (theta modulo 2 pi to
-``settle`` rad, omega to ``settle`` 2 pi f rad/s) for some p <= SETTLE_LAGS, the point is
+``settle`` rad, omega to ``settle`` 2 pi f rad/s), the later no worse than the earlier, for
+some p <= SETTLE_LAGS, the point is
 on a periodic orbit of p drive periods (the equation is periodic in time with the drive):
 every crossing over the top of its last cycle recurs every p periods, so the crossings
 after the transient up to the duration are those already counted and those recurrences,
@@ -119,19 +120,23 @@ def _classify(res, i, points, setup, out_i, out_f):
 
 
 @numba.njit(cache=True, error_model="numpy")
-def _repeats(samples, j, p, tol_theta, tol_omega):
-    """Sample j is sample j - p: theta modulo 2 pi, omega."""
+def _deviation(samples, j, p, omega_scale):
+    """How far sample j is from sample j - p: max(|d theta| modulo 2 pi, |d omega| /
+    omega_scale), rad."""
     d = samples[j, 0] - samples[j - p, 0]
     d -= 2.0 * math.pi * round(d / (2.0 * math.pi))
-    return abs(d) <= tol_theta and abs(samples[j, 1] - samples[j - p, 1]) <= tol_omega
+    return max(abs(d), abs(samples[j, 1] - samples[j - p, 1]) / omega_scale)
 
 
 @numba.njit(cache=True, error_model="numpy")
-def _period_of(samples, j, tol_theta, tol_omega):
-    """The least lag p <= SETTLE_LAGS at which samples j and j - 1 both repeat, or 0."""
+def _period_of(samples, j, settle, omega_scale):
+    """The least lag p <= SETTLE_LAGS at which samples j and j - 1 both repeat to settle,
+    the later no worse than the earlier (a small deviation that grows, near an unstable
+    orbit, is not settled), or 0."""
     for p in range(1, min(SETTLE_LAGS, j - 1) + 1):
-        if _repeats(samples, j, p, tol_theta, tol_omega) and \
-                _repeats(samples, j - 1, p, tol_theta, tol_omega):
+        now = _deviation(samples, j, p, omega_scale)
+        before = _deviation(samples, j - 1, p, omega_scale)
+        if now <= settle and before <= settle and now <= before:
             return p
     return 0
 
@@ -167,7 +172,7 @@ def _settled(tab, i, points, setup, out_i, out_f):
     crossings = np.empty(16)
     n_cross, after, nfev, nsteps, k = 0, 0, 0, 0, 0
     y, t, h, err_old = y0.copy(), 0.0, 0.0, 1e-4
-    tol_omega = settle * 2.0 * math.pi * f
+    omega_scale = 2.0 * math.pi * f
     while True:
         control = _pendulum.Control(rtol, atol, 0.0, np.inf, 0.0, max_steps - nsteps)
         save = _pendulum.Save(times[k:].copy(), False, True)
@@ -192,7 +197,7 @@ def _settled(tab, i, points, setup, out_i, out_f):
             samples[k + 1] = res.y[j]
             k += 1
             if p == 0:
-                p = _period_of(samples, k, settle, tol_omega)
+                p = _period_of(samples, k, settle, omega_scale)
         if status == _pendulum.STATUS_PAUSED and p > 0:
             ahead = _recurrences(crossings, n_cross, k * period, p * period, t, transient,
                                  duration)

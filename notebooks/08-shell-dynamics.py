@@ -146,11 +146,24 @@ if shown:  # the paper's scenes, once their shell runs are in the table
     plt.show()
 
 # %% [markdown]
-# The cases whose shell run had finished when this was committed are the rows above; the
-# rest (`spinning-5`, `bounded-5`, `low-*-d4-5`, `flap-x1-10`) are reproduced by
-# `python -m enneper_sym.shell_study CASE`. A 5-ring shell step costs ~0.1 s of CPU
-# (more in the spinning case, where Newton needs more iterations), so 10 s of
-# `paper-spinning` is ~1 h on the shared machine.
+# **The shell does not spin where the pendulum does.** At 5 rings (dt 2 ms) `paper-bounded`
+# stays bounded in both models, but the shell's Bonnet angle swings to 0.59 rad where the
+# pendulum's reaches 0.96; `paper-spinning` (the paper's Fig. 3c spinning case) spins as the
+# pendulum and stays bounded as the shell, |theta| <= 0.73 rad, no crossing over the top in
+# 10 s. At the paper's small d = 4 cm the pendulum spins at 2, 4 and 6 Hz and the shell at
+# none of them (|theta| <= 0.99 rad; table above). What the pendulum cannot have
+# is in the last column: the sheet magnet's pull (~0.5 N at 5 cm) bends the edge it is
+# glued to off the associate family by up to 12-14 mm, the non-isometric residual, and the
+# drive's work goes into that local bending and its Kelvin–Voigt loss instead of turning
+# the sheet along the Bonnet isometry. With our estimate Y = 1 MPa a 3 mm plate does bend
+# that much (cantilever estimate F L^2/D of centimetres over its 6 cm radius): the reduction
+# to the Bonnet angle assumes an isometric response the drive of the paper's magnets does
+# not leave it. Ledger rows `shell.driven_regimes` and `shell.small_d_spinning` (verdict:
+# differs from the paper's narrative). These are 5-ring runs (the Bonnet mode at 5.78 Hz
+# there, 6.06 Hz converged); at 10 rings `spinning-10` (6 s) is bounded too, |theta| <=
+# 0.66 rad, the residual up to 9.9 mm: the verdict does not hang on the mesh. Each row is
+# reproduced by `python -m enneper_sym.shell_study CASE` (5 rings: ~40-100 ms a step of 2 ms, so 10 s of
+# `paper-spinning` takes ~8 min on the shared machine; 10 rings ~4x that).
 #
 # **The camera sees the shell.** The `orientation` column of a shell run is the camera
 # model applied to the shell's own vertices (`analysis.surface_orientation`: exact moments

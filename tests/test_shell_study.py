@@ -5,8 +5,10 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pytest
 
 from enneper_sym import shell_study
+from enneper_sym.derive import shell as derived
 
 
 def test_a_case_is_the_same_scene_in_both_models():
@@ -33,3 +35,20 @@ def test_a_driven_case_on_the_smallest_mesh():
     envelope = np.array([r[2] for r in rows])
     assert np.all(np.repeat(envelope, 5)[:series["t"].size] >= np.abs(series["flapping"]))
     assert envelope.max() == np.abs(series["flapping"]).max() == row["shell_max_flapping_m"]
+
+
+def test_the_ledgers_driven_rows_quote_the_study_table():
+    """The numbers derive/shell.py quotes for shell.driven_regimes and shell.small_d_spinning
+    are those of benchmarks/shell-study.csv (its 6 significant digits)."""
+    import csv
+
+    table = {r["case"]: r for r in csv.DictReader(open(shell_study.TABLE))}
+    fields = ("f_hz", "d_m", "pendulum_regime", "pendulum_max_abs_theta", "shell_regime",
+              "shell_max_abs_theta", "shell_max_residual_m", "shell_late_flapping_m")
+    for case, quoted in derived.DRIVEN.items():
+        row = table[case]
+        for field, value in zip(fields, quoted):
+            if isinstance(value, str):
+                assert row[field] == value, (case, field)
+            else:
+                assert float(row[field]) == pytest.approx(value, rel=1e-6), (case, field)

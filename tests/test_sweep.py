@@ -179,6 +179,25 @@ def test_recurrences_count_what_a_longer_run_would_cross(phases, cycle, t_sample
                                      transient, duration) == brute
 
 
+def test_a_periodic_orbit_is_found_at_its_period_and_a_growing_deviation_is_not():
+    """The settle criterion on made-up samples at whole drive periods: a period-2 orbit
+    approached geometrically (turning once a period, theta modulo 2 pi) settles at lag 2
+    once its deviation is below the tolerance; a deviation far below the tolerance that
+    grows (a state leaving an unstable orbit) does not."""
+    f = 3.0
+    scale = 2 * np.pi * f
+    j = np.arange(12)
+    orbit = np.where(j % 2 == 0, 0.4, -0.3) + 2 * np.pi * j  # period 2, one turn a period
+    approach = np.c_[orbit + 0.5 ** j, scale * (np.where(j % 2 == 0, 1.0, -2.0) + 0.5 ** j)]
+    settled_at = [k for k in range(2, 12) if sweep_kernel._period_of(approach, k, 1e-2, scale)]
+    assert settled_at and sweep_kernel._period_of(approach, settled_at[0], 1e-2, scale) == 2
+    deviation = 0.75 * 0.5 ** (np.arange(12) - 2)  # |x_k - x_(k-2)|, theta and omega alike
+    k = settled_at[0]
+    assert deviation[k - 1] <= 1e-2 < deviation[k - 2]  # the first with two samples within
+    growing = np.c_[1e-9 * 1.5 ** j, np.zeros(12)]
+    assert not any(sweep_kernel._period_of(growing, k, 1e-2, scale) for k in range(2, 12))
+
+
 def test_settle_needs_an_explicit_pair():
     with pytest.raises(SceneError, match="sweep.settle.*needs an explicit pair"):
         sweep.plan("paper-phase-diagram", OVER, SHORT + ["sweep.settle=1e-6",
