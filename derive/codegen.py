@@ -106,7 +106,7 @@ class NumbaPrinter(PythonCodePrinter):
         return f"{self.parenthesize(base, prec, strict=True)}**{self._print(sp.Float(exp))}"
 
 
-ARRAY_LOOPS = ("plain", "spans", "parallel", "threads")
+ARRAY_LOOPS = ("plain", "spans", "parallel")
 
 
 @dataclass(frozen=True)
@@ -130,9 +130,7 @@ class CodegenConfig:
     # Array loops: "plain", one loop calling the scalar kernel; "spans", a loop LLVM
     # vectorizes (flat stores into a C-contiguous out, inlined bodies, branch-free sincos);
     # "parallel", spans of parallel_min/2 points on numba's threads from parallel_min points
-    # (one span on the calling thread below); "threads", the plain loop on numba's threads
-    # from parallel_min points (the scalar kernel stays a call: big kernels, such as the
-    # shell's, compile once, where an inlined span would compile their body again).
+    # (one span on the calling thread below).
     array_loops: str = "plain"
     parallel_min: int = 16384
 
@@ -281,7 +279,7 @@ def kernel_source(kernel: Kernel, printer: NumbaPrinter, config: CodegenConfig =
     replacements = staged + replacements
     ops = sum(sp.count_ops(value) for _, value in replacements) + sum(
         sp.count_ops(e) for e in reduced)
-    spans = kernel.array and config.array_loops in ("spans", "parallel")
+    spans = kernel.array and config.array_loops != "plain"
     decorator = config.decorator()
     names = ", ".join(kernel.output_names) if kernel.output_names else ""
     if kernel.into:
@@ -333,7 +331,7 @@ def kernel_source(kernel: Kernel, printer: NumbaPrinter, config: CodegenConfig =
     if spans:
         lines += ["", ""] + _span_loops(kernel, args, len(values), config, form)
     elif kernel.array:
-        lines += ["", ""] + _array_loop(kernel, args, len(values), config)
+        lines += ["", ""] + _array_loop(kernel, args, len(values), decorator)
     cycled = form is not None and any(w in form.angles for w in cycles)
     return "\n".join(lines), (form is not None, cycled)
 
@@ -359,25 +357,17 @@ def _loop_doc(kernel: Kernel, args: list[str], width: int) -> str:
            f"out has shape {shape}"
 
 
-def _array_loop(kernel: Kernel, args: list[str], width: int, config: CodegenConfig) -> list[str]:
-    """The kernel over 1-D arrays of its scalar arguments; packs are shared by all points.
-    With ``array_loops = "threads"`` the points run on numba's threads from PARALLEL_MIN."""
+def _array_loop(kernel: Kernel, args: list[str], width: int, decorator: str) -> list[str]:
+    """The kernel over 1-D arrays of its scalar arguments; packs are shared by all points."""
     points = _per_point(kernel, args)
     if kernel.shared:
         doc = _loop_doc(kernel, args, width) + "."
     else:
         doc = (f"{kernel.name} over 1-D arrays of equal length n; out has shape "
                f"{'(n, ' + str(width) + ')' if width > 1 else '(n,)'}.")
-    threads = config.array_loops == "threads"
-    call = _store(f"{kernel.name}({_indexed(kernel, args)})", width, " " * 8)
-    if not threads:
-        return [config.decorator(), f"def {kernel.name}_array({', '.join(args)}, out):",
-                f'    """{doc}"""', f"    for i in range({points[0]}.shape[0]):"] + call
-    doc += " From PARALLEL_MIN points on numba's threads."
-    return [config.decorator(parallel=True), f"def {kernel.name}_array({', '.join(args)}, out):",
-            f'    """{doc}"""', f"    n = {points[0]}.shape[0]", "    if n < PARALLEL_MIN:",
-            "        for i in range(n):"] + ["    " + line for line in call] + [
-            "    else:", "        for i in numba.prange(n):"] + ["    " + line for line in call]
+    lines = [decorator, f"def {kernel.name}_array({', '.join(args)}, out):",
+             f'    """{doc}"""', f"    for i in range({points[0]}.shape[0]):"]
+    return lines + _store(f"{kernel.name}({_indexed(kernel, args)})", width, " " * 8)
 
 
 def _store(call: str, width: int, indent: str) -> list[str]:
@@ -490,8 +480,6 @@ def module_source(derivation: Derivation, origin: str, sources: dict[str, str],
     if config.array_loops == "parallel" and any(k.array for k in derivation.kernels):
         constants += [f"PARALLEL_MIN = {config.parallel_min}",
                       f"PARALLEL_SPAN = {max(1, config.parallel_min // 2)}  # points per task"]
-    elif config.array_loops == "threads" and any(k.array for k in derivation.kernels):
-        constants.append(f"PARALLEL_MIN = {config.parallel_min}")
     if any(cycles for _, (_, cycles) in emitted):
         body.insert(0, cycle_sincos_source(config.decorator(inline=True)))
     if any(phases for _, (phases, _) in emitted):

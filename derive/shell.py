@@ -680,11 +680,8 @@ def _verdicts(claims):
 
 
 def derive() -> Derivation:
-    # the element loops on both cores from a few hundred faces (a Newton iteration of the
-    # 20-ring shell evaluates its ~3600 faces' forces; the kernels stay calls, compiled once)
     d = Derivation(name="shell", title="Discrete non-Euclidean shell: element energies, "
-                   "gradients and Hessians",
-                   codegen=dict(array_loops="threads", parallel_min=256))
+                   "gradients and Hessians")
     forms, _ = expressions("interior")
     ratio, s, kappa = _claims(d, forms)
     _verdicts(d.claims)

@@ -71,28 +71,6 @@ def test_element_gradient_and_hessian_match_finite_differences(kind):
         assert np.abs((H - H_fd) * scaled).max() <= 1e-6 * np.abs(H * scaled).max()
 
 
-def test_element_loops_on_threads_give_the_serial_loops_values():
-    """From PARALLEL_MIN elements the generated element loops run on numba's threads: the
-    same values, bit for bit, as the same loop over slices too small to be threaded."""
-    rng = np.random.default_rng(3)
-    s = _coarse(SHEET, 10)
-    q, u = s.rest_state(), np.zeros(s.n_dofs)
-    nv = s.mesh.n_vertices
-    q[:3 * nv] += rng.normal(scale=0.1 * s.mesh.spacing, size=3 * nv)
-    u[:3 * nv] = rng.normal(size=3 * nv)
-    n = len(s.stencils["interior"])
-    assert n >= kernels.PARALLEL_MIN
-    args = [*s._columns("interior", q), *s._columns("interior", u),
-            *s.parameters["interior"], np.full(n, SHEET.viscosity)]
-    threaded = np.empty((n, 42))
-    kernels.force_interior_array(*args, threaded)
-    serial = np.empty_like(threaded)
-    for lo in range(0, n, kernels.PARALLEL_MIN - 1):
-        hi = min(n, lo + kernels.PARALLEL_MIN - 1)
-        kernels.force_interior_array(*(a[lo:hi] for a in args), serial[lo:hi])
-    assert np.all(np.isfinite(threaded)) and np.array_equal(threaded, serial)
-
-
 def test_assembly_matches_directional_differences():
     s = _coarse(SHEET, 6)
     rng = np.random.default_rng(3)
