@@ -136,7 +136,7 @@ def plot(res, out) -> str:
         label = f"{model} drive" + (f", settle {settle:g}" if settle else "")
         axes[0].semilogy([r["seconds"] for r in sel],
                          [max(100 * r["differ_share"], 1e-2) for r in sel], style, label=label)
-        if settle == SETTLES[0]:  # the locking ratio runs every point through
+        if sel and settle == min(r["settle"] for r in res["rows"]):  # locking runs through
             axes[1].semilogy([r["locking_seconds"] for r in sel],
                              [max(100 * r["locking_differ_share"], 1e-2) for r in sel], style,
                              label=f"{model} drive")
