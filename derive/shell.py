@@ -616,18 +616,23 @@ REDUCED_F0_HZ = 6.0003
 # the derived damping matrix) at 5/10/20/40 rings, observed orders 1.68/1.88 (f) and
 # 1.81/1.93 (t_relax), extrapolated at order 2 from 20 and 40 rings; the free release from
 # theta0 = 0.3 (shell_dynamics.free_release, 5 rings, dt = 1 ms, 0.6 s: 5.7829 Hz,
-# 0.18662 s) agrees with the 5-ring modal values to 1e-4 and 3e-4.
+# 0.18662 s) agrees with the 5-ring modal values to 1e-4 and 3e-4. In time at 10 rings
+# (free_release, dt = 1 ms, the pendulum fitted over 0.6 s; dt = 0.5 ms moves them by
+# 4e-4 and 2e-4 at most): theta0 -> (f0 Hz, t_relax s).
 RELEASE_RINGS = (5, 10, 20, 40)
 RELEASE_F_HZ = (5.7834, 5.9803, 6.0416, 6.0582)
 RELEASE_T_RELAX_S = (0.18668, 0.17678, 0.17396, 0.17322)
 RELEASE_EXTRAPOLATED = (6.0638, 0.17297)  # Hz, s
 REDUCED_T_RELAX_S = 0.16695
+RELEASE_IN_TIME = {"0.3": (5.9773, 0.17666), "pi/2": (5.9628, 0.17616)}  # 10 rings
 
 
 def _reduction(claims):
     f, t = RELEASE_EXTRAPOLATED
     table = "; ".join(f"{n} rings {a:.4f} Hz, {b:.5f} s" for n, a, b in
                       zip(RELEASE_RINGS, RELEASE_F_HZ, RELEASE_T_RELAX_S))
+    (f_small, t_small), (f_large, t_large) = RELEASE_IN_TIME["0.3"], RELEASE_IN_TIME["pi/2"]
+    f_mode, t_mode = RELEASE_F_HZ[1], RELEASE_T_RELAX_S[1]
     claims.append(paper_claim(
         "shell.reduction.frequency", SECTION,
         "the shell's Bonnet angle oscillates at the reduced pendulum's f0 to 2 % "
@@ -635,7 +640,11 @@ def _reduction(claims):
         sp.Integer(1), sp.Integer(int(abs(f / REDUCED_F0_HZ - 1) < 0.02)),
         because=f"model's verdict: {f:.4f} Hz extrapolated in the mesh against "
         f"{REDUCED_F0_HZ} Hz (+{100 * (f / REDUCED_F0_HZ - 1):.2f} %: the clamp, which holds "
-        f"the slope the Bonnet motion turns); {table}",
+        f"the slope the Bonnet motion turns); {table}. In time (the nonlinear shell released "
+        f"at 10 rings, dt 1 ms): from 0.3 {f_small:.4f} Hz, from pi/2 {f_large:.4f} Hz "
+        f"({100 * (f_large / f_mode - 1):+.2f} % from the mode's {f_mode:.4f} Hz: the shell's "
+        "amplitude dependence beyond the pendulum's sin theta, -0.24 % at 5 rings and -0.30 % "
+        "at 20; not the step's, dt 0.25 ms moves it by 3e-4)",
         paper_text="I theta'' + 2 beta theta' + k sin(theta) = 0, f0 ~ 6 Hz"))
     claims.append(paper_claim(
         "shell.reduction.relaxation", SECTION,
@@ -646,7 +655,10 @@ def _reduction(claims):
         f"(+{100 * (t / REDUCED_T_RELAX_S - 1):.1f} %): at 20 rings the mode's inertia is the "
         "family's (+0.07 %) but its dissipation is 3.6 % below the family's (dX/dtheta), "
         "which equals beta over the annulus to 5.6e-4: the clamp holds the plate near the "
-        "mount, where -K, the dissipation density, is largest",
+        "mount, where -K, the dissipation density, is largest. In time (10 rings, dt 1 ms): "
+        f"from 0.3 {t_small:.5f} s, from pi/2 {t_large:.5f} s against the mode's "
+        f"{t_mode:.5f} s ({100 * (t_large / t_mode - 1):+.2f} %): the release from the "
+        "paper's pi/2 relaxes as the linear mode of the same mesh",
         paper_text="t_relax = I/beta ~ 1/6 s"))
 
 

@@ -189,17 +189,30 @@ class ShellDynamics:
         return Run(sol.t, states, sol, b["kinetic"], elastic, b["dissipated"], work)
 
 
+SCAN = 72  # members on the circle scanned when the nearest is not within the span
+
+
 def bonnet_angle(shell: Shell, x, guess=0.0, span=0.6):
     """(theta, residual): the angle away from the preferred one whose family member is
-    nearest x in the mass-weighted distance, and the rms distance there (m)."""
+    nearest x in the mass-weighted distance, and the rms distance there (m). Searched
+    within ``span`` of ``guess``; a minimum on the window's end is no minimum: then the
+    nearest of SCAN members around the circle, refined within a scan spacing."""
     m = shell.vertex_mass
     theta_bar = shell.sheet.preferred_angle
 
     def distance(theta):
         return float((m * ((x - shell.rest(theta_bar + theta)) ** 2).sum(1)).sum())
 
-    best = minimize_scalar(distance, bounds=(guess - span, guess + span), method="bounded",
-                           options={"xatol": 1e-10})
+    def nearest(centre, half):
+        return minimize_scalar(distance, bounds=(centre - half, centre + half),
+                               method="bounded", options={"xatol": 1e-10})
+
+    best = nearest(guess, span)
+    if abs(abs(best.x - guess) - span) < 1e-6:
+        circle = guess + 2 * np.pi * np.arange(SCAN) / SCAN
+        start = circle[np.argmin([distance(theta) for theta in circle])]
+        best = nearest(start, 2 * np.pi / SCAN)
+        best.x = (best.x - guess + np.pi) % (2 * np.pi) - np.pi + guess  # nearest the guess
     return float(best.x), float(np.sqrt(best.fun / m.sum()))
 
 
@@ -236,7 +249,7 @@ def free_release(sheet, rings, theta0, duration, dt, *, samples=None, progress=N
     t_eval = np.linspace(0.0, duration, samples or int(round(duration / dt / 2)) + 1)
     run = ShellDynamics(shell).run(q0, np.zeros_like(q0), duration, dt=dt, t_eval=t_eval,
                                    progress=progress)
-    angles, residuals, guess = [], [], 0.0
+    angles, residuals, guess = [], [], theta0
     for q in run.q:
         guess, residual = bonnet_angle(shell, shell.positions(q), guess)
         angles.append(guess), residuals.append(residual)

@@ -134,13 +134,19 @@ def test_bonnet_angle_and_flapping_amplitude_of_a_known_configuration():
     """A family member alone: its angle, no residual. Plus a multiple a of the flapping mode
     (largest displacement a): the residual is the mode's, its projection returns a, and
     the angle moves little (the mode is nearly mass-orthogonal to the Bonnet motion;
-    observed 0.013 a / r_edge at theta = 0.2, amplitude to 4e-5 relative)."""
+    observed 0.013 a / r_edge at theta = 0.2, amplitude to 4e-5 relative). Members far
+    from the guess are found too (the search window's end is no minimum)."""
     shell = _shell(5)
     flapping = modes.spectrum(shell, 8, until="flapping").find("flapping")
     shape = flapping.shape / np.linalg.norm(flapping.shape, axis=1).max()
     member = shell.rest(SHEET.preferred_angle + 0.2)
     theta, residual = sd.bonnet_angle(shell, member)
     assert abs(theta - 0.2) < 1e-8 and residual < 1e-9 * SHEET.r_edge
+    # beyond the search window around the guess 0: Brent's minimum of a quadratic is as
+    # sharp as sqrt(eps) |theta| (observed 7e-9 at -2.5)
+    for far in (np.pi / 2, -2.5):
+        theta, residual = sd.bonnet_angle(shell, shell.rest(SHEET.preferred_angle + far))
+        assert abs(theta - far) < 1e-7 and residual < 1e-7 * SHEET.r_edge
     amplitude = 1e-4  # m
     theta, residual = sd.bonnet_angle(shell, member + amplitude * shape, 0.1)
     assert abs(theta - 0.2) < 0.05 * amplitude / SHEET.r_edge
@@ -176,3 +182,36 @@ def test_free_release_oscillates_and_relaxes_like_the_shells_bonnet_mode():
     assert run["balance"] < 1e-9
     assert run["f0"] == pytest.approx(bonnet.frequency, rel=2e-3)
     assert run["t_relax"] == pytest.approx(sd.modal_relaxation(spectrum, bonnet), rel=5e-3)
+
+
+def test_free_release_from_the_papers_angle_relaxes_like_the_mode():
+    """From theta0 = pi/2, beyond the Bonnet angle's search window around 0: the traced angle
+    starts at pi/2 and the fitted t_relax is the mode's (observed at 3 rings, 4 ms: +0.2 %,
+    f0 -0.8 %; at 10 rings, 1 ms: -0.35 % and -0.29 %). Tracing from 0 had put the first
+    two samples at the window's ends (0.6, 1.2 rad) and the fit at +6.6 % (10 rings)."""
+    spectrum = modes.spectrum(_shell(3), 4)
+    bonnet = spectrum.find("Bonnet")
+    run = sd.free_release(SHEET, 3, np.pi / 2, 0.4, 4e-3)
+    assert run["theta"][0] == pytest.approx(np.pi / 2, abs=0.02)
+    assert run["t_relax"] == pytest.approx(sd.modal_relaxation(spectrum, bonnet), rel=1e-2)
+    assert run["f0"] == pytest.approx(bonnet.frequency, rel=1e-2)
+
+
+def test_the_release_in_time_the_ledger_quotes_is_the_benchmarks():
+    """derive/shell.py RELEASE_IN_TIME (10 rings, 1 ms) against benchmarks/shell.csv, where
+    `bench --only shell` measured it (the step study from pi/2, the amplitude study)."""
+    import csv
+    from pathlib import Path
+
+    from enneper_sym.derive import shell as claims
+
+    path = Path(__file__).resolve().parents[1] / "benchmarks" / "shell.csv"
+    rows = [r for r in csv.DictReader(open(path)) if r["study"] == "amplitude"]
+    measured = {float(r["theta0"]): (float(r["f0"]), float(r["t_relax"])) for r in rows
+                if r["rings"] == "10" and float(r["dt"]) == 1e-3}
+    for label, theta0 in (("0.3", 0.3), ("pi/2", np.pi / 2)):
+        key = min(measured, key=lambda t: abs(t - theta0))
+        assert key == pytest.approx(theta0)
+        f, t = claims.RELEASE_IN_TIME[label]
+        assert measured[key][0] == pytest.approx(f, abs=1e-4)
+        assert measured[key][1] == pytest.approx(t, abs=1e-5)

@@ -117,15 +117,17 @@ def measure(c, theta_ref, *, rtol=1e-8, atol=1e-11, repeats=3, budget=10.0,
     return rows
 
 
-def trajectory_ratio(alternative_rows, ours_rows, case_name, rtol=1e-8, window=None):
-    """The 100x target: solve_ivp(DOP853) + lambdify rhs at ``rtol`` against the cheapest of
-    our dop853 runs on the same case (either interpolant) whose error is equal or smaller;
-    the error is the max over the output times (up to ``window``, see TRAJECTORIES).
+def trajectory_ratio(alternative_rows, ours_rows, case_name, rtol=1e-8, window=None,
+                     alternative_case=None):
+    """The 100x target: solve_ivp(DOP853) + lambdify rhs at ``rtol`` (on
+    ``alternative_case``, default the same case: the exact drive of a tabulated one) against
+    the cheapest of our dop853 runs on the case (either interpolant) whose error is equal or
+    smaller; the error is the max over the output times (up to ``window``, see TRAJECTORIES).
 
     Returns a dict (their time and error, ours at the same rtol per interpolant, ours at
     equal or smaller error, the ratios), ``ours_equal_error`` None if nothing qualifies.
     """
-    theirs = next(r for r in alternative_rows if r["case"] == case_name
+    theirs = next(r for r in alternative_rows if r["case"] == (alternative_case or case_name)
                   and r["solver"] == "solve_ivp.DOP853 + lambdify rhs" and r["value"] == rtol)
     mine = [r for r in ours_rows if r["case"] == case_name and r["method"] == "dop853"
             and r["status"] == "ok"]
@@ -137,7 +139,8 @@ def trajectory_ratio(alternative_rows, ours_rows, case_name, rtol=1e-8, window=N
 
     same = {r["interpolant"]: entry(r) for r in mine if math.isclose(r["value"], rtol)}
     ok = [r for r in mine if r["err_resolved"] <= theirs["err_resolved"]]
-    return dict(case=case_name, rtol=rtol, window=window, duration=theirs.get("duration"),
+    return dict(case=case_name, alternative_case=theirs["case"], rtol=rtol, window=window,
+                duration=theirs.get("duration"),
                 their_time_s=theirs["time_s"], their_err=theirs["err_resolved"],
                 their_nfev=theirs["nfev"], ours_same_rtol=same,
                 ours_equal_error=entry(min(ok, key=lambda r: r["time_s"])) if ok else None)
@@ -157,7 +160,8 @@ def trajectories(quick=False, repeats=3, log=print, scenes=TRAJECTORIES):
             c = workprecision.case(name, duration, sets=sets)
             c.name = name if model == "exact" else f"{name} ({model} drive)"
             cases.append(c)
-    needed = sorted({_torque_record(c.effects[2]) for c in cases if c.effects[2] is not None})
+    needed = sorted({_torque_record(c.effects[2]) for c in cases
+                     if c.effects[2] is not None and c.name == c.scene})
     if needed:
         log(f"  deriving the torque a user would lambdify: {', '.join(needed)} ...")
         records(needed)
@@ -165,10 +169,14 @@ def trajectories(quick=False, repeats=3, log=print, scenes=TRAJECTORIES):
     for c in cases:
         window = (workprecision.SPINNING_DURATION
                   if c.name.startswith("paper-spinning") and c.t_span[1] > 3.0 else None)
-        theta_ref, _, check = workprecision.reference(c, window)
-        log(f"  {c.name} ({c.t_span[1]:g} s): reference self-check {check:.1e} rad")
-        theirs = measure(c, theta_ref, rtol=1e-8, atol=1e-11, repeats=repeats,
-                         methods=("DOP853",), window=window)
+        theirs = []
+        if c.name == c.scene:  # the exact drive: the reference and the user's alternative
+            theta_ref, _, check = workprecision.reference(c, window)
+            log(f"  {c.name} ({c.t_span[1]:g} s): reference self-check {check:.1e} rad")
+            exact = theirs = measure(c, theta_ref, rtol=1e-8, atol=1e-11, repeats=repeats,
+                                     methods=("DOP853",), window=window)
+        # a cheaper drive model answers the same question: its errors against the exact
+        # drive's reference, its time against the same alternative (drive_models: exact first)
         ladder = QUICK_LADDER if quick else LADDER
         ours = workprecision.measure(c, theta_ref, methods=("dop853",), repeats=max(repeats, 5),
                                      settings={"dop853": [("rtol", v) for v in ladder]},
@@ -176,7 +184,8 @@ def trajectories(quick=False, repeats=3, log=print, scenes=TRAJECTORIES):
         for r in theirs + ours:
             r.update(duration=c.t_span[1], window=window)
         rows += theirs + ours
-        ratios.append(trajectory_ratio(theirs, ours, c.name, window=window))
+        ratios.append(trajectory_ratio(exact, ours, c.name, window=window,
+                                       alternative_case=c.scene))
     return rows, ratios
 
 

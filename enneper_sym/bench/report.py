@@ -18,9 +18,10 @@ WP_FIELDS = ("case", "solver", "method", "interpolant", "setting", "value", "sta
              "message", "nfev", "first_s", "time_s", "compile_s", "err_final", "err_dense",
              "err_resolved")
 TRAJECTORY_FIELDS = WP_FIELDS + ("duration", "window")
-SHELL_FIELDS = ("study", "rings", "dt", "dofs", "steps", "f0", "t_relax", "f0_step_error",
-                "t_relax_step_error", "f0_order", "t_relax_order", "f0_mesh_error",
-                "t_relax_mesh_error", "balance", "fit_rms", "seconds")
+SHELL_FIELDS = ("study", "rings", "theta0", "dt", "dofs", "steps", "f0", "t_relax",
+                "f0_step_error", "t_relax_step_error", "f0_order", "t_relax_order",
+                "f0_mesh_error", "t_relax_mesh_error", "f0_mode_error", "t_relax_mode_error",
+                "balance", "fit_rms", "seconds")
 QUICK_SWEEP = 20  # --quick: a 20x20 sweep, extrapolated to 100x100
 QUICK_MEMORY = ("paper-free-aged", "paper-spinning")  # --quick: the default and the largest
 
@@ -213,7 +214,8 @@ def run(out: Path, quick=False, log=print, command=None, parts=None) -> dict:
         res["shell"] = shell_bench.run(quick=quick, log=log)
         acc = res["shell"]["accuracy"]
         write_csv(out / "shell.csv", [dict(study="step", **r) for r in acc["by_step"]]
-                  + [dict(study="mesh", **r) for r in acc["by_mesh"]], SHELL_FIELDS)
+                  + [dict(study="mesh", **r) for r in acc["by_mesh"]]
+                  + [dict(study="amplitude", **r) for r in acc["by_amplitude"]], SHELL_FIELDS)
         res["shell_png"] = shell_bench.plot(res["shell"], out)
 
     steps = (("workprecision", "work-precision sets", run_workprecision),
@@ -349,6 +351,8 @@ def _shell_section(sh, png) -> list[str]:
             "f0_order", "t_relax_order", "balance", "seconds"]
     mesh = ["rings", "dt", "dofs", "f0", "t_relax", "f0_mesh_error", "t_relax_mesh_error",
             "balance", "seconds"]
+    amplitude = ["rings", "theta0", "dt", "f0", "t_relax", "f0_mode_error",
+                 "t_relax_mode_error", "fit_rms", "balance", "seconds"]
     limit = acc["limit"]
 
     def precise(rows):  # f0 and t_relax to 6 digits: their step differences are ~1e-3
@@ -360,7 +364,10 @@ def _shell_section(sh, png) -> list[str]:
             f"{limit['f0']:.5f} Hz, t_relax {limit['t_relax']:.5f} s):", "",
             _table(precise(acc["by_step"]), cols), "",
             f"Against the mesh (the Bonnet mode's mesh limit {acc['extrapolated'][0]} Hz, "
-            f"{acc['extrapolated'][1]} s):", "", _table(precise(acc["by_mesh"]), mesh), ""]
+            f"{acc['extrapolated'][1]} s):", "", _table(precise(acc["by_mesh"]), mesh), "",
+            f"Against the amplitude ({acc['rings']} rings, beside the Bonnet mode of that mesh, "
+            f"{acc['mode'][0]} Hz, {acc['mode'][1]} s):", "",
+            _table(precise(acc["by_amplitude"]), amplitude), ""]
 
 
 def _trajectory_line(tr) -> str:
@@ -369,9 +376,13 @@ def _trajectory_line(tr) -> str:
              f"at the output times of the first {tr['window']:g} s, which the reference "
              "resolves (chaotic beyond)")
     span = f", {tr['duration']:g} s" if tr.get("duration") else ""
+    other = tr.get("alternative_case", tr["case"])
+    against = ("" if other == tr["case"] else
+               f" (on {other}: the alternative lambdifies the exact torque, and our errors are "
+               "against its reference)")
     text = (f"- one trajectory ({tr['case']}{span}) at rtol {tr['rtol']:g}: "
-            f"solve_ivp(DOP853) + lambdify rhs {tr['their_time_s'] * 1e3:.1f} ms (max error "
-            f"{tr['their_err']:.2g} rad {where})")
+            f"solve_ivp(DOP853) + lambdify rhs{against} {tr['their_time_s'] * 1e3:.1f} ms "
+            f"(max error {tr['their_err']:.2g} rad {where})")
     for interpolant in ("native", "hermite"):
         if interpolant in same:
             s = same[interpolant]

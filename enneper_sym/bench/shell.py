@@ -11,8 +11,10 @@ the observables apart). Accuracy: ``shell_dynamics.free_release`` from the same 
 order 2 from the two finest steps (an assumption: the orders say whether it holds) and the
 observed order from three consecutive steps (no limit assumed), and against the mesh (5, 10, 20
 rings; 5 alone with --quick) at ``DT``, beside the Bonnet mode's values extrapolated in the
-mesh (derive/shell.py ``RELEASE_EXTRAPOLATED``); the energy balance's largest drift
-(kinetic + elastic + dissipated, relative to the start's).
+mesh (derive/shell.py ``RELEASE_EXTRAPOLATED``); and the release from the small angle
+``SMALL_THETA0`` at the finest step, beside the Bonnet mode of the same mesh: the amplitude's
+effect. The energy balance's largest drift (kinetic + elastic + dissipated, relative to the
+start's).
 """
 
 from __future__ import annotations
@@ -24,7 +26,8 @@ import numpy as np
 
 from enneper_sym import scene
 from enneper_sym import shell_dynamics as sd
-from enneper_sym.derive.shell import RELEASE_EXTRAPOLATED
+from enneper_sym.derive.shell import RELEASE_EXTRAPOLATED, RELEASE_F_HZ, RELEASE_RINGS
+from enneper_sym.derive.shell import RELEASE_T_RELAX_S
 from enneper_sym.mesh import disk
 from enneper_sym.shell import CLAMP_RADIUS, Shell
 
@@ -35,6 +38,7 @@ TARGET_S = 60.0
 QUICK_STEPS = 25
 STEPS = (8e-3, 4e-3, 2e-3, 1e-3)  # s, the step study (--quick: without the finest)
 RELEASE = (math.pi / 2, 0.6)  # theta0 (rad, the scene's) and duration (s), accuracy runs
+SMALL_THETA0 = 0.3  # rad, the small-angle release
 
 
 def timing(quick=False, log=print) -> dict:
@@ -67,14 +71,13 @@ def timing(quick=False, log=print) -> dict:
             "target_s": TARGET_S, "met": per_second <= TARGET_S}
 
 
-def _release(sheet, rings, dt, log) -> dict:
-    theta0, duration = RELEASE
+def _release(sheet, rings, dt, log, theta0=RELEASE[0]) -> dict:
     begun = time.perf_counter()
-    out = sd.free_release(sheet, rings, theta0, duration, dt)
-    log(f"  shell: {rings} rings, dt {dt * 1e3:g} ms: f0 {out['f0']:.6f} Hz, t_relax "
-        f"{out['t_relax']:.6f} s, balance {out['balance']:.1e}, "
+    out = sd.free_release(sheet, rings, theta0, RELEASE[1], dt)
+    log(f"  shell: {rings} rings, theta0 {theta0:.4g}, dt {dt * 1e3:g} ms: f0 {out['f0']:.6f} "
+        f"Hz, t_relax {out['t_relax']:.6f} s, balance {out['balance']:.1e}, "
         f"{time.perf_counter() - begun:.0f} s")
-    return {"rings": rings, "dt": dt, "dofs": out["dofs"], "f0": out["f0"],
+    return {"rings": rings, "theta0": theta0, "dt": dt, "dofs": out["dofs"], "f0": out["f0"],
             "t_relax": out["t_relax"], "balance": out["balance"], "steps": out["steps"],
             "fit_rms": out["fit_rms"], "seconds": time.perf_counter() - begun}
 
@@ -107,8 +110,13 @@ def accuracy(quick=False, log=print) -> dict:
         row["f0_mesh_error"] = row["f0"] / RELEASE_EXTRAPOLATED[0] - 1
         row["t_relax_mesh_error"] = row["t_relax"] / RELEASE_EXTRAPOLATED[1] - 1
         by_mesh.append(row)
-    return {"by_step": by_step, "by_mesh": by_mesh, "limit": limit, "rings": rings,
-            "extrapolated": RELEASE_EXTRAPOLATED}
+    by_amplitude = [dict(finer), _release(sheet, rings, finer["dt"], log, SMALL_THETA0)]
+    mode = dict(zip(RELEASE_RINGS, zip(RELEASE_F_HZ, RELEASE_T_RELAX_S)))[rings]
+    for row in by_amplitude:
+        row["f0_mode_error"], row["t_relax_mode_error"] = (row["f0"] / mode[0] - 1,
+                                                           row["t_relax"] / mode[1] - 1)
+    return {"by_step": by_step, "by_mesh": by_mesh, "by_amplitude": by_amplitude,
+            "limit": limit, "rings": rings, "mode": mode, "extrapolated": RELEASE_EXTRAPOLATED}
 
 
 def run(quick=False, log=print) -> dict:
