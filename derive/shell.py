@@ -747,7 +747,21 @@ DRIVEN = {
                      0.000592312),
     "low-6hz-d4-5": (6.0, 0.04, "spinning", 115.184, "bounded", 0.992426, 0.0140172,
                      0.000719946),
+    # the drive at the 10-ring mesh's flapping frequency (converged), its subharmonics and
+    # 2 f_flap, d = 5 cm, 1 s (dt 1 ms; 0.5 ms at 2 f_flap)
+    "flap-x1-10": (55.2416, 0.05, "bounded", 0.193818, "bounded", 0.633824, 0.0083498,
+                   0.000462232),
+    "flap-x1/2-10": (27.6208, 0.05, "bounded", 0.536712, "bounded", 0.489351, 0.0073202,
+                     0.000808003),
+    "flap-x1/3-10": (18.4139, 0.05, "bounded", 11.8801, "bounded", 0.615127, 0.00774743,
+                     0.00137141),
+    "flap-x2-10": (110.483, 0.05, "bounded", 0.0594139, "bounded", 0.739846, 0.00717049,
+                   0.00026467),
 }
+# flap-*-10: the shell's mean Bonnet angle over the last 0.5 s (rad), from
+# benchmarks/shell-study-series.csv: the rectified offset of the 5-ring run, at 10 rings
+FLAP_OFFSET_10 = {"flap-x1-10": 0.394, "flap-x1/2-10": 0.212, "flap-x1/3-10": 0.191,
+                  "flap-x2-10": 0.459}
 
 
 def _driven(claims):
@@ -767,19 +781,29 @@ def _driven(claims):
         "'emerged at high frequencies' is not a resonance of this sheet",
         paper_text="a flapping mode ... resemblance to a standing wave"))
     f, pendulum, offset, flapping, residual, crossings = FLAP_DRIVE_5
+    labels = {"flap-x1-10": "f_flap", "flap-x1/2-10": "f_flap/2", "flap-x1/3-10": "f_flap/3",
+              "flap-x2-10": "2 f_flap"}
+    flap10 = "; ".join(
+        f"{labels[k]} = {v[0]:.4g} Hz: shell {v[4]} (|theta| to {v[5]:.2f} rad, mean "
+        f"{FLAP_OFFSET_10[k]:.2f} rad late, flapping {1e3 * v[7]:.2f} mm late), pendulum "
+        f"{v[2]} after the transient (|theta| to {v[3]:.3g} rad)"
+        for k, v in DRIVEN.items() if k in labels)
     claims.append(paper_claim(
         "shell.flapping_drive_spinning", SECTION,
         "a drive at the flapping mode's frequency makes the flapping couple to the Bonnet "
         "isometry and induces spinning (1 = the shell spins)",
-        sp.Integer(1), sp.Integer(int(crossings >= 2)), expect="differs",
-        because=f"model's verdict at 5 rings (the only mesh run so far; its flapping mode "
-        f"is at {f} Hz, 55 Hz converged): driven at {f} Hz with d = 5 cm the shell stays "
+        sp.Integer(1), sp.Integer(int(crossings >= 2 or any(
+            DRIVEN[k][4] == "spinning" for k in labels))), expect="differs",
+        because=f"model's verdict at 5 rings (its flapping mode is at {f} Hz, 55 Hz "
+        f"converged): driven at {f} Hz with d = 5 cm the shell stays "
         f"bounded ({crossings} crossings over the top in 1.5 s), its flapping amplitude "
         f"steady at {flapping} mm, but its Bonnet angle settles {offset} rad off the "
         f"preferred one, where the pendulum of the same drive stays within {pendulum} rad: "
         "a rectified (time-averaged) force of the fast local response near the magnet "
-        f"(non-isometric residual up to {residual} mm), which the pendulum cannot have; "
-        "mesh dependence not yet checked",
+        f"(non-isometric residual up to {residual} mm), which the pendulum cannot have. At "
+        f"10 rings (the mode converged, 1 s): {flap10}: no drive near the flapping mode or "
+        "its subharmonics makes the shell spin, and its flapping does not grow beyond ~1.4 mm; "
+        "the offset persists at 10 rings (f_flap: 0.39 rad against 0.44 at 5)",
         paper_text="can couple to the Bonnet isometry, inducing spinning modes"))
     _driven_regimes(claims)
 

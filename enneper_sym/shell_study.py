@@ -122,9 +122,12 @@ CASES = {
        for label, k in (("x1", 1.0), ("x1/2", 0.5), ("x1/3", 1 / 3), ("x2", 2.0))},
     # the same at 10 rings, where the mode has converged (55.2 Hz against 55.1 Hz at 40),
     # with 1 ms steps (18 per period: the midpoint's 1 % phase error is far inside the
-    # mode's width, Q ~ 0.8)
-    "flap-x1-10": lambda: ("paper-spinning", 10, 1e-3,
-                           _drive(flapping_frequency(10), duration=1.0, transient=0.3)),
+    # mode's width, Q ~ 0.8); the subharmonics likewise, the parametric 2 f_flap at 0.5 ms
+    **{f"flap-{label}-10": (lambda k=k, dt=dt: ("paper-spinning", 10, dt,
+                                                _drive(k * flapping_frequency(10), duration=1.0,
+                                                       transient=0.3)))
+       for label, k, dt in (("x1", 1.0, 1e-3), ("x1/2", 0.5, 1e-3), ("x1/3", 1 / 3, 1e-3),
+                            ("x2", 2.0, 5e-4))},
     # (3) the paper's 1-6 Hz at a small rotor distance (d = 4 cm).
     **{f"low-{f}hz-d4-5": (lambda f=f: ("paper-spinning", 5, 2e-3,
                                         _drive(float(f), d=0.04, duration=6.0,

@@ -107,7 +107,8 @@ plt.show()
 # least-squares slope over pi f). Then the drive near the flapping mode: at the studies'
 # mesh (5 rings) the mode is at 86.5 Hz (55 Hz converged, `shell.flapping_frequency`), so
 # the drive is set to the mesh's own mode, half and a third of it, and twice it (the
-# parametric resonance), at d = 5 cm with a step of 0.5 ms (~23 per flapping period);
+# parametric resonance), at d = 5 cm with a step of 0.5 ms (~23 per flapping period), and
+# the same at 10 rings (the mode converged, 55.2 Hz; 1 ms, 0.5 ms at 2 f_flap);
 # and the paper's 1-6 Hz at d = 4 cm, its "small d". The shell runs are expensive (5 rings:
 # ~0.1 s per step), so they were run once, by `python -m enneper_sym.shell_study CASE`,
 # into `benchmarks/shell-study.csv` (one row per case, both models) and
@@ -245,8 +246,10 @@ if low:  # the paper's 1-6 Hz at d = 4 cm, once their shell runs are in the tabl
 # pendulum cannot is shown by the same run's Bonnet angle: it settles 0.44 rad off the
 # preferred angle and stays there (the pendulum of the same drive stays within 0.09 rad),
 # a rectified force of the fast, non-isometric response near the magnet (residual up to
-# 7 mm), ledger `shell.flapping_drive_spinning`. That is at 5 rings only, whose flapping
-# mode is not yet converged; the 10-ring run (`flap-x1-10`) checks it. With our Y = 1 MPa
+# 7 mm), ledger `shell.flapping_drive_spinning`. At 10 rings, where the mode has converged
+# (55.24 Hz), the drive at f_flap, f_flap/2, f_flap/3 and 2 f_flap (1 s each, `flap-*-10`)
+# gives the same answer: bounded every time (|theta| <= 0.74 rad), flapping at most 1.4 mm
+# (at f_flap/3), not growing, and the offset persists (0.39 rad late at f_flap). With our Y = 1 MPa
 # estimate no drive in the paper's 1-6 Hz reaches the flapping mode or its 2:1 tongue
 # (ledger `shell.flapping_frequency`), so the paper's flapping at "high frequencies" is not
 # this sheet's linear resonance; a much softer modulus (~80 times) or a different

@@ -52,3 +52,16 @@ def test_the_ledgers_driven_rows_quote_the_study_table():
                 assert row[field] == value, (case, field)
             else:
                 assert float(row[field]) == pytest.approx(value, rel=1e-6), (case, field)
+
+
+def test_the_ledgers_flapping_offsets_are_the_series():
+    """derive/shell.py FLAP_OFFSET_10: the shell's mean Bonnet angle over the last 0.5 s of
+    each 10-ring flapping-drive case, from benchmarks/shell-study-series.csv (3 decimals)."""
+    import csv
+
+    series = {}
+    for r in csv.DictReader(open(shell_study.SERIES)):
+        series.setdefault(r["case"], []).append((float(r["t"]), float(r["theta"])))
+    for case, quoted in derived.FLAP_OFFSET_10.items():
+        t, theta = np.array(series[case]).T
+        assert theta[t >= t[-1] - 0.5].mean() == pytest.approx(quoted, abs=5e-4), case
