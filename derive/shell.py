@@ -747,6 +747,8 @@ DRIVEN = {
                      0.000592312),
     "low-6hz-d4-5": (6.0, 0.04, "spinning", 115.184, "bounded", 0.992426, 0.0140172,
                      0.000719946),
+    "low-6hz-d4-10": (6.0, 0.04, "spinning", 115.184, "bounded", 1.0043, 0.0108672,
+                      0.00636301),  # 10 rings, the 5-ring shell's nearest to spinning
     # the drive at the 10-ring mesh's flapping frequency (converged), its subharmonics and
     # 2 f_flap, d = 5 cm, 1 s (dt 1 ms; 0.5 ms at 2 f_flap)
     "flap-x1-10": (55.2416, 0.05, "bounded", 0.193818, "bounded", 0.633824, 0.0083498,
@@ -830,7 +832,8 @@ def _driven_regimes(claims):
         "(cantilever estimate F L^2 / D ~ 3 cm over the 6 cm radius)",
         paper_text="Fig. 3c: bounded oscillations at f = 1 Hz, d = 7 cm; spinning at f = 4 Hz, "
                    "d = 5 cm"))
-    low = {k: v for k, v in DRIVEN.items() if k.startswith("low-")}
+    low = {k: v for k, v in DRIVEN.items() if k.startswith("low-") and k.endswith("-5")}
+    fine = DRIVEN["low-6hz-d4-10"]
     rows = "; ".join(f"{v[0]:g} Hz: pendulum {v[2]} (|theta| to {v[3]:.3g} rad), shell {v[4]} "
                      f"(to {v[5]:.2f} rad, residual {1e3 * v[6]:.1f} mm, flapping "
                      f"{1e3 * v[7]:.2f} mm late)" for v in low.values())
@@ -838,9 +841,12 @@ def _driven_regimes(claims):
         "shell.small_d_spinning", SECTION,
         "at the paper's small rotor distance (d = 4 cm) a drive in its 1-6 Hz spins the sheet "
         "(the full shell; 1 = it spins at one of the frequencies run)",
-        sp.Integer(1), sp.Integer(int(any(v[4] == "spinning" for v in low.values()))),
+        sp.Integer(1), sp.Integer(int(any(v[4] == "spinning" for v in (*low.values(), fine)))),
         expect="differs",
-        because=f"model's verdict at 5 rings, dt 2 ms, 6 s: {rows}. The shell never goes over "
+        because=f"model's verdict at 5 rings, dt 2 ms, 6 s: {rows}. At 10 rings, 6 Hz: shell "
+        f"{fine[4]} (to {fine[5]:.2f} rad, residual {1e3 * fine[6]:.1f} mm; the flapping "
+        f"projection peaks at {1e3 * fine[7]:.1f} mm once a cycle of the locked 1.5 s orbit, "
+        "as the magnet bends the edge), the pendulum spinning. The shell never goes over "
         "the top, whatever the pendulum does; its flapping amplitude stays steady (no growth: "
         "the mode's Q is ~0.8, shell.flapping_quality), so flapping does not induce spinning "
         "either; the edge under the magnet bends instead (see shell.driven_regimes)",

@@ -128,11 +128,11 @@ CASES = {
                                                        transient=0.3)))
        for label, k, dt in (("x1", 1.0, 1e-3), ("x1/2", 0.5, 1e-3), ("x1/3", 1 / 3, 1e-3),
                             ("x2", 2.0, 5e-4))},
-    # (3) the paper's 1-6 Hz at a small rotor distance (d = 4 cm).
-    **{f"low-{f}hz-d4-5": (lambda f=f: ("paper-spinning", 5, 2e-3,
-                                        _drive(float(f), d=0.04, duration=6.0,
-                                               transient=2.0)))
-       for f in (1, 2, 4, 6)},
+    # (3) the paper's 1-6 Hz at a small rotor distance (d = 4 cm); at 10 rings the one the
+    # 5-ring shell came nearest to spinning at (6 Hz, |theta| to 0.99 rad)
+    **{f"low-{f}hz-d4-{rings}": (lambda f=f, rings=rings: (
+        "paper-spinning", rings, 2e-3, _drive(float(f), d=0.04, duration=6.0, transient=2.0)))
+       for f, rings in ((1, 5), (2, 5), (4, 5), (6, 5), (6, 10))},
 }
 
 

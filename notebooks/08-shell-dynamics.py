@@ -97,6 +97,35 @@ fig.savefig("08-reduction-convergence.png", dpi=120)
 plt.show()
 
 # %% [markdown]
+# The damping's continuum limit: the shell's Rayleigh function of the Bonnet motion's
+# velocity dX/dtheta (and the directors' rate), on the annulus between the clamp and the
+# edge with nothing held, against the pendulum's beta = (tau h^3/6) int(-K) dA over the same
+# annulus (the generated closed form): +6.0e-3, -1.5e-3, -5.6e-4 at 5, 10, 20 rings, and
+# -1.5e-4 at 40 (the suite's test runs 10, 20, 40 rings: observed order 1.88 from 20 to 40).
+
+# %%
+from enneper_sym import modes
+from enneper_sym.generated import dynamics as closed_forms
+from enneper_sym.mesh import disk
+from enneper_sym.shell import CLAMP_RADIUS, Shell
+
+beta = (closed_forms.damping(sheet.r_edge, sheet.R, sheet.thickness, sheet.viscosity, 1)
+        - closed_forms.damping(CLAMP_RADIUS, sheet.R, sheet.thickness, sheet.viscosity, 1))
+damping_rings, damping_errors = (5, 10, 20), []
+for n in damping_rings:
+    free = Shell(sheet, disk(n, sheet.r_edge, CLAMP_RADIUS), clamp="free")
+    d, _, _ = free.dissipation(free.q_rest, free.state(*modes.bonnet_field(free)))
+    damping_errors.append(d / beta - 1)
+    print(f"{n:3d} rings: D(dX/dtheta) / beta - 1 = {damping_errors[-1]:+.2e}")
+fig, ax = plt.subplots(figsize=(4.5, 3.2))
+ax.loglog(1e3 * sheet.r_edge / np.array(damping_rings), np.abs(damping_errors), "o-")
+ax.set(xlabel="mean spacing r_edge/rings (mm)", ylabel="|D / beta - 1|",
+       title="the damping's continuum limit")
+fig.tight_layout()
+fig.savefig("08-damping-limit.png", dpi=120)
+plt.show()
+
+# %% [markdown]
 # ## Driven: the shell against the pendulum
 #
 # The paper's driven scenes as shells: `paper-bounded` (f = 1 Hz, d = 7 cm) and
@@ -171,7 +200,9 @@ if shown:  # the paper's scenes, once their shell runs are in the table
 # not leave it. Ledger rows `shell.driven_regimes` and `shell.small_d_spinning` (verdict:
 # differs from the paper's narrative). These are 5-ring runs (the Bonnet mode at 5.78 Hz
 # there, 6.06 Hz converged); at 10 rings `spinning-10` (6 s) is bounded too, |theta| <=
-# 0.66 rad, the residual up to 9.9 mm: the verdict does not hang on the mesh. Each row is
+# 0.66 rad, the residual up to 9.9 mm, and so is `low-6hz-d4-10` (d = 4 cm, 6 Hz, where
+# the 5-ring shell came nearest to spinning: |theta| <= 1.00 rad, the pendulum 115 rad):
+# the verdict does not hang on the mesh. Each row is
 # reproduced by `python -m enneper_sym.shell_study CASE` (5 rings: ~40-100 ms a step of 2 ms, so 10 s of
 # `paper-spinning` takes ~8 min on the shared machine; 10 rings ~4x that).
 #
@@ -184,7 +215,6 @@ if shown:  # the paper's scenes, once their shell runs are in the table
 
 # %%
 from enneper_sym import analysis, geometry, mesh, shell_run
-from enneper_sym.shell import CLAMP_RADIUS
 
 angles = sheet.preferred_angle + np.linspace(-0.5, 0.5, 5)
 pinhole = 0.4
@@ -226,9 +256,9 @@ if low:  # the paper's 1-6 Hz at d = 4 cm, once their shell runs are in the tabl
     fig, ax = plt.subplots(figsize=(8, 3))
     for label in low:
         ax.plot(series[label]["t"], series[label]["theta"],
-                label=f"{float(cases[label]['f_hz']):g} Hz")
+                label=f"{float(cases[label]['f_hz']):g} Hz, {cases[label]['rings']} rings")
     ax.set(xlabel="t (s)", ylabel="shell's Bonnet angle (rad)",
-           title="1-6 Hz at d = 4 cm (shell, 5 rings)")
+           title="1-6 Hz at d = 4 cm (shell)")
     ax.legend(fontsize=8)
     fig.savefig("08-small-d.png", dpi=120)
     plt.show()

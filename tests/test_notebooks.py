@@ -36,7 +36,7 @@ FIGURES = {
     "07-footage.py": ["07-frames.png", "07-tracking.png", "07-fit.png", "07-round-trip.png",
                       "07-spinning.png"],
     "08-shell-dynamics.py": ["08-free-release.png", "08-reduction-convergence.png",
-                             "08-flapping-drive.png"],
+                             "08-damping-limit.png", "08-flapping-drive.png"],
 }
 
 

@@ -23,6 +23,9 @@ OURS = {"RK45": "dopri5", "DOP853": "dop853"}
 #: paper-spinning 10 s); the spinning one is chaotic, so its errors are compared over the
 #: first SPINNING_DURATION s, which the reference resolves (workprecision.SPINNING_NOTE).
 TRAJECTORIES = ("paper-free-aged", "paper-spinning")
+#: --quick: the free scene only (the driven one needs the dipole torque's SymPy derivation
+#: to lambdify, ~15 s of the quick bench's 90 s)
+QUICK_TRAJECTORIES = TRAJECTORIES[:1]
 #: Our dop853 tolerances for the equal-error comparison: half decades, rtol 1e-6 .. 1e-12.
 LADDER = tuple(10.0 ** (-k / 2) for k in range(12, 25))
 QUICK_LADDER = LADDER[::2]
@@ -146,10 +149,11 @@ def trajectory_ratio(alternative_rows, ours_rows, case_name, rtol=1e-8, window=N
                 ours_equal_error=entry(min(ok, key=lambda r: r["time_s"])) if ok else None)
 
 
-def trajectories(quick=False, repeats=3, log=print, scenes=TRAJECTORIES):
+def trajectories(quick=False, repeats=3, log=print, scenes=None):
     """The trajectory target on each scene (and drive model): (rows, ratios)."""
     from enneper_sym.bench import workprecision
 
+    scenes = scenes or (QUICK_TRAJECTORIES if quick else TRAJECTORIES)
     cases = []
     for name in scenes:
         duration = None
