@@ -3,13 +3,27 @@
 Both evaluate the same derived expressions on the same points; time is the minimum over
 repeats (wall clock: the array loops run on numba's threads), the Numba compile (or cache
 load) excluded and reported apart; the same call on one thread is reported beside it.
+``floor_s``: a loop that only writes an output of the kernel's width (fresh per call, as the
+wrapper's and lambdify's are), on numba's threads: no kernel with this interface is faster,
+and ``floor_ratio`` = lambdify_s / floor_s is the most any could gain.
 """
 
 from __future__ import annotations
 
 import time
 
+import numba
 import numpy as np
+
+
+@numba.njit(parallel=True, cache=True)
+def output_floor(r, width):
+    """A fresh (n, width) array written from r alone: the output's cost without a kernel."""
+    out = np.empty((r.size, width))
+    for i in numba.prange(r.size):
+        for j in range(width):
+            out[i, j] = r[i]
+    return out
 
 
 def sample_points(points, seed=0):
@@ -27,8 +41,7 @@ KERNELS = ("surface_rigid", "unit_normal_rigid", "second_fundamental_form", "cur
 
 def compare(points=10**6, repeats=5, seed=0):
     """Rows {kernel, first_s (the first call), numba_s, numba_1thread_s, lambdify_s, ratio,
-    rel_diff (max |difference| relative to max |value|)}."""
-    import numba
+    floor_s, floor_ratio, rel_diff (max |difference| relative to max |value|)}."""
     import sympy as sp
 
     from enneper_sym import geometry
@@ -50,6 +63,8 @@ def compare(points=10**6, repeats=5, seed=0):
         first = time.perf_counter() - start
         run = lambda: geometry._evaluate(kernel.name, width, r, phi, theta, c, R, 1)  # noqa: E731
         t_numba, t_lambdify = best_time(run, repeats)[1], best_time(reference, repeats)[1]
+        output_floor(r[:2], width)
+        t_floor = best_time(lambda: output_floor(r, width), repeats)[1]
         threads = numba.get_num_threads()
         numba.set_num_threads(1)
         try:
@@ -61,7 +76,8 @@ def compare(points=10**6, repeats=5, seed=0):
         scale = np.max(np.abs(expected))
         rows.append(dict(kernel=kernel.name, first_s=first, numba_s=t_numba,
                          numba_1thread_s=t_one, lambdify_s=t_lambdify,
-                         ratio=t_lambdify / t_numba,
+                         ratio=t_lambdify / t_numba, floor_s=t_floor,
+                         floor_ratio=t_lambdify / t_floor,
                          rel_diff=float(np.max(np.abs(ours - expected)) / scale)))
     return rows
 

@@ -424,7 +424,8 @@ def markdown(res) -> str:
     if res.get("kernels"):
         parts += ["## Generated kernels vs lambdify (10^6 points)", "",
                   _table(res["kernels"], ["kernel", "first_s", "numba_s", "numba_1thread_s",
-                                          "lambdify_s", "ratio", "rel_diff"]), "",
+                                          "lambdify_s", "ratio", "floor_s", "floor_ratio",
+                                          "rel_diff"]), "",
                   KERNELS_NOTE.format(svml=m["numba SVML"], parallel_min=_parallel_min()), ""]
     if res.get("wp"):
         parts += ["## Work-precision sets", "",
@@ -517,8 +518,10 @@ TRAJECTORY_NOTE = (
 
 KERNELS_NOTE = (
     "`numba_s`: `enneper_sym.geometry` (the wrapper and the generated array loop, on numba's "
-    "threads); `numba_1thread_s`: the same with `numba.set_num_threads(1)`; `rel_diff`: max "
-    "|ours - lambdify| / max |lambdify|. What the generator does (`CodegenConfig(unit_phases="
+    "threads); `numba_1thread_s`: the same with `numba.set_num_threads(1)`; `floor_s`: a loop "
+    "that only writes a fresh output of the kernel's width (no kernel with this interface is "
+    "faster; `floor_ratio` = lambdify_s / floor_s, the most any kernel could gain); "
+    "`rel_diff`: max |ours - lambdify| / max |lambdify|. What the generator does (`CodegenConfig(unit_phases="
     "('phi', 'theta'), array_loops='parallel')` in the geometry modules' headers): the angles "
     "enter as their unit phases, one sincos of phi and one of theta per point, and "
     "cos(3 phi + 2 theta) etc. are real and imaginary parts of products of their powers "
