@@ -804,8 +804,9 @@ def _driven(claims):
         "a rectified (time-averaged) force of the fast local response near the magnet "
         f"(non-isometric residual up to {residual} mm), which the pendulum cannot have. At "
         f"10 rings (the mode converged, 1 s): {flap10}: no drive near the flapping mode or "
-        "its subharmonics makes the shell spin, and its flapping does not grow beyond ~1.4 mm; "
-        "the offset persists at 10 rings (f_flap: 0.39 rad against 0.44 at 5)",
+        "its subharmonics makes the shell spin, and its flapping does not grow beyond "
+        f"{1e3 * max(DRIVEN[k][7] for k in labels):.1f} mm; the offset persists at 10 rings "
+        f"(f_flap: {FLAP_OFFSET_10['flap-x1-10']:.2f} rad against {offset} at 5)",
         paper_text="can couple to the Bonnet isometry, inducing spinning modes"))
     _driven_regimes(claims)
 

@@ -63,7 +63,6 @@ def compare(points=10**6, repeats=5, seed=0):
         first = time.perf_counter() - start
         run = lambda: geometry._evaluate(kernel.name, width, r, phi, theta, c, R, 1)  # noqa: E731
         t_numba, t_lambdify = best_time(run, repeats)[1], best_time(reference, repeats)[1]
-        output_floor(r[:2], width)
         t_floor = best_time(lambda: output_floor(r, width), repeats)[1]
         threads = numba.get_num_threads()
         numba.set_num_threads(1)
