@@ -116,6 +116,11 @@ class CodegenConfig:
     cse: bool = True  # canonical common-subexpression elimination over all outputs
     cancellation_free: bool = True  # a - a cos x -> 2 a sin(x/2)**2 (see cancellation_free)
     fastmath: bool = False  # numba fastmath (reassociation: off, it breaks the forms above)
+    # Fused multiply-adds only (fastmath={"contract"}): a*b + c rounded once, nothing
+    # reassociated. Safe for the unit phases' reduction (fdlibm's split products of pi/2
+    # are exact, fused or not); not for the cycle phases (Dekker's split needs its rounded
+    # products).
+    contract: bool = False
     error_model: str = "numpy"  # division by zero gives inf/nan, never an exception
     # Angles whose sin/cos of integer combinations are emitted as products of powers of the
     # unit phases e^{i angle}, from one sin and cos of each angle (see unit_phase_form).
@@ -133,18 +138,29 @@ class CodegenConfig:
     # (one span on the calling thread below).
     array_loops: str = "plain"
     parallel_min: int = 16384
+    # Per-point arguments that must not be negative (a polar radius): the span loops count
+    # the points where one is, and the array loop returns that count, so the caller refuses
+    # them without a pass of its own over the inputs (NaN is not counted).
+    nonnegative: tuple[str, ...] = ()
 
     def __post_init__(self):
         if self.fastmath and (self.unit_phases or self.cycle_phases):
             raise ValueError("fastmath reassociates the exact range reduction of the unit "
                              "phases' sincos: choose one")
+        if self.contract and (self.fastmath or self.cycle_phases):
+            raise ValueError("contract: fused multiply-adds break the cycle phases' exact "
+                             "products (and fastmath contracts already)")
         if self.array_loops not in ARRAY_LOOPS:
             raise ValueError(f"array_loops must be one of {ARRAY_LOOPS}, got "
                              f"{self.array_loops!r}")
+        if self.nonnegative and self.array_loops == "plain":
+            raise ValueError("nonnegative: counted by the span loops (array_loops 'spans' or "
+                             "'parallel')")
 
     def decorator(self, inline: bool = False, parallel: bool = False) -> str:
         flags = f'cache=True, error_model="{self.error_model}"'
         flags += ", fastmath=True" if self.fastmath else ""
+        flags += ', fastmath={"contract"}' if self.contract else ""
         flags += ", parallel=True" if parallel else ""
         return f"@numba.njit({flags}{', inline=' + repr('always') if inline else ''})"
 
@@ -389,12 +405,17 @@ def _span_loops(kernel: Kernel, args: list[str], width: int, config: CodegenConf
     points = _per_point(kernel, args)
     span = f"_{kernel.name}_span"
     far = "(not abs({0}[i]) <= SINCOS_LIMIT)"
-    doc = (f"{kernel.name} at each point of a span, a loop LLVM vectorizes"
-           + ("; returns the count of points with an angle beyond SINCOS_LIMIT." if form
-              else "."))
+    negative = [a for a in config.nonnegative if a in points]
+    # what a span counts: far points (with unit phases), negative ones (nonnegative)
+    counts = (["far"] if form else []) + (["negative"] if negative else [])
+    doc = f"{kernel.name} at each point of a span, a loop LLVM vectorizes"
+    doc += (f"; returns the count{'s' if len(counts) > 1 else ''} of points "
+            + " and ".join((["with an angle beyond SINCOS_LIMIT"] if form else [])
+                           + ([f"with {' or '.join(negative)} < 0"] if negative else []))
+            + "." if counts else ".")
     lines = [config.decorator(), f"def {span}({', '.join(args)}, out):", f'    """{doc}"""']
     lines += ["    flat = out.reshape(-1)"] if width > 1 else []
-    lines += ["    far = 0"] if form else []
+    lines += [f"    {c} = 0" for c in counts]
     lines.append(f"    for i in range({points[0]}.shape[0]):")
     if form:
         lines += _sincos_lines(form, {}, "        ", reduced=True, index="[i]")
@@ -410,32 +431,45 @@ def _span_loops(kernel: Kernel, args: list[str], width: int, config: CodegenConf
         lines.append(f"        out[i] = {call}")
     if form:
         lines.append("        far += " + " | ".join(far.format(a) for a in form.angles))
-        lines.append("    return far")
+    if negative:
+        lines.append("        negative += " + " | ".join(f"({a}[i] < 0.0)" for a in negative))
+    if counts:
+        lines.append(f"    return {', '.join(counts)}")
     parallel = config.array_loops == "parallel"
     doc = _loop_doc(kernel, args, width) + ", C-contiguous."
     doc += (" From PARALLEL_MIN points, spans of PARALLEL_SPAN points run on numba's "
             "threads." if parallel else "")
     doc += (" Points with an angle beyond SINCOS_LIMIT (or not finite) go through the scalar "
             "kernel." if form else "")
+    doc += (f" Returns the count of points with {' or '.join(negative)} < 0 (computed, to be "
+            "refused by the caller)." if negative else "")
     lines += ["", "", config.decorator(parallel=parallel),
               f"def {kernel.name}_array({', '.join(args)}, out):", f'    """{doc}"""',
               f"    n = {points[0]}.shape[0]"]
     run = f"{span}({', '.join(args)}, out)"
     sliced = ", ".join(name + "[lo:hi]" if name in points else name for name in args)
-    count = "far = " if form else ""
+    assign = f"{', '.join(counts)} = " if counts else ""
     if parallel:
-        lines += ["    if n < PARALLEL_MIN:", f"        {count}{run}", "    else:"]
-        lines += ["        far = 0"] if form else []
+        lines += ["    if n < PARALLEL_MIN:", f"        {assign}{run}", "    else:"]
+        lines += [f"        {c} = 0" for c in counts]
         lines += ["        for k in numba.prange((n + PARALLEL_SPAN - 1) // PARALLEL_SPAN):",
                   "            lo = k * PARALLEL_SPAN",
-                  "            hi = min(n, lo + PARALLEL_SPAN)",
-                  f"            {'far += ' if form else ''}{span}({sliced}, out[lo:hi])"]
+                  "            hi = min(n, lo + PARALLEL_SPAN)"]
+        if len(counts) > 1:  # prange reduces scalars: unpack, then add
+            parts = ", ".join(f"{c}_k" for c in counts)
+            lines += [f"            {parts} = {span}({sliced}, out[lo:hi])"]
+            lines += [f"            {c} += {c}_k" for c in counts]
+        else:
+            lines.append(f"            {counts[0] + ' += ' if counts else ''}"
+                         f"{span}({sliced}, out[lo:hi])")
     else:
-        lines.append(f"    {count}{run}")
+        lines.append(f"    {assign}{run}")
     if form:
         inside = " and ".join(f"abs({a}[i]) <= SINCOS_LIMIT" for a in form.angles)
         lines += ["    if far:", "        for i in range(n):", f"            if not ({inside}):"]
         lines += _store(f"{kernel.name}({_indexed(kernel, args)})", width, " " * 16)
+    if negative:
+        lines.append("    return negative")
     return lines
 
 

@@ -372,7 +372,8 @@ def derive(order: int = 1) -> Derivation:
         name=f"geometry_n{order}",
         title=f"Enneper associate family of order n = {order} and its constrained motion",
         # one sincos of phi and of theta per point, vectorized array loops on every core
-        codegen=dict(unit_phases=("phi", "theta"), array_loops="parallel"),
+        codegen=dict(unit_phases=("phi", "theta"), array_loops="parallel", contract=True,
+                     nonnegative=("r",)),
     )
     claims = d.claims
     integrand, primitive, g = weierstrass(order)

@@ -480,13 +480,17 @@ def bench(args) -> int:
     from enneper_sym import output
     from enneper_sym.scene import SceneError
 
+    if args.report and args.only:
+        return _refused(SceneError("--report", args.report, "the report there would hold "
+                                   "only the --only parts: write it from a whole run"))
     try:
         out = output.check_folder(Path(args.out or ("out/bench-quick" if args.quick
                                                     else "out/bench")))
     except SceneError as err:
         return _refused(err)
-    command = "enneper-sym bench" + (" --quick" if args.quick else "") + f" --out {out}"
-    report.run(out, quick=args.quick, command=command, parts=args.only)
+    command = ("enneper-sym bench" + (" --quick" if args.quick else "") + f" --out {out}"
+               + (f" --report {args.report}" if args.report else ""))
+    report.run(out, quick=args.quick, command=command, parts=args.only, report=args.report)
     return 0
 
 
@@ -606,6 +610,9 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--quick", action="store_true",
                    help="shortened scenes, fewer tolerances and repeats (a few minutes)")
     p.add_argument("--out", help="output folder (default out/bench or out/bench-quick)")
+    p.add_argument("--report", metavar="FILE",
+                   help="also write BENCHMARKS.md here, its figure links into --out (the "
+                        "committed report: --out benchmarks --report BENCHMARKS.md)")
     p.add_argument("--only", nargs="+", metavar="PART",
                    choices=PARTS,
                    help="run only these parts")

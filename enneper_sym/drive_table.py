@@ -30,6 +30,7 @@ i) - 1``, ``u = theta M / (2 pi)``.
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 
@@ -125,20 +126,28 @@ def exact_harmonics(theta, p, moment="normal") -> np.ndarray:
     return out
 
 
-def _pieces(p, moment, intervals, degree=DEGREE) -> np.ndarray:
-    """Monomial coefficients (intervals, 2, degree + 1) of the interpolants at the Chebyshev
-    points of the second kind of each interval."""
+@functools.cache
+def _interpolation(degree: int):
+    """(the Chebyshev points of the second kind on [-1, 1], the Vandermonde matrix of the
+    Chebyshev polynomials there, the matrix whose column k is T_k in powers of x): the same
+    for every table of a degree, so built once (most of a table's cost otherwise)."""
     from numpy.polynomial import chebyshev
 
     x = np.cos(np.pi * np.arange(degree + 1) / degree)
-    theta = (np.arange(intervals)[:, None] + 0.5 * (x[None, :] + 1)) * (2 * np.pi / intervals)
-    values = exact_harmonics(theta.ravel(), p, moment).reshape(intervals, degree + 1, 2)
-    to_monomial = np.zeros((degree + 1, degree + 1))  # column k: T_k in powers of x
+    to_monomial = np.zeros((degree + 1, degree + 1))
     for k in range(degree + 1):
         power = chebyshev.cheb2poly(np.eye(degree + 1)[k])
         to_monomial[:power.size, k] = power
-    cheb = np.linalg.solve(chebyshev.chebvander(x, degree), values.transpose(1, 0, 2)
-                           .reshape(degree + 1, -1))
+    return x, chebyshev.chebvander(x, degree), to_monomial
+
+
+def _pieces(p, moment, intervals, degree=DEGREE) -> np.ndarray:
+    """Monomial coefficients (intervals, 2, degree + 1) of the interpolants at the Chebyshev
+    points of the second kind of each interval."""
+    x, vander, to_monomial = _interpolation(degree)
+    theta = (np.arange(intervals)[:, None] + 0.5 * (x[None, :] + 1)) * (2 * np.pi / intervals)
+    values = exact_harmonics(theta.ravel(), p, moment).reshape(intervals, degree + 1, 2)
+    cheb = np.linalg.solve(vander, values.transpose(1, 0, 2).reshape(degree + 1, -1))
     return (to_monomial @ cheb).reshape(degree + 1, intervals, 2).transpose(1, 2, 0)
 
 

@@ -41,9 +41,10 @@ def _least(values):
     return np.fmin.reduce(values, axis=None) if values.size else np.nan
 
 
-def _refuse(r, c, R):
-    if _least(r) < 0:
-        raise ValueError("r must be >= 0 (a polar radius on the reference disk)")
+NEGATIVE_R = "r must be >= 0 (a polar radius on the reference disk)"
+
+
+def _refuse(c, R):
     if _least(c) <= 0 or _least(R) <= 0:
         raise ValueError("c and R must be > 0")
 
@@ -55,14 +56,17 @@ def _evaluate(kernel: str, width: int, r, phi, theta, c, R, order):
     points = [np.asarray(v, dtype=np.float64) for v in (r, phi, theta)]
     c, R = (np.asarray(v, dtype=np.float64) for v in (c, R))
     shape = np.broadcast_shapes(*(v.shape for v in points), c.shape, R.shape)
-    _refuse(points[0], c, R)  # on the inputs before broadcasting: no full-size temporaries
+    _refuse(c, R)  # on the inputs before broadcasting: no full-size temporaries
     size = int(np.prod(shape, dtype=np.int64))
     flat = [_flat(v, shape, size) for v in points]
     out = np.empty((size, width) if width > 1 else size)
     loop = getattr(_module(order), f"{kernel}_array")
+    # the loops count the points with r < 0 as they go (no pass of their own over r): the
+    # result is then refused, not returned
     if c.size == 1 and R.size == 1:
-        loop(*flat, float(c.reshape(-1)[0]), float(R.reshape(-1)[0]), out)
+        negative = loop(*flat, float(c.reshape(-1)[0]), float(R.reshape(-1)[0]), out)
     else:
+        negative = 0
         pairs = np.stack([_flat(c, shape, size), _flat(R, shape, size)], axis=1)
         unique, group = np.unique(pairs, axis=0, return_inverse=True)
         by_pair = np.argsort(group.reshape(-1), kind="stable")
@@ -70,8 +74,10 @@ def _evaluate(kernel: str, width: int, r, phi, theta, c, R, order):
         for k, (ck, Rk) in enumerate(unique):
             at = by_pair[edges[k]:edges[k + 1]]
             part = np.empty((at.size, width) if width > 1 else at.size)
-            loop(*(v[at] for v in flat), float(ck), float(Rk), part)
+            negative += loop(*(v[at] for v in flat), float(ck), float(Rk), part)
             out[at] = part
+    if negative:
+        raise ValueError(NEGATIVE_R)
     return out.reshape(shape + ((width,) if width > 1 else ()))
 
 

@@ -2,8 +2,8 @@
 
 GENERATED FILE: DO NOT EDIT. Regenerate with `enneper-sym regenerate`.
 Derivation: derive/geometry.py derive(order=2)
-Sources sha256: 43d1e220c55d652b (derive/codegen.py, derive/geometry.py, derive/phases.py, derive/record.py, derive/unit_phases.py)
-SymPy 1.14.0; CodegenConfig(cse=True, cancellation_free=True, fastmath=False, error_model='numpy', unit_phases=('phi', 'theta'), cycle_phases=(), sqrt_powers=False, array_loops='parallel', parallel_min=16384)
+Sources sha256: 8b20e6c9cfa6d452 (derive/codegen.py, derive/geometry.py, derive/phases.py, derive/record.py, derive/unit_phases.py)
+SymPy 1.14.0; CodegenConfig(cse=True, cancellation_free=True, fastmath=False, contract=True, error_model='numpy', unit_phases=('phi', 'theta'), cycle_phases=(), sqrt_powers=False, array_loops='parallel', parallel_min=16384, nonnegative=('r',))
 """
 
 import math
@@ -35,7 +35,7 @@ C5 = 2.087572321298175e-09
 C6 = -1.1359647557788195e-11
 
 
-@numba.njit(cache=True, error_model="numpy", inline='always')
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract"}, inline='always')
 def _sincos_reduced(x):
     """(sin x, cos x) for |x| <= SINCOS_LIMIT, branch-free (LLVM vectorizes it); < 1 ulp."""
     fn = math.floor(x * INVPIO2 + 0.5)
@@ -72,7 +72,7 @@ def _sincos_reduced(x):
     return sin_x, cos_x
 
 
-@numba.njit(cache=True, error_model="numpy")
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract"})
 def _sincos(x):
     """(sin x, cos x) for every x: _sincos_reduced within SINCOS_LIMIT, libm beyond."""
     if abs(x) <= SINCOS_LIMIT:
@@ -80,7 +80,7 @@ def _sincos(x):
     return math.sin(x), math.cos(x)
 
 
-@numba.njit(cache=True, error_model="numpy", inline='always')
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract"}, inline='always')
 def _surface_bare_phases(r, cos_phi, sin_phi, cos_theta, sin_theta, c, R):
     """surface_bare of the unit phases e^(i angle) of phi, theta."""
     cos_phi_theta = cos_phi*cos_theta - sin_phi*sin_theta
@@ -101,7 +101,7 @@ def _surface_bare_phases(r, cos_phi, sin_phi, cos_theta, sin_theta, c, R):
     return (-cos_5phi_theta*t1 + cos_phi_theta*t0, -sin_5phi_theta*t1 - sin_phi_theta*t0, (0.6666666666666666)*c*cos_3phi_theta*(r*r*r)/(R*R),)
 
 
-@numba.njit(cache=True, error_model="numpy")
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract"})
 def surface_bare(r, phi, theta, c, R):
     """X(theta) of the bare associate family. Returns (x, y, z). 58 operations."""
     sin_phi, cos_phi = _sincos(phi)
@@ -109,11 +109,12 @@ def surface_bare(r, phi, theta, c, R):
     return _surface_bare_phases(r, cos_phi, sin_phi, cos_theta, sin_theta, c, R)
 
 
-@numba.njit(cache=True, error_model="numpy")
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract"})
 def _surface_bare_span(r, phi, theta, c, R, out):
-    """surface_bare at each point of a span, a loop LLVM vectorizes; returns the count of points with an angle beyond SINCOS_LIMIT."""
+    """surface_bare at each point of a span, a loop LLVM vectorizes; returns the counts of points with an angle beyond SINCOS_LIMIT and with r < 0."""
     flat = out.reshape(-1)
     far = 0
+    negative = 0
     for i in range(r.shape[0]):
         sin_phi, cos_phi = _sincos_reduced(phi[i])
         sin_theta, cos_theta = _sincos_reduced(theta[i])
@@ -122,21 +123,25 @@ def _surface_bare_span(r, phi, theta, c, R, out):
         flat[3 * i + 1] = v[1]
         flat[3 * i + 2] = v[2]
         far += (not abs(phi[i]) <= SINCOS_LIMIT) | (not abs(theta[i]) <= SINCOS_LIMIT)
-    return far
+        negative += (r[i] < 0.0)
+    return far, negative
 
 
-@numba.njit(cache=True, error_model="numpy", parallel=True)
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract"}, parallel=True)
 def surface_bare_array(r, phi, theta, c, R, out):
-    """surface_bare over 1-D arrays (r, phi, theta) of equal length n; c, R: one value for all points; out has shape (n, 3), C-contiguous. From PARALLEL_MIN points, spans of PARALLEL_SPAN points run on numba's threads. Points with an angle beyond SINCOS_LIMIT (or not finite) go through the scalar kernel."""
+    """surface_bare over 1-D arrays (r, phi, theta) of equal length n; c, R: one value for all points; out has shape (n, 3), C-contiguous. From PARALLEL_MIN points, spans of PARALLEL_SPAN points run on numba's threads. Points with an angle beyond SINCOS_LIMIT (or not finite) go through the scalar kernel. Returns the count of points with r < 0 (computed, to be refused by the caller)."""
     n = r.shape[0]
     if n < PARALLEL_MIN:
-        far = _surface_bare_span(r, phi, theta, c, R, out)
+        far, negative = _surface_bare_span(r, phi, theta, c, R, out)
     else:
         far = 0
+        negative = 0
         for k in numba.prange((n + PARALLEL_SPAN - 1) // PARALLEL_SPAN):
             lo = k * PARALLEL_SPAN
             hi = min(n, lo + PARALLEL_SPAN)
-            far += _surface_bare_span(r[lo:hi], phi[lo:hi], theta[lo:hi], c, R, out[lo:hi])
+            far_k, negative_k = _surface_bare_span(r[lo:hi], phi[lo:hi], theta[lo:hi], c, R, out[lo:hi])
+            far += far_k
+            negative += negative_k
     if far:
         for i in range(n):
             if not (abs(phi[i]) <= SINCOS_LIMIT and abs(theta[i]) <= SINCOS_LIMIT):
@@ -144,9 +149,10 @@ def surface_bare_array(r, phi, theta, c, R, out):
                 out[i, 0] = v[0]
                 out[i, 1] = v[1]
                 out[i, 2] = v[2]
+    return negative
 
 
-@numba.njit(cache=True, error_model="numpy", inline='always')
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract"}, inline='always')
 def _surface_rigid_phases(r, cos_phi, sin_phi, cos_theta, sin_theta, c, R):
     """surface_rigid of the unit phases e^(i angle) of phi, theta."""
     cos_2phi = (cos_phi*cos_phi) - (sin_phi*sin_phi)
@@ -167,7 +173,7 @@ def _surface_rigid_phases(r, cos_phi, sin_phi, cos_theta, sin_theta, c, R):
     return (-cos_5phi_2theta*t1 + cos_phi*t0, -sin_5phi_2theta*t1 - sin_phi*t0, (0.6666666666666666)*c*cos_3phi_theta*(r*r*r)/(R*R),)
 
 
-@numba.njit(cache=True, error_model="numpy")
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract"})
 def surface_rigid(r, phi, theta, c, R):
     """R_z(theta) X(theta): the constrained motion (radial tangent at the origin fixed). Returns (x, y, z). 57 operations."""
     sin_phi, cos_phi = _sincos(phi)
@@ -175,11 +181,12 @@ def surface_rigid(r, phi, theta, c, R):
     return _surface_rigid_phases(r, cos_phi, sin_phi, cos_theta, sin_theta, c, R)
 
 
-@numba.njit(cache=True, error_model="numpy")
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract"})
 def _surface_rigid_span(r, phi, theta, c, R, out):
-    """surface_rigid at each point of a span, a loop LLVM vectorizes; returns the count of points with an angle beyond SINCOS_LIMIT."""
+    """surface_rigid at each point of a span, a loop LLVM vectorizes; returns the counts of points with an angle beyond SINCOS_LIMIT and with r < 0."""
     flat = out.reshape(-1)
     far = 0
+    negative = 0
     for i in range(r.shape[0]):
         sin_phi, cos_phi = _sincos_reduced(phi[i])
         sin_theta, cos_theta = _sincos_reduced(theta[i])
@@ -188,21 +195,25 @@ def _surface_rigid_span(r, phi, theta, c, R, out):
         flat[3 * i + 1] = v[1]
         flat[3 * i + 2] = v[2]
         far += (not abs(phi[i]) <= SINCOS_LIMIT) | (not abs(theta[i]) <= SINCOS_LIMIT)
-    return far
+        negative += (r[i] < 0.0)
+    return far, negative
 
 
-@numba.njit(cache=True, error_model="numpy", parallel=True)
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract"}, parallel=True)
 def surface_rigid_array(r, phi, theta, c, R, out):
-    """surface_rigid over 1-D arrays (r, phi, theta) of equal length n; c, R: one value for all points; out has shape (n, 3), C-contiguous. From PARALLEL_MIN points, spans of PARALLEL_SPAN points run on numba's threads. Points with an angle beyond SINCOS_LIMIT (or not finite) go through the scalar kernel."""
+    """surface_rigid over 1-D arrays (r, phi, theta) of equal length n; c, R: one value for all points; out has shape (n, 3), C-contiguous. From PARALLEL_MIN points, spans of PARALLEL_SPAN points run on numba's threads. Points with an angle beyond SINCOS_LIMIT (or not finite) go through the scalar kernel. Returns the count of points with r < 0 (computed, to be refused by the caller)."""
     n = r.shape[0]
     if n < PARALLEL_MIN:
-        far = _surface_rigid_span(r, phi, theta, c, R, out)
+        far, negative = _surface_rigid_span(r, phi, theta, c, R, out)
     else:
         far = 0
+        negative = 0
         for k in numba.prange((n + PARALLEL_SPAN - 1) // PARALLEL_SPAN):
             lo = k * PARALLEL_SPAN
             hi = min(n, lo + PARALLEL_SPAN)
-            far += _surface_rigid_span(r[lo:hi], phi[lo:hi], theta[lo:hi], c, R, out[lo:hi])
+            far_k, negative_k = _surface_rigid_span(r[lo:hi], phi[lo:hi], theta[lo:hi], c, R, out[lo:hi])
+            far += far_k
+            negative += negative_k
     if far:
         for i in range(n):
             if not (abs(phi[i]) <= SINCOS_LIMIT and abs(theta[i]) <= SINCOS_LIMIT):
@@ -210,9 +221,10 @@ def surface_rigid_array(r, phi, theta, c, R, out):
                 out[i, 0] = v[0]
                 out[i, 1] = v[1]
                 out[i, 2] = v[2]
+    return negative
 
 
-@numba.njit(cache=True, error_model="numpy", inline='always')
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract"}, inline='always')
 def _unit_normal_bare_phases(r, cos_phi, sin_phi, theta, c, R):
     """unit_normal_bare of the unit phases e^(i angle) of phi."""
     cos_2phi = (cos_phi*cos_phi) - (sin_phi*sin_phi)
@@ -224,18 +236,19 @@ def _unit_normal_bare_phases(r, cos_phi, sin_phi, theta, c, R):
     return (cos_2phi*t3, sin_2phi*t3, t0*(-R + r)*(R + r)*(t1 + t2),)
 
 
-@numba.njit(cache=True, error_model="numpy")
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract"})
 def unit_normal_bare(r, phi, theta, c, R):
     """Unit normal of the bare family. Returns (x, y, z). 22 operations."""
     sin_phi, cos_phi = _sincos(phi)
     return _unit_normal_bare_phases(r, cos_phi, sin_phi, theta, c, R)
 
 
-@numba.njit(cache=True, error_model="numpy")
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract"})
 def _unit_normal_bare_span(r, phi, theta, c, R, out):
-    """unit_normal_bare at each point of a span, a loop LLVM vectorizes; returns the count of points with an angle beyond SINCOS_LIMIT."""
+    """unit_normal_bare at each point of a span, a loop LLVM vectorizes; returns the counts of points with an angle beyond SINCOS_LIMIT and with r < 0."""
     flat = out.reshape(-1)
     far = 0
+    negative = 0
     for i in range(r.shape[0]):
         sin_phi, cos_phi = _sincos_reduced(phi[i])
         v = _unit_normal_bare_phases(r[i], cos_phi, sin_phi, theta[i], c, R)
@@ -243,21 +256,25 @@ def _unit_normal_bare_span(r, phi, theta, c, R, out):
         flat[3 * i + 1] = v[1]
         flat[3 * i + 2] = v[2]
         far += (not abs(phi[i]) <= SINCOS_LIMIT)
-    return far
+        negative += (r[i] < 0.0)
+    return far, negative
 
 
-@numba.njit(cache=True, error_model="numpy", parallel=True)
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract"}, parallel=True)
 def unit_normal_bare_array(r, phi, theta, c, R, out):
-    """unit_normal_bare over 1-D arrays (r, phi, theta) of equal length n; c, R: one value for all points; out has shape (n, 3), C-contiguous. From PARALLEL_MIN points, spans of PARALLEL_SPAN points run on numba's threads. Points with an angle beyond SINCOS_LIMIT (or not finite) go through the scalar kernel."""
+    """unit_normal_bare over 1-D arrays (r, phi, theta) of equal length n; c, R: one value for all points; out has shape (n, 3), C-contiguous. From PARALLEL_MIN points, spans of PARALLEL_SPAN points run on numba's threads. Points with an angle beyond SINCOS_LIMIT (or not finite) go through the scalar kernel. Returns the count of points with r < 0 (computed, to be refused by the caller)."""
     n = r.shape[0]
     if n < PARALLEL_MIN:
-        far = _unit_normal_bare_span(r, phi, theta, c, R, out)
+        far, negative = _unit_normal_bare_span(r, phi, theta, c, R, out)
     else:
         far = 0
+        negative = 0
         for k in numba.prange((n + PARALLEL_SPAN - 1) // PARALLEL_SPAN):
             lo = k * PARALLEL_SPAN
             hi = min(n, lo + PARALLEL_SPAN)
-            far += _unit_normal_bare_span(r[lo:hi], phi[lo:hi], theta[lo:hi], c, R, out[lo:hi])
+            far_k, negative_k = _unit_normal_bare_span(r[lo:hi], phi[lo:hi], theta[lo:hi], c, R, out[lo:hi])
+            far += far_k
+            negative += negative_k
     if far:
         for i in range(n):
             if not (abs(phi[i]) <= SINCOS_LIMIT):
@@ -265,9 +282,10 @@ def unit_normal_bare_array(r, phi, theta, c, R, out):
                 out[i, 0] = v[0]
                 out[i, 1] = v[1]
                 out[i, 2] = v[2]
+    return negative
 
 
-@numba.njit(cache=True, error_model="numpy", inline='always')
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract"}, inline='always')
 def _unit_normal_rigid_phases(r, cos_phi, sin_phi, cos_theta, sin_theta, c, R):
     """unit_normal_rigid of the unit phases e^(i angle) of phi, theta."""
     cos_2phi = (cos_phi*cos_phi) - (sin_phi*sin_phi)
@@ -281,7 +299,7 @@ def _unit_normal_rigid_phases(r, cos_phi, sin_phi, cos_theta, sin_theta, c, R):
     return (cos_2phi_theta*t3, sin_2phi_theta*t3, t0*(-R + r)*(R + r)*(t1 + t2),)
 
 
-@numba.njit(cache=True, error_model="numpy")
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract"})
 def unit_normal_rigid(r, phi, theta, c, R):
     """Unit normal of the constrained motion. Returns (x, y, z). 28 operations."""
     sin_phi, cos_phi = _sincos(phi)
@@ -289,11 +307,12 @@ def unit_normal_rigid(r, phi, theta, c, R):
     return _unit_normal_rigid_phases(r, cos_phi, sin_phi, cos_theta, sin_theta, c, R)
 
 
-@numba.njit(cache=True, error_model="numpy")
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract"})
 def _unit_normal_rigid_span(r, phi, theta, c, R, out):
-    """unit_normal_rigid at each point of a span, a loop LLVM vectorizes; returns the count of points with an angle beyond SINCOS_LIMIT."""
+    """unit_normal_rigid at each point of a span, a loop LLVM vectorizes; returns the counts of points with an angle beyond SINCOS_LIMIT and with r < 0."""
     flat = out.reshape(-1)
     far = 0
+    negative = 0
     for i in range(r.shape[0]):
         sin_phi, cos_phi = _sincos_reduced(phi[i])
         sin_theta, cos_theta = _sincos_reduced(theta[i])
@@ -302,21 +321,25 @@ def _unit_normal_rigid_span(r, phi, theta, c, R, out):
         flat[3 * i + 1] = v[1]
         flat[3 * i + 2] = v[2]
         far += (not abs(phi[i]) <= SINCOS_LIMIT) | (not abs(theta[i]) <= SINCOS_LIMIT)
-    return far
+        negative += (r[i] < 0.0)
+    return far, negative
 
 
-@numba.njit(cache=True, error_model="numpy", parallel=True)
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract"}, parallel=True)
 def unit_normal_rigid_array(r, phi, theta, c, R, out):
-    """unit_normal_rigid over 1-D arrays (r, phi, theta) of equal length n; c, R: one value for all points; out has shape (n, 3), C-contiguous. From PARALLEL_MIN points, spans of PARALLEL_SPAN points run on numba's threads. Points with an angle beyond SINCOS_LIMIT (or not finite) go through the scalar kernel."""
+    """unit_normal_rigid over 1-D arrays (r, phi, theta) of equal length n; c, R: one value for all points; out has shape (n, 3), C-contiguous. From PARALLEL_MIN points, spans of PARALLEL_SPAN points run on numba's threads. Points with an angle beyond SINCOS_LIMIT (or not finite) go through the scalar kernel. Returns the count of points with r < 0 (computed, to be refused by the caller)."""
     n = r.shape[0]
     if n < PARALLEL_MIN:
-        far = _unit_normal_rigid_span(r, phi, theta, c, R, out)
+        far, negative = _unit_normal_rigid_span(r, phi, theta, c, R, out)
     else:
         far = 0
+        negative = 0
         for k in numba.prange((n + PARALLEL_SPAN - 1) // PARALLEL_SPAN):
             lo = k * PARALLEL_SPAN
             hi = min(n, lo + PARALLEL_SPAN)
-            far += _unit_normal_rigid_span(r[lo:hi], phi[lo:hi], theta[lo:hi], c, R, out[lo:hi])
+            far_k, negative_k = _unit_normal_rigid_span(r[lo:hi], phi[lo:hi], theta[lo:hi], c, R, out[lo:hi])
+            far += far_k
+            negative += negative_k
     if far:
         for i in range(n):
             if not (abs(phi[i]) <= SINCOS_LIMIT and abs(theta[i]) <= SINCOS_LIMIT):
@@ -324,9 +347,10 @@ def unit_normal_rigid_array(r, phi, theta, c, R, out):
                 out[i, 0] = v[0]
                 out[i, 1] = v[1]
                 out[i, 2] = v[2]
+    return negative
 
 
-@numba.njit(cache=True, error_model="numpy", inline='always')
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract"}, inline='always')
 def _bonnet_velocity_rigid_phases(r, cos_phi, sin_phi, cos_theta, sin_theta, c, R):
     """bonnet_velocity_rigid of the unit phases e^(i angle) of phi, theta."""
     cos_2phi = (cos_phi*cos_phi) - (sin_phi*sin_phi)
@@ -346,7 +370,7 @@ def _bonnet_velocity_rigid_phases(r, cos_phi, sin_phi, cos_theta, sin_theta, c, 
     return (sin_5phi_2theta*t0, -cos_5phi_2theta*t0, -0.6666666666666666*c*(r*r*r)*sin_3phi_theta/(R*R),)
 
 
-@numba.njit(cache=True, error_model="numpy")
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract"})
 def bonnet_velocity_rigid(r, phi, theta, c, R):
     """dX/dtheta of the constrained motion (the Bonnet tangent field). Returns (x, y, z). 54 operations."""
     sin_phi, cos_phi = _sincos(phi)
@@ -354,11 +378,12 @@ def bonnet_velocity_rigid(r, phi, theta, c, R):
     return _bonnet_velocity_rigid_phases(r, cos_phi, sin_phi, cos_theta, sin_theta, c, R)
 
 
-@numba.njit(cache=True, error_model="numpy")
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract"})
 def _bonnet_velocity_rigid_span(r, phi, theta, c, R, out):
-    """bonnet_velocity_rigid at each point of a span, a loop LLVM vectorizes; returns the count of points with an angle beyond SINCOS_LIMIT."""
+    """bonnet_velocity_rigid at each point of a span, a loop LLVM vectorizes; returns the counts of points with an angle beyond SINCOS_LIMIT and with r < 0."""
     flat = out.reshape(-1)
     far = 0
+    negative = 0
     for i in range(r.shape[0]):
         sin_phi, cos_phi = _sincos_reduced(phi[i])
         sin_theta, cos_theta = _sincos_reduced(theta[i])
@@ -367,21 +392,25 @@ def _bonnet_velocity_rigid_span(r, phi, theta, c, R, out):
         flat[3 * i + 1] = v[1]
         flat[3 * i + 2] = v[2]
         far += (not abs(phi[i]) <= SINCOS_LIMIT) | (not abs(theta[i]) <= SINCOS_LIMIT)
-    return far
+        negative += (r[i] < 0.0)
+    return far, negative
 
 
-@numba.njit(cache=True, error_model="numpy", parallel=True)
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract"}, parallel=True)
 def bonnet_velocity_rigid_array(r, phi, theta, c, R, out):
-    """bonnet_velocity_rigid over 1-D arrays (r, phi, theta) of equal length n; c, R: one value for all points; out has shape (n, 3), C-contiguous. From PARALLEL_MIN points, spans of PARALLEL_SPAN points run on numba's threads. Points with an angle beyond SINCOS_LIMIT (or not finite) go through the scalar kernel."""
+    """bonnet_velocity_rigid over 1-D arrays (r, phi, theta) of equal length n; c, R: one value for all points; out has shape (n, 3), C-contiguous. From PARALLEL_MIN points, spans of PARALLEL_SPAN points run on numba's threads. Points with an angle beyond SINCOS_LIMIT (or not finite) go through the scalar kernel. Returns the count of points with r < 0 (computed, to be refused by the caller)."""
     n = r.shape[0]
     if n < PARALLEL_MIN:
-        far = _bonnet_velocity_rigid_span(r, phi, theta, c, R, out)
+        far, negative = _bonnet_velocity_rigid_span(r, phi, theta, c, R, out)
     else:
         far = 0
+        negative = 0
         for k in numba.prange((n + PARALLEL_SPAN - 1) // PARALLEL_SPAN):
             lo = k * PARALLEL_SPAN
             hi = min(n, lo + PARALLEL_SPAN)
-            far += _bonnet_velocity_rigid_span(r[lo:hi], phi[lo:hi], theta[lo:hi], c, R, out[lo:hi])
+            far_k, negative_k = _bonnet_velocity_rigid_span(r[lo:hi], phi[lo:hi], theta[lo:hi], c, R, out[lo:hi])
+            far += far_k
+            negative += negative_k
     if far:
         for i in range(n):
             if not (abs(phi[i]) <= SINCOS_LIMIT and abs(theta[i]) <= SINCOS_LIMIT):
@@ -389,9 +418,10 @@ def bonnet_velocity_rigid_array(r, phi, theta, c, R, out):
                 out[i, 0] = v[0]
                 out[i, 1] = v[1]
                 out[i, 2] = v[2]
+    return negative
 
 
-@numba.njit(cache=True, error_model="numpy", inline='always')
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract"}, inline='always')
 def _tangents_rigid_phases(r, cos_phi, sin_phi, cos_theta, sin_theta, c, R):
     """tangents_rigid of the unit phases e^(i angle) of phi, theta."""
     cos_2phi = (cos_phi*cos_phi) - (sin_phi*sin_phi)
@@ -418,7 +448,7 @@ def _tangents_rigid_phases(r, cos_phi, sin_phi, cos_theta, sin_theta, c, R):
     return (-cos_5phi_2theta*t3 + t0, -sin_5phi_2theta*t3 - t4, cos_3phi_theta*(r*r)*t5, c*sin_5phi_2theta*t1*t6 - r*t4, -cos_5phi_2theta*t2*t6 - r*t0, -(r*r*r)*sin_3phi_theta*t5,)
 
 
-@numba.njit(cache=True, error_model="numpy")
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract"})
 def tangents_rigid(r, phi, theta, c, R):
     """X_r and X_phi of the constrained motion. Returns (x_r, y_r, z_r, x_phi, y_phi, z_phi). 73 operations."""
     sin_phi, cos_phi = _sincos(phi)
@@ -426,11 +456,12 @@ def tangents_rigid(r, phi, theta, c, R):
     return _tangents_rigid_phases(r, cos_phi, sin_phi, cos_theta, sin_theta, c, R)
 
 
-@numba.njit(cache=True, error_model="numpy")
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract"})
 def _tangents_rigid_span(r, phi, theta, c, R, out):
-    """tangents_rigid at each point of a span, a loop LLVM vectorizes; returns the count of points with an angle beyond SINCOS_LIMIT."""
+    """tangents_rigid at each point of a span, a loop LLVM vectorizes; returns the counts of points with an angle beyond SINCOS_LIMIT and with r < 0."""
     flat = out.reshape(-1)
     far = 0
+    negative = 0
     for i in range(r.shape[0]):
         sin_phi, cos_phi = _sincos_reduced(phi[i])
         sin_theta, cos_theta = _sincos_reduced(theta[i])
@@ -442,21 +473,25 @@ def _tangents_rigid_span(r, phi, theta, c, R, out):
         flat[6 * i + 4] = v[4]
         flat[6 * i + 5] = v[5]
         far += (not abs(phi[i]) <= SINCOS_LIMIT) | (not abs(theta[i]) <= SINCOS_LIMIT)
-    return far
+        negative += (r[i] < 0.0)
+    return far, negative
 
 
-@numba.njit(cache=True, error_model="numpy", parallel=True)
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract"}, parallel=True)
 def tangents_rigid_array(r, phi, theta, c, R, out):
-    """tangents_rigid over 1-D arrays (r, phi, theta) of equal length n; c, R: one value for all points; out has shape (n, 6), C-contiguous. From PARALLEL_MIN points, spans of PARALLEL_SPAN points run on numba's threads. Points with an angle beyond SINCOS_LIMIT (or not finite) go through the scalar kernel."""
+    """tangents_rigid over 1-D arrays (r, phi, theta) of equal length n; c, R: one value for all points; out has shape (n, 6), C-contiguous. From PARALLEL_MIN points, spans of PARALLEL_SPAN points run on numba's threads. Points with an angle beyond SINCOS_LIMIT (or not finite) go through the scalar kernel. Returns the count of points with r < 0 (computed, to be refused by the caller)."""
     n = r.shape[0]
     if n < PARALLEL_MIN:
-        far = _tangents_rigid_span(r, phi, theta, c, R, out)
+        far, negative = _tangents_rigid_span(r, phi, theta, c, R, out)
     else:
         far = 0
+        negative = 0
         for k in numba.prange((n + PARALLEL_SPAN - 1) // PARALLEL_SPAN):
             lo = k * PARALLEL_SPAN
             hi = min(n, lo + PARALLEL_SPAN)
-            far += _tangents_rigid_span(r[lo:hi], phi[lo:hi], theta[lo:hi], c, R, out[lo:hi])
+            far_k, negative_k = _tangents_rigid_span(r[lo:hi], phi[lo:hi], theta[lo:hi], c, R, out[lo:hi])
+            far += far_k
+            negative += negative_k
     if far:
         for i in range(n):
             if not (abs(phi[i]) <= SINCOS_LIMIT and abs(theta[i]) <= SINCOS_LIMIT):
@@ -467,40 +502,46 @@ def tangents_rigid_array(r, phi, theta, c, R, out):
                 out[i, 3] = v[3]
                 out[i, 4] = v[4]
                 out[i, 5] = v[5]
+    return negative
 
 
-@numba.njit(cache=True, error_model="numpy", inline='always')
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract"}, inline='always')
 def metric(r, phi, theta, c, R):
     """g_rr, g_rphi, g_phiphi (independent of theta). Returns (g_rr, g_rphi, g_phiphi). 9 operations."""
     t0 = (c*c)*((1.0 + (r*r*r*r)/(R*R*R*R))*(1.0 + (r*r*r*r)/(R*R*R*R)))
     return (t0, 0.0, (r*r)*t0,)
 
 
-@numba.njit(cache=True, error_model="numpy")
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract"})
 def _metric_span(r, phi, theta, c, R, out):
-    """metric at each point of a span, a loop LLVM vectorizes."""
+    """metric at each point of a span, a loop LLVM vectorizes; returns the count of points with r < 0."""
     flat = out.reshape(-1)
+    negative = 0
     for i in range(r.shape[0]):
         v = metric(r[i], phi[i], theta[i], c, R)
         flat[3 * i] = v[0]
         flat[3 * i + 1] = v[1]
         flat[3 * i + 2] = v[2]
+        negative += (r[i] < 0.0)
+    return negative
 
 
-@numba.njit(cache=True, error_model="numpy", parallel=True)
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract"}, parallel=True)
 def metric_array(r, phi, theta, c, R, out):
-    """metric over 1-D arrays (r, phi, theta) of equal length n; c, R: one value for all points; out has shape (n, 3), C-contiguous. From PARALLEL_MIN points, spans of PARALLEL_SPAN points run on numba's threads."""
+    """metric over 1-D arrays (r, phi, theta) of equal length n; c, R: one value for all points; out has shape (n, 3), C-contiguous. From PARALLEL_MIN points, spans of PARALLEL_SPAN points run on numba's threads. Returns the count of points with r < 0 (computed, to be refused by the caller)."""
     n = r.shape[0]
     if n < PARALLEL_MIN:
-        _metric_span(r, phi, theta, c, R, out)
+        negative = _metric_span(r, phi, theta, c, R, out)
     else:
+        negative = 0
         for k in numba.prange((n + PARALLEL_SPAN - 1) // PARALLEL_SPAN):
             lo = k * PARALLEL_SPAN
             hi = min(n, lo + PARALLEL_SPAN)
-            _metric_span(r[lo:hi], phi[lo:hi], theta[lo:hi], c, R, out[lo:hi])
+            negative += _metric_span(r[lo:hi], phi[lo:hi], theta[lo:hi], c, R, out[lo:hi])
+    return negative
 
 
-@numba.njit(cache=True, error_model="numpy", inline='always')
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract"}, inline='always')
 def _second_fundamental_form_phases(r, cos_phi, sin_phi, cos_theta, sin_theta, c, R):
     """second_fundamental_form of the unit phases e^(i angle) of phi, theta."""
     cos_2phi = (cos_phi*cos_phi) - (sin_phi*sin_phi)
@@ -514,7 +555,7 @@ def _second_fundamental_form_phases(r, cos_phi, sin_phi, cos_theta, sin_theta, c
     return (-r*t1, (r*r)*sin_3phi_theta*t0, (r*r*r)*t1,)
 
 
-@numba.njit(cache=True, error_model="numpy")
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract"})
 def second_fundamental_form(r, phi, theta, c, R):
     """b_rr, b_rphi, b_phiphi in the paper's polar coordinates. Returns (b_rr, b_rphi, b_phiphi). 28 operations."""
     sin_phi, cos_phi = _sincos(phi)
@@ -522,11 +563,12 @@ def second_fundamental_form(r, phi, theta, c, R):
     return _second_fundamental_form_phases(r, cos_phi, sin_phi, cos_theta, sin_theta, c, R)
 
 
-@numba.njit(cache=True, error_model="numpy")
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract"})
 def _second_fundamental_form_span(r, phi, theta, c, R, out):
-    """second_fundamental_form at each point of a span, a loop LLVM vectorizes; returns the count of points with an angle beyond SINCOS_LIMIT."""
+    """second_fundamental_form at each point of a span, a loop LLVM vectorizes; returns the counts of points with an angle beyond SINCOS_LIMIT and with r < 0."""
     flat = out.reshape(-1)
     far = 0
+    negative = 0
     for i in range(r.shape[0]):
         sin_phi, cos_phi = _sincos_reduced(phi[i])
         sin_theta, cos_theta = _sincos_reduced(theta[i])
@@ -535,21 +577,25 @@ def _second_fundamental_form_span(r, phi, theta, c, R, out):
         flat[3 * i + 1] = v[1]
         flat[3 * i + 2] = v[2]
         far += (not abs(phi[i]) <= SINCOS_LIMIT) | (not abs(theta[i]) <= SINCOS_LIMIT)
-    return far
+        negative += (r[i] < 0.0)
+    return far, negative
 
 
-@numba.njit(cache=True, error_model="numpy", parallel=True)
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract"}, parallel=True)
 def second_fundamental_form_array(r, phi, theta, c, R, out):
-    """second_fundamental_form over 1-D arrays (r, phi, theta) of equal length n; c, R: one value for all points; out has shape (n, 3), C-contiguous. From PARALLEL_MIN points, spans of PARALLEL_SPAN points run on numba's threads. Points with an angle beyond SINCOS_LIMIT (or not finite) go through the scalar kernel."""
+    """second_fundamental_form over 1-D arrays (r, phi, theta) of equal length n; c, R: one value for all points; out has shape (n, 3), C-contiguous. From PARALLEL_MIN points, spans of PARALLEL_SPAN points run on numba's threads. Points with an angle beyond SINCOS_LIMIT (or not finite) go through the scalar kernel. Returns the count of points with r < 0 (computed, to be refused by the caller)."""
     n = r.shape[0]
     if n < PARALLEL_MIN:
-        far = _second_fundamental_form_span(r, phi, theta, c, R, out)
+        far, negative = _second_fundamental_form_span(r, phi, theta, c, R, out)
     else:
         far = 0
+        negative = 0
         for k in numba.prange((n + PARALLEL_SPAN - 1) // PARALLEL_SPAN):
             lo = k * PARALLEL_SPAN
             hi = min(n, lo + PARALLEL_SPAN)
-            far += _second_fundamental_form_span(r[lo:hi], phi[lo:hi], theta[lo:hi], c, R, out[lo:hi])
+            far_k, negative_k = _second_fundamental_form_span(r[lo:hi], phi[lo:hi], theta[lo:hi], c, R, out[lo:hi])
+            far += far_k
+            negative += negative_k
     if far:
         for i in range(n):
             if not (abs(phi[i]) <= SINCOS_LIMIT and abs(theta[i]) <= SINCOS_LIMIT):
@@ -557,41 +603,47 @@ def second_fundamental_form_array(r, phi, theta, c, R, out):
                 out[i, 0] = v[0]
                 out[i, 1] = v[1]
                 out[i, 2] = v[2]
+    return negative
 
 
-@numba.njit(cache=True, error_model="numpy", inline='always')
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract"}, inline='always')
 def curvatures(r, phi, theta, c, R):
     """H, K and the principal curvatures c_+ >= c_-. Returns (H, K, c_plus, c_minus). 13 operations."""
     t0 = 4.0*r/((R*R)*c*((1.0 + (r*r*r*r)/(R*R*R*R))*(1.0 + (r*r*r*r)/(R*R*R*R))))
     return (0.0, -(t0*t0), t0, -t0,)
 
 
-@numba.njit(cache=True, error_model="numpy")
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract"})
 def _curvatures_span(r, phi, theta, c, R, out):
-    """curvatures at each point of a span, a loop LLVM vectorizes."""
+    """curvatures at each point of a span, a loop LLVM vectorizes; returns the count of points with r < 0."""
     flat = out.reshape(-1)
+    negative = 0
     for i in range(r.shape[0]):
         v = curvatures(r[i], phi[i], theta[i], c, R)
         flat[4 * i] = v[0]
         flat[4 * i + 1] = v[1]
         flat[4 * i + 2] = v[2]
         flat[4 * i + 3] = v[3]
+        negative += (r[i] < 0.0)
+    return negative
 
 
-@numba.njit(cache=True, error_model="numpy", parallel=True)
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract"}, parallel=True)
 def curvatures_array(r, phi, theta, c, R, out):
-    """curvatures over 1-D arrays (r, phi, theta) of equal length n; c, R: one value for all points; out has shape (n, 4), C-contiguous. From PARALLEL_MIN points, spans of PARALLEL_SPAN points run on numba's threads."""
+    """curvatures over 1-D arrays (r, phi, theta) of equal length n; c, R: one value for all points; out has shape (n, 4), C-contiguous. From PARALLEL_MIN points, spans of PARALLEL_SPAN points run on numba's threads. Returns the count of points with r < 0 (computed, to be refused by the caller)."""
     n = r.shape[0]
     if n < PARALLEL_MIN:
-        _curvatures_span(r, phi, theta, c, R, out)
+        negative = _curvatures_span(r, phi, theta, c, R, out)
     else:
+        negative = 0
         for k in numba.prange((n + PARALLEL_SPAN - 1) // PARALLEL_SPAN):
             lo = k * PARALLEL_SPAN
             hi = min(n, lo + PARALLEL_SPAN)
-            _curvatures_span(r[lo:hi], phi[lo:hi], theta[lo:hi], c, R, out[lo:hi])
+            negative += _curvatures_span(r[lo:hi], phi[lo:hi], theta[lo:hi], c, R, out[lo:hi])
+    return negative
 
 
-@numba.njit(cache=True, error_model="numpy", inline='always')
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract"}, inline='always')
 def _principal_direction_angle_phases(r, cos_phi, sin_phi, cos_theta, sin_theta, c, R):
     """principal_direction_angle of the unit phases e^(i angle) of phi, theta."""
     cos_phi_theta = cos_phi*cos_theta - sin_phi*sin_theta
@@ -600,7 +652,7 @@ def _principal_direction_angle_phases(r, cos_phi, sin_phi, cos_theta, sin_theta,
     return (0.5)*math.atan2(sin_phi_theta*t0, -cos_phi_theta*t0)
 
 
-@numba.njit(cache=True, error_model="numpy")
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract"})
 def principal_direction_angle(r, phi, theta, c, R):
     """Angle of the maximum principal direction from the reference phi = 0 axis. 15 operations."""
     sin_phi, cos_phi = _sincos(phi)
@@ -608,31 +660,37 @@ def principal_direction_angle(r, phi, theta, c, R):
     return _principal_direction_angle_phases(r, cos_phi, sin_phi, cos_theta, sin_theta, c, R)
 
 
-@numba.njit(cache=True, error_model="numpy")
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract"})
 def _principal_direction_angle_span(r, phi, theta, c, R, out):
-    """principal_direction_angle at each point of a span, a loop LLVM vectorizes; returns the count of points with an angle beyond SINCOS_LIMIT."""
+    """principal_direction_angle at each point of a span, a loop LLVM vectorizes; returns the counts of points with an angle beyond SINCOS_LIMIT and with r < 0."""
     far = 0
+    negative = 0
     for i in range(r.shape[0]):
         sin_phi, cos_phi = _sincos_reduced(phi[i])
         sin_theta, cos_theta = _sincos_reduced(theta[i])
         out[i] = _principal_direction_angle_phases(r[i], cos_phi, sin_phi, cos_theta, sin_theta, c, R)
         far += (not abs(phi[i]) <= SINCOS_LIMIT) | (not abs(theta[i]) <= SINCOS_LIMIT)
-    return far
+        negative += (r[i] < 0.0)
+    return far, negative
 
 
-@numba.njit(cache=True, error_model="numpy", parallel=True)
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract"}, parallel=True)
 def principal_direction_angle_array(r, phi, theta, c, R, out):
-    """principal_direction_angle over 1-D arrays (r, phi, theta) of equal length n; c, R: one value for all points; out has shape (n,), C-contiguous. From PARALLEL_MIN points, spans of PARALLEL_SPAN points run on numba's threads. Points with an angle beyond SINCOS_LIMIT (or not finite) go through the scalar kernel."""
+    """principal_direction_angle over 1-D arrays (r, phi, theta) of equal length n; c, R: one value for all points; out has shape (n,), C-contiguous. From PARALLEL_MIN points, spans of PARALLEL_SPAN points run on numba's threads. Points with an angle beyond SINCOS_LIMIT (or not finite) go through the scalar kernel. Returns the count of points with r < 0 (computed, to be refused by the caller)."""
     n = r.shape[0]
     if n < PARALLEL_MIN:
-        far = _principal_direction_angle_span(r, phi, theta, c, R, out)
+        far, negative = _principal_direction_angle_span(r, phi, theta, c, R, out)
     else:
         far = 0
+        negative = 0
         for k in numba.prange((n + PARALLEL_SPAN - 1) // PARALLEL_SPAN):
             lo = k * PARALLEL_SPAN
             hi = min(n, lo + PARALLEL_SPAN)
-            far += _principal_direction_angle_span(r[lo:hi], phi[lo:hi], theta[lo:hi], c, R, out[lo:hi])
+            far_k, negative_k = _principal_direction_angle_span(r[lo:hi], phi[lo:hi], theta[lo:hi], c, R, out[lo:hi])
+            far += far_k
+            negative += negative_k
     if far:
         for i in range(n):
             if not (abs(phi[i]) <= SINCOS_LIMIT and abs(theta[i]) <= SINCOS_LIMIT):
                 out[i] = principal_direction_angle(r[i], phi[i], theta[i], c, R)
+    return negative

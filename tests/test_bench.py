@@ -77,6 +77,22 @@ def test_alternatives_and_markdown(tiny, tmp_path):
     assert report.plot_workprecision(rows, tmp_path)
 
 
+def test_report_targets_notes_and_figure_links():
+    """Each kernel's target line says met or MISSED by its own ratio; the notes by hand are
+    included as they stand; the copy at the root links its figures into their folder."""
+    kernels = [dict(kernel=name, ratio=ratio, floor_ratio=40.0, rel_diff=1e-15)
+               for name, ratio in (("surface_rigid", 12.5), ("curvatures", 7.25))]
+    text = report.markdown(dict(machine=report.machine(), kernels=kernels,
+                                notes="- read by hand: 7.25x is not 10x.\n",
+                                wp_png=["workprecision-x.png"], wp=[dict(case="x", status="ok")],
+                                references={}))
+    line = next(line for line in text.splitlines() if line.startswith("- generated kernels"))
+    assert "surface_rigid 12.5x (met" in line and "curvatures 7.2x (MISSED" in line
+    assert "## Reading the targets (by hand)" in text and "- read by hand: 7.25x" in text
+    assert "](workprecision-x.png)" in text
+    assert "](benchmarks/workprecision-x.png)" in report.relinked(text, "benchmarks")
+
+
 def test_hierarchy_mathieu_unchanged_by_the_integrator_library():
     """bench/hierarchy's Mathieu trajectory, now `solve(system="mathieu")`, equals the RK4 +
     cubic Hermite it used to hand-write (re-typed here in plain Python) to 1e-12."""

@@ -235,3 +235,13 @@ def test_broadcasting_and_refusals():
         geometry.surface(-0.1, 0, 0, 0.7, 0.12)
     with pytest.raises(ValueError, match="c and R"):
         geometry.surface(0.1, 0, 0, 0.7, -0.12)
+    # the loops count r < 0 as they go: one such point among many, threaded or not, with
+    # several (c, R), or in any kernel, is refused; NaN is not negative
+    many = np.full(40000, 0.05)
+    many[31234] = -1e-300
+    for kernel in (geometry.curvatures, geometry.unit_normal, geometry.metric):
+        with pytest.raises(ValueError, match="r must be"):
+            kernel(many, 0.2, 0.3, 0.7, 0.12)
+    with pytest.raises(ValueError, match="r must be"):
+        geometry.surface(many[31230:31240], 0.2, 0.3, np.array([0.7, 0.6] * 5), 0.12)
+    assert np.isnan(geometry.surface(np.nan, 0.2, 0.3, 0.7, 0.12)).all()

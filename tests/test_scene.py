@@ -204,3 +204,18 @@ def test_staged_set_replaces_the_old_one_whole_or_not_at_all(tmp_path):
         (tmp / "mode-01.png").write_text("new")
     assert [(p.name, p.read_text()) for p in out.iterdir()] == [("mode-01.png", "new")]
     assert sorted(p.name for p in tmp_path.iterdir()) == ["set"]
+
+
+def test_units_without_a_writable_user_cache():
+    """pint's unit definitions are cached in the user's cache folder; where there is none
+    (a file where the folder would be), quantities still convert, uncached."""
+    import subprocess
+    import sys
+
+    code = ("from enneper_sym import scene; "
+            "print(scene.to_si('4 cm', 'm', 'effects.magnet.d', 'test'))")
+    env = {"PATH": "/usr/bin:/bin", "HOME": "/dev/null", "XDG_CACHE_HOME": "/dev/null/cache"}
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          env=env, timeout=120)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    assert float(proc.stdout) == pytest.approx(0.04, rel=1e-15)

@@ -98,19 +98,22 @@ def test_every_geometry_kernel_at_hard_points_against_mpmath(order):
         out = np.empty((r.size, width) if width > 1 else r.size)
         getattr(module, f"{kernel.name}_array")(r, phi, theta, C, R, out)
         got = out.reshape(r.size, width)
-        # the vectorized loop agrees bit for bit with the scalar kernel (same operations)
+        # the vectorized loop and the scalar kernel are both held to mpmath: with fused
+        # multiply-adds (CodegenConfig.contract) LLVM fuses a vectorized branch-free loop
+        # and a scalar kernel with branches differently, so they need not agree bit for bit
         scalar = np.array([getattr(module, kernel.name)(*p, C, R) for p in zip(r, phi, theta)])
-        assert np.array_equal(got, scalar.reshape(got.shape), equal_nan=True), kernel.name
+        assert np.array_equal(np.isnan(got), np.isnan(scalar.reshape(got.shape))), kernel.name
         exact = sp.lambdify(kernel.args, list(kernel.outputs), "mpmath", cse=True)
         scale = sp.lambdify(kernel.args, [_absolute(e) for e in kernel.outputs], "mpmath",
                             cse=True)
-        worst = 0.0
-        for i, point in enumerate(zip(r, phi, theta)):
-            args = [mpmath.mpf(float(v)) for v in (*point, C, R)]
-            for k, (want, size) in enumerate(zip(exact(*args), scale(*args))):
-                err = abs(mpmath.mpf(got[i, k]) - want)
-                worst = max(worst, float(err / (size * U)) if size else float(err))
-        assert worst <= 16, (kernel.name, worst)  # observed <= 8 (libm of a rounded 3 phi + 2 theta: 1e8)
+        for values in (got, scalar.reshape(got.shape)):
+            worst = 0.0
+            for i, point in enumerate(zip(r, phi, theta)):
+                args = [mpmath.mpf(float(v)) for v in (*point, C, R)]
+                for k, (want, size) in enumerate(zip(exact(*args), scale(*args))):
+                    err = abs(mpmath.mpf(values[i, k]) - want)
+                    worst = max(worst, float(err / (size * U)) if size else float(err))
+            assert worst <= 16, (kernel.name, worst)  # observed <= 8 (libm of a rounded 3 phi + 2 theta: 1e8)
 
 
 @pytest.mark.parametrize("order", [1, 2])
@@ -141,9 +144,10 @@ def test_outputs_vanishing_at_theta_m_pi_keep_relative_accuracy(order):
     assert checked >= 9
 
 
-def test_threaded_loop_equals_the_scalar_kernel():
-    """From PARALLEL_MIN points the loop runs in spans on numba's threads; points beyond the
-    sincos's range are recomputed after it: every point equals the scalar kernel."""
+def test_threaded_loop_equals_the_one_thread_loop_and_far_points_the_scalar_kernel():
+    """From PARALLEL_MIN points the loop runs in spans on numba's threads: every point as
+    the loop on one thread (pieces below PARALLEL_MIN) gives it, bit for bit; points beyond
+    the sincos's range are recomputed after it by the scalar kernel, bit for bit."""
     module = _module(1)
     n = module.PARALLEL_MIN + 1001
     rng = np.random.default_rng(5)
@@ -152,8 +156,14 @@ def test_threaded_loop_equals_the_scalar_kernel():
     theta[5] = np.nan
     out = np.empty((n, 3))
     module.surface_rigid_array(r, phi, theta, C, R, out)
-    scalar = np.array([module.surface_rigid(*p, C, R) for p in zip(r, phi, theta)])
-    assert np.array_equal(out, scalar, equal_nan=True)
+    one_thread = np.empty((n, 3))
+    for lo in range(0, n, module.PARALLEL_MIN // 3):
+        hi = min(n, lo + module.PARALLEL_MIN // 3)
+        module.surface_rigid_array(r[lo:hi], phi[lo:hi], theta[lo:hi], C, R, one_thread[lo:hi])
+    assert np.array_equal(out, one_thread, equal_nan=True)
+    far = np.flatnonzero(phi == 4e7)
+    scalar = np.array([module.surface_rigid(r[i], phi[i], theta[i], C, R) for i in far])
+    assert far.size > 10 and np.array_equal(out[far], scalar)
     assert np.isnan(out[5]).all() and np.isfinite(np.delete(out, 5, axis=0)).all()
 
 
@@ -198,6 +208,10 @@ def test_config_refuses_fastmath_with_unit_phases_and_unknown_loops():
         codegen.CodegenConfig(fastmath=True, unit_phases=("phi",))
     with pytest.raises(ValueError, match="array_loops"):
         codegen.CodegenConfig(array_loops="simd")
+    with pytest.raises(ValueError, match="contract"):  # Dekker's split needs rounded products
+        codegen.CodegenConfig(contract=True, cycle_phases=(("omega_D_t", "f", "t"),))
+    with pytest.raises(ValueError, match="nonnegative"):
+        codegen.CodegenConfig(nonnegative=("r",), array_loops="plain")
 
 
 def _torque_points():

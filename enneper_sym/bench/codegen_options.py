@@ -25,15 +25,17 @@ QUICK_KERNELS = KERNELS[:2]
 #: (label, changes to the shipped CodegenConfig)
 OPTIONS = (
     ("shipped: unit phases, parallel spans", {}),
+    ("unit phases, parallel spans, no fused multiply-adds", dict(contract=False)),
     ("unit phases, spans on one thread", dict(array_loops="spans")),
     ("libm per angle combination, spans on one thread", dict(unit_phases=(),
                                                              array_loops="spans")),
     ("libm per angle combination, plain loop (the emission before)",
      dict(unit_phases=(), array_loops="plain")),
     ("plain loop, cse off", dict(unit_phases=(), array_loops="plain", cse=False)),
-    ("plain loop, fastmath on", dict(unit_phases=(), array_loops="plain", fastmath=True)),
+    ("plain loop, fastmath on", dict(unit_phases=(), array_loops="plain", fastmath=True,
+                                     contract=False)),
 )
-QUICK_OPTIONS = (OPTIONS[0], OPTIONS[3])  # the shipped emission and the one before
+QUICK_OPTIONS = (OPTIONS[0], OPTIONS[4])  # the shipped emission and the one before
 
 
 def _import(path: Path, name: str):

@@ -34,21 +34,30 @@ def _wall(cmd, env=None, timeout=1800):
     return time.perf_counter() - start, proc
 
 
-def sweep(n=100, workers=None):
-    """Wall time of ``enneper-sym sweep paper-phase-diagram`` over an n x n (d, f) grid."""
-    out = tempfile.mkdtemp(prefix="enneper-bench-sweep-")
+def sweep(n=100, workers=None, repeats=3):
+    """Wall time of ``enneper-sym sweep paper-phase-diagram`` over an n x n (d, f) grid: the
+    best of ``repeats`` runs (each a new process; this shared machine's speed swings by tens
+    of percent between runs), all of them listed."""
     cmd = _cli() + ["sweep", "paper-phase-diagram",
                     "--over", f"effects.magnet.d=4cm:7cm:{n}",
-                    "--over", f"effects.magnet.f=1:6:{n}", "--quiet", "--out", out]
+                    "--over", f"effects.magnet.f=1:6:{n}", "--quiet"]
     if workers:
         cmd += ["--workers", str(workers)]
-    try:
-        seconds, proc = _wall(cmd)
-    finally:
-        shutil.rmtree(out, ignore_errors=True)
-    return dict(points=n * n, grid=f"{n}x{n}", seconds=seconds, returncode=proc.returncode,
-                per_point_ms=1e3 * seconds / (n * n), workers=workers or os.cpu_count(),
-                command=" ".join(["enneper-sym"] + cmd[len(_cli()):-2]),
+    runs = []
+    for _ in range(repeats):
+        out = tempfile.mkdtemp(prefix="enneper-bench-sweep-")
+        try:
+            seconds, proc = _wall(cmd + ["--out", out])
+        finally:
+            shutil.rmtree(out, ignore_errors=True)
+        runs.append(seconds)
+        if proc.returncode:
+            break
+    seconds = min(runs)
+    return dict(points=n * n, grid=f"{n}x{n}", seconds=seconds, runs=runs,
+                returncode=proc.returncode, per_point_ms=1e3 * seconds / (n * n),
+                workers=workers or os.cpu_count(),
+                command=" ".join(["enneper-sym"] + cmd[len(_cli()):]),
                 stderr=proc.stderr[-500:] if proc.returncode else "")
 
 

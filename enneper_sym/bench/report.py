@@ -1,5 +1,8 @@
-"""`enneper-sym bench [--quick] [--out DIR]`: run every measurement, write the tables (CSV),
-the work-precision PNGs and ``BENCHMARKS.md`` (machine, versions, command, figures) in DIR."""
+"""`enneper-sym bench [--quick] [--out DIR] [--report FILE]`: run every measurement, write
+the tables (CSV), the work-precision PNGs and ``BENCHMARKS.md`` (machine, versions, command,
+figures) in DIR, and the report also at FILE (its figure links into DIR). DIR/NOTES.md, the
+reading of the targets by hand, is included in the report as it stands. The committed report:
+``enneper-sym bench --out benchmarks --report BENCHMARKS.md``."""
 
 from __future__ import annotations
 
@@ -22,6 +25,8 @@ SHELL_FIELDS = ("study", "rings", "theta0", "dt", "dofs", "steps", "f0", "t_rela
                 "f0_step_error", "t_relax_step_error", "f0_order", "t_relax_order",
                 "f0_mesh_error", "t_relax_mesh_error", "f0_mode_error", "t_relax_mode_error",
                 "balance", "fit_rms", "seconds")
+#: The hand-written reading of the targets, kept beside the report in its folder.
+NOTES = "NOTES.md"
 QUICK_SWEEP = 20  # --quick: a 20x20 sweep, extrapolated to 100x100
 QUICK_MEMORY = ("paper-free-aged", "paper-spinning")  # --quick: the default and the largest
 
@@ -135,8 +140,9 @@ def _table(rows, cols, headers=None):
     return "\n".join(lines)
 
 
-def run(out: Path, quick=False, log=print, command=None, parts=None) -> dict:
-    """Run the measurements; write DIR/*.csv, DIR/*.png, DIR/BENCHMARKS.md. Returns results."""
+def run(out: Path, quick=False, log=print, command=None, parts=None, report=None) -> dict:
+    """Run the measurements; write DIR/*.csv, DIR/*.png, DIR/BENCHMARKS.md (and the same at
+    ``report``, its figure links relative to it). Returns results."""
     from enneper_sym.bench import (alternatives, codegen_options, drive, hierarchy, kernels,
                                    memory, performance, phasediagram, workprecision)
     from enneper_sym.bench import shell as shell_bench
@@ -245,8 +251,15 @@ def run(out: Path, quick=False, log=print, command=None, parts=None) -> dict:
         log(f"  {name}: {res['part_seconds'][name]:.0f} s")
     res["seconds"] = time.perf_counter() - started
     res["load_after"] = os.getloadavg()
-    (out / "BENCHMARKS.md").write_text(markdown(res))
-    log(f"bench: wrote {out} in {res['seconds']:.0f} s")
+    notes = out / NOTES
+    res["notes"] = notes.read_text() if notes.is_file() else ""
+    text = markdown(res)
+    (out / "BENCHMARKS.md").write_text(text)
+    if report is not None:
+        report = Path(report)
+        report.write_text(relinked(text, os.path.relpath(out.resolve(), report.resolve().parent)))
+    log(f"bench: wrote {out}" + (f" and {report}" if report is not None else "")
+        + f" in {res['seconds']:.0f} s")
     return res
 
 
@@ -254,21 +267,23 @@ def _targets(res) -> list[str]:
     lines = []
     k = res.get("kernels")
     if k:
-        worst, best = min(r["ratio"] for r in k), max(r["ratio"] for r in k)
-        ok = worst >= 10
         agree = max(r["rel_diff"] for r in k)
-        lines.append(f"- generated kernels vs `sympy.lambdify(numpy, cse=True)` on 10^6 points: "
-                     f"{worst:.1f}x to {best:.1f}x (target >= 10x: "
-                     f"{'met' if ok else f'MISSED by a factor {10 / worst:.1f} to {10 / best:.1f}'}"
-                     f"); largest difference from lambdify {agree:.2g} of max |value| (target "
+        each = "; ".join(f"{r['kernel']} {r['ratio']:.1f}x ({'met' if r['ratio'] >= 10 else 'MISSED'}"
+                         f", floor {r['floor_ratio']:.0f}x)" for r in k)
+        lines.append(f"- generated kernels vs `sympy.lambdify(numpy, cse=True)` on 10^6 points "
+                     f"(target >= 10x each; in brackets the floor ratio, the most a kernel "
+                     f"writing a fresh output could reach): {each}; "
+                     f"largest difference from lambdify {agree:.2g} of max |value| (target "
                      f"1e-14: {'met' if agree <= 1e-14 else 'MISSED'}).")
     for tr in res.get("trajectory_ratio") or ():
         lines.append(_trajectory_line(tr))
     sw = res.get("sweep")
     if sw:
         extrap = sw["seconds"] * 10000 / sw["points"]
+        runs = ", ".join(f"{t:.1f}" for t in sw.get("runs", [sw["seconds"]]))
         line = (f"- `{sw['command']}` (the shipped settings): {sw['seconds']:.1f} s wall for "
-                f"{sw['grid']} points ({sw['per_point_ms']:.2f} ms/point")
+                f"{sw['grid']} points, the best of runs of {runs} s "
+                f"({sw['per_point_ms']:.2f} ms/point")
         if sw["points"] != 10000:
             line += f"; 100x100 extrapolated linearly: ~{extrap:.0f} s"
         total = sw["seconds"] if sw["points"] == 10000 else extrap
@@ -402,9 +417,17 @@ def _loads(values):
     return "-" if not values else ", ".join(f"{v:.2f}" for v in values)
 
 
+def relinked(text: str, folder: str) -> str:
+    """The report with its figure links (``](name.png)``) into ``folder``."""
+    folder = Path(folder).as_posix()
+    return re.sub(r"\]\(([^)/]+\.png)\)", lambda m: f"]({folder}/{m[1]})", text)
+
+
 def markdown(res) -> str:
     m = res["machine"]
-    parts = ["# Benchmarks", ""]
+    parts = ["<!-- Written by `enneper-sym bench` (enneper_sym/bench/report.py); the section "
+             f"\"Reading the targets\" is {NOTES} from the same folder, by hand. -->",
+             "# Benchmarks", ""]
     if res.get("quick"):
         parts += ["**These are `--quick` figures** (shortened scenes, fewer tolerances, "
                   f"options and repeats, a {QUICK_SWEEP}x{QUICK_SWEEP} sweep extrapolated to "
@@ -421,6 +444,11 @@ def markdown(res) -> str:
               "", "## Performance targets", ""]
     parts += _targets(res)
     parts.append("")
+    if res.get("notes"):
+        parts += ["## Reading the targets (by hand)", "",
+                  f"_{NOTES} beside this report, written by hand from the figures above; "
+                  "included as it stands when the report is written._", "",
+                  res["notes"].strip(), ""]
     if res.get("kernels"):
         parts += ["## Generated kernels vs lambdify (10^6 points)", "",
                   _table(res["kernels"], ["kernel", "first_s", "numba_s", "numba_1thread_s",
@@ -522,7 +550,9 @@ KERNELS_NOTE = (
     "that only writes a fresh output of the kernel's width (no kernel with this interface is "
     "faster; `floor_ratio` = lambdify_s / floor_s, the most any kernel could gain); "
     "`rel_diff`: max |ours - lambdify| / max |lambdify|. What the generator does (`CodegenConfig(unit_phases="
-    "('phi', 'theta'), array_loops='parallel')` in the geometry modules' headers): the angles "
+    "('phi', 'theta'), array_loops='parallel', contract=True, nonnegative=('r',))` in the "
+    "geometry modules' headers): fused multiply-adds (no reassociation; 10-16 % of a loop's "
+    "time), the check r >= 0 counted inside the loop (no pass of its own over r), and the angles "
     "enter as their unit phases, one sincos of phi and one of theta per point, and "
     "cos(3 phi + 2 theta) etc. are real and imaginary parts of products of their powers "
     "(derive/unit_phases.py, with the error analysis); numba SVML here: {svml}, so the sincos "
