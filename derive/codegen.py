@@ -153,9 +153,6 @@ class CodegenConfig:
         if self.array_loops not in ARRAY_LOOPS:
             raise ValueError(f"array_loops must be one of {ARRAY_LOOPS}, got "
                              f"{self.array_loops!r}")
-        if self.nonnegative and self.array_loops == "plain":
-            raise ValueError("nonnegative: counted by the span loops (array_loops 'spans' or "
-                             "'parallel')")
 
     def decorator(self, inline: bool = False, parallel: bool = False) -> str:
         flags = f'cache=True, error_model="{self.error_model}"'
@@ -347,7 +344,9 @@ def kernel_source(kernel: Kernel, printer: NumbaPrinter, config: CodegenConfig =
     if spans:
         lines += ["", ""] + _span_loops(kernel, args, len(values), config, form)
     elif kernel.array:
-        lines += ["", ""] + _array_loop(kernel, args, len(values), decorator)
+        lines += ["", ""] + _array_loop(kernel, args, len(values), decorator,
+                                        [a for a in config.nonnegative
+                                         if a in _per_point(kernel, args)])
     cycled = form is not None and any(w in form.angles for w in cycles)
     return "\n".join(lines), (form is not None, cycled)
 
@@ -373,17 +372,27 @@ def _loop_doc(kernel: Kernel, args: list[str], width: int) -> str:
            f"out has shape {shape}"
 
 
-def _array_loop(kernel: Kernel, args: list[str], width: int, decorator: str) -> list[str]:
-    """The kernel over 1-D arrays of its scalar arguments; packs are shared by all points."""
+def _array_loop(kernel: Kernel, args: list[str], width: int, decorator: str,
+                negative: list[str]) -> list[str]:
+    """The kernel over 1-D arrays of its scalar arguments; packs are shared by all points.
+    With ``negative`` (CodegenConfig.nonnegative) it returns the count of points where one
+    of those is < 0."""
     points = _per_point(kernel, args)
     if kernel.shared:
         doc = _loop_doc(kernel, args, width) + "."
     else:
         doc = (f"{kernel.name} over 1-D arrays of equal length n; out has shape "
                f"{'(n, ' + str(width) + ')' if width > 1 else '(n,)'}.")
-    lines = [decorator, f"def {kernel.name}_array({', '.join(args)}, out):",
-             f'    """{doc}"""', f"    for i in range({points[0]}.shape[0]):"]
-    return lines + _store(f"{kernel.name}({_indexed(kernel, args)})", width, " " * 8)
+    doc += (f" Returns the count of points with {' or '.join(negative)} < 0 (computed, to be "
+            "refused by the caller)." if negative else "")
+    lines = [decorator, f"def {kernel.name}_array({', '.join(args)}, out):", f'    """{doc}"""']
+    lines += ["    negative = 0"] if negative else []
+    lines.append(f"    for i in range({points[0]}.shape[0]):")
+    lines += _store(f"{kernel.name}({_indexed(kernel, args)})", width, " " * 8)
+    if negative:
+        lines += ["        negative += " + " | ".join(f"({a}[i] < 0.0)" for a in negative),
+                  "    return negative"]
+    return lines
 
 
 def _store(call: str, width: int, indent: str) -> list[str]:

@@ -167,3 +167,13 @@ def test_phase_diagram_and_drive_parts_on_a_tiny_grid(tmp_path, monkeypatch):
                                 phasediagram_png=phasediagram.plot(res, tmp_path), drive=dr))
     assert "## Phase diagram: what accuracy costs" in text and "## Tabulated drive" in text
     assert (tmp_path / "phasediagram.png").exists()
+
+
+def test_codegen_option_rows_emit_and_agree_with_the_shipped_module():
+    """bench codegen (its quick rows) emits the geometry module under each option and runs
+    its array loops: each agrees with the shipped module to rounding."""
+    from enneper_sym.bench import codegen_options
+
+    rows = codegen_options.run(points=2000, repeats=1, quick=True)
+    assert {r["options"] for r in rows} == {o for o, _ in codegen_options.QUICK_OPTIONS}
+    assert all(r["rel_err"] <= 1e-14 for r in rows), rows

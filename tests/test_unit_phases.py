@@ -210,8 +210,6 @@ def test_config_refuses_fastmath_with_unit_phases_and_unknown_loops():
         codegen.CodegenConfig(array_loops="simd")
     with pytest.raises(ValueError, match="contract"):  # Dekker's split needs rounded products
         codegen.CodegenConfig(contract=True, cycle_phases=(("omega_D_t", "f", "t"),))
-    with pytest.raises(ValueError, match="nonnegative"):
-        codegen.CodegenConfig(nonnegative=("r",), array_loops="plain")
 
 
 def _torque_points():
