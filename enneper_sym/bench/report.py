@@ -446,8 +446,8 @@ def markdown(res) -> str:
     parts.append("")
     if res.get("notes"):
         parts += ["## Reading the targets (by hand)", "",
-                  f"_{NOTES} beside this report, written by hand from the figures above; "
-                  "included as it stands when the report is written._", "",
+                  f"_{NOTES} beside this report's tables and figures, written by hand from "
+                  "them, included as it stands._", "",
                   res["notes"].strip(), ""]
     if res.get("kernels"):
         parts += ["## Generated kernels vs lambdify (10^6 points)", "",
