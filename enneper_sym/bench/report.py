@@ -194,7 +194,8 @@ def run(out: Path, quick=False, log=print, command=None, parts=None, report=None
         write_csv(out / "kernels.csv", res["kernels"])
 
     def run_sweep():
-        res["sweep"] = performance.sweep(QUICK_SWEEP if quick else 100)
+        res["sweep"] = performance.sweep(QUICK_SWEEP if quick else 100,
+                                         repeats=1 if quick else 3)
         res["sweep_breakdown"] = performance.sweep_breakdown(QUICK_SWEEP if quick else 100)
 
     def run_regenerate():
