@@ -184,7 +184,8 @@ def _units():
 
         try:  # the parsed unit definitions cached on disk: 0.04 s instead of 0.23 s a process
             _UREG = pint.UnitRegistry(cache_folder=":auto:")
-        except OSError:  # no writable user cache
+        except Exception:  # noqa: BLE001 (no writable user cache, or a cache file another
+            # process is writing or left truncated: pint's unpickling errors vary)
             _UREG = pint.UnitRegistry()
     return _UREG
 

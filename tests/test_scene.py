@@ -206,16 +206,27 @@ def test_staged_set_replaces_the_old_one_whole_or_not_at_all(tmp_path):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["set"]
 
 
-def test_units_without_a_writable_user_cache():
+def test_units_without_a_usable_user_cache(tmp_path):
     """pint's unit definitions are cached in the user's cache folder; where there is none
-    (a file where the folder would be), quantities still convert, uncached."""
+    (a file where the folder would be), or its files are truncated (a writer stopped half
+    way), quantities still convert."""
     import subprocess
     import sys
 
     code = ("from enneper_sym import scene; "
             "print(scene.to_si('4 cm', 'm', 'effects.magnet.d', 'test'))")
-    env = {"PATH": "/usr/bin:/bin", "HOME": "/dev/null", "XDG_CACHE_HOME": "/dev/null/cache"}
-    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                          env=env, timeout=120)
-    assert proc.returncode == 0, proc.stderr[-2000:]
-    assert float(proc.stdout) == pytest.approx(0.04, rel=1e-15)
+
+    def convert(cache_home):
+        env = {"PATH": "/usr/bin:/bin", "HOME": str(tmp_path), "XDG_CACHE_HOME": cache_home}
+        proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                              env=env, timeout=120)
+        assert proc.returncode == 0, proc.stderr[-2000:]
+        assert float(proc.stdout) == pytest.approx(0.04, rel=1e-15)
+
+    convert("/dev/null/cache")
+    convert(str(tmp_path / "cache"))  # writes the cache
+    cached = [f for f in (tmp_path / "cache").rglob("*.pickle")]
+    assert cached
+    for f in cached:
+        f.write_bytes(f.read_bytes()[: f.stat().st_size // 2])
+    convert(str(tmp_path / "cache"))
