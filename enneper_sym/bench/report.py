@@ -281,7 +281,7 @@ def _targets(res) -> list[str]:
     sw = res.get("sweep")
     if sw:
         extrap = sw["seconds"] * 10000 / sw["points"]
-        runs = ", ".join(f"{t:.1f}" for t in sw.get("runs", [sw["seconds"]]))
+        runs = ", ".join(f"{t:.1f}" for t in sw["runs"])
         line = (f"- `{sw['command']}` (the shipped settings): {sw['seconds']:.1f} s wall for "
                 f"{sw['grid']} points, the best of runs of {runs} s "
                 f"({sw['per_point_ms']:.2f} ms/point")
