@@ -525,6 +525,7 @@ def module_source(derivation: Derivation, origin: str, sources: dict[str, str],
                       f"PARALLEL_SPAN = {max(1, config.parallel_min // 2)}  # points per task"]
     if any(cycles for _, (_, cycles) in emitted):
         body.insert(0, cycle_sincos_source(config.decorator(inline=True)))
+        header.append("import numpy")  # the cycle table: a constant array to Numba
     if any(phases for _, (phases, _) in emitted):
         body.insert(0, sincos_source(config.decorator(), config.decorator(inline=True)))
     head = "\n".join(header)

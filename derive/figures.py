@@ -34,17 +34,27 @@ LOCKING_THETA = (Q(1), CHAOTIC, Q(7, 8), CHAOTIC)
 LOCKING_THETA_VALUES = (0.9732, None, 0.8748, None)
 LOCKING_ORIENTATION = (Q(1, 2), CHAOTIC, Q(3, 7), CHAOTIC)
 LOCKING_ORIENTATION_VALUES = (0.4866, None, 0.4374, None)
-# Fig. 3b: the d (cm) where the share of spinning frequencies falls through 1/2
-# (interpolated between 5.5 cm, 6/11, and 5.75 cm, 3/11), to the half centimetre; the last
-# d with a spinning point and the first from which every point is bounded.
-BOUNDARY_HALF_CM = Q(133, 24)
+# Fig. 3b's plane (paper-phase-diagram's 13 x 11 grid) as the same tight references label
+# it (every point run through, the exact drive), the points where they disagree counted
+# apart (CHAOTIC_POINTS: d = 4 cm, f = 4.5 Hz and d = 5.75 cm, f = 3.5 Hz, spinning or not
+# by the tolerance or by 1e-10 rad of the start). Which points the references part on moves
+# with the code's rounding (a new rotor-phase sincos and step-size root made one of them
+# chaotic, 1 -> 2): the counts below are good to a point or two. At the sweep's rtol 1e-8
+# a third label differs (a bounded point at d = 4.5 cm, f = 5.5 Hz that every reference
+# sees spinning): a count at a working tolerance is not the model's.
+CHAOTIC_POINTS = 2
+# The d (cm) where the share of spinning frequencies falls through 1/2 (interpolated between
+# 5.5 cm, 6/11, and 5.75 cm, 3/10 of its non-chaotic points), to the half centimetre; the
+# last d with a spinning point and the first from which every point is bounded.
+BOUNDARY_HALF_CM = Q(599, 108)
 BOUNDARY_CM = Q(round(2 * BOUNDARY_HALF_CM), 2)
 LAST_SPINNING_CM = Q(6)
 FIRST_BOUNDED_CM = Q(25, 4)
-# The spinning and bounded points against the damped Floquet instability regions.
-SPINNING_POINTS = 57
-BOUNDED_POINTS = 86
-BOUNDED_UNSTABLE = 81
+# The spinning and bounded (non-chaotic) points against the damped Floquet instability
+# regions.
+SPINNING_POINTS = 56
+BOUNDED_POINTS = 85
+BOUNDED_UNSTABLE = 80
 SPINNING_ORDERS = (2, 13)
 PRINCIPAL_LOWEST_HZ = Q(7603, 1000)  # the principal tongue's lowest edge over d = 4-7 cm
 
@@ -84,9 +94,11 @@ def derive() -> Derivation:
         "(5.5 cm to the half centimetre); the model's: the d at which half the frequencies "
         "1-6 Hz of the paper-phase-diagram sweep spin, to the half centimetre (cm)",
         Q(11, 2), BOUNDARY_CM,
-        because="the share of spinning frequencies falls from 6/11 at 5.5 cm to 3/11 at "
-        "5.75 cm (half at 5.54 cm); the last spinning point is at 6 cm (4.5 Hz), and from "
-        "6.25 cm every point is bounded",
+        because="at the tight reference (rtol 1e-11, every point run through) the share of "
+        "spinning frequencies falls from 6/11 at 5.5 cm to 3/10 at 5.75 cm (its eleventh "
+        f"point chaotic, {CHAOTIC_POINTS} of the grid's 143 in all; half at "
+        f"{float(BOUNDARY_HALF_CM):.3g} cm); the last spinning point is at 6 cm (4.5 Hz), "
+        "and from 6.25 cm every point is bounded",
         paper_text="d ~ 5-6 cm"))
     claims.append(paper_claim(
         "figures.spinning_in_tongue", SECTION,
@@ -96,7 +108,8 @@ def derive() -> Derivation:
         1, sp.Integer(0), expect="differs",
         because=f"the principal tongue starts at {float(PRINCIPAL_LOWEST_HZ):.3g} Hz or higher "
         "for d = 4-7 cm, above the 1-6 Hz of Fig. 3b, so none of the model's "
-        f"{SPINNING_POINTS} spinning points is in it. Every one of them is linearly unstable, "
+        f"{SPINNING_POINTS} spinning points (the reference's, {CHAOTIC_POINTS} chaotic points "
+        "apart) is in it. Every one of them is linearly unstable, "
         f"in a higher-order region (orders {SPINNING_ORDERS[0]} to {SPINNING_ORDERS[1]}: "
         f"1:1 ... 2:13), but so are {BOUNDED_UNSTABLE} of the {BOUNDED_POINTS} bounded "
         "points: with the paper's magnets (eps gamma ~ 1-30) the plane is tiled by "

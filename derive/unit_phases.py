@@ -26,9 +26,19 @@ forms, < 1 ulp on ``[-pi/4, pi/4]`` with the reduction's tail). It holds for
 loops count the points beyond, or not finite, and recompute them through ``math.sin``.
 
 Cycle phases. A phase ``2 pi a b`` of two arguments (a rotor's ``2 pi f t``) is reduced in
-whole cycles before the sincos: ``a b = p + e`` exactly (Dekker's two-product), ``p -
-round(p)`` exactly, so the angle is within ``2 pi u`` of the exact reduced one for any ``t``,
-where ``math.cos(2 pi f t)`` is off by ``|2 pi f t| u`` already in its rounded argument.
+whole cycles and then in 64ths of a cycle, both exactly, and needs no reduction by pi/2:
+``a b = p + e`` exactly (Dekker's two-product), ``u = p - rint(p)`` and ``r = u - k/64``
+with ``k = rint(64 u)`` exactly (``k/64`` is a multiple of ``ulp(u)`` whenever ``k != 0``),
+so ``y = 2 pi (r + e)``, ``|y| <= pi/64``, is within about ``2 u |y|`` of the exact reduced
+angle for any ``a b`` (``math.cos(2 pi f t)`` is off by ``|2 pi f t| u`` in its rounded
+argument alone). On ``|y| <= pi/64`` Taylor's polynomials of degree 7 (sin) and 8 (cos) are
+within ``y^9/9! < 5e-18`` and ``y^10/10! < 3e-20``; the angle sum with ``cos, sin(2 pi k/64)``
+(:data:`CYCLE_STEPS` correctly rounded values, from SymPy at 30 digits) rounds a few times
+at unit scale: within ``3 u`` of the exact sine and cosine (tests/test_unit_phases.py against
+mpmath: ``1.5 u``, where the reduction by pi/2 of the cycle remainder it replaces was ``4.8
+u``, and ``pi u`` just below half cycles: its ``floor(p + 0.5)`` rounded ``p + 0.5`` up
+there), in a third of the time (7.6 against 25.2 ns a call, independent calls; 24.5 against
+45 ns in a dependent chain).
 """
 
 from __future__ import annotations
@@ -101,11 +111,15 @@ def _sincos(x):
     return math.sin(x), math.cos(x)'''
 
 
+#: The cycle is cut in this many steps (a power of two: the remainder r is exact).
+CYCLE_STEPS = 64
+
 _CYCLE_SINCOS_BODY = '''
 def _cycle_sincos(a, b):
-    """(sin, cos) of 2 pi a b, reduced in whole cycles: a b = p + e exactly (Dekker's
-    product, Numba's math has no fma), p - round(p) is exact, so the angle handed on is
-    2 pi ((p - round(p)) + e), within 2 u pi of the exact reduced angle for any a b."""
+    """(sin, cos) of 2 pi a b, reduced in whole cycles and 64ths of one, exactly: a b = p + e
+    (Dekker's product, Numba's math has no fma), u = p - rint(p), r = u - k/64, so the angle
+    2 pi (r + e), |.| <= pi/64, is within 2 u of the exact reduced one for any a b; Taylor's
+    polynomials there, then the angle sum with the table's 2 pi k/64 (< 3 u)."""
     p = a * b
     x = 134217729.0 * a  # 2^27 + 1: splits a and b into 26-bit halves
     a_hi = x - (x - a)
@@ -114,12 +128,39 @@ def _cycle_sincos(a, b):
     b_hi = x - (x - b)
     b_lo = b - b_hi
     e = ((a_hi * b_hi - p) + a_hi * b_lo + a_lo * b_hi) + a_lo * b_lo
-    return _sincos_reduced(TWO_PI * ((p - math.floor(p + 0.5)) + e))'''
+    # nearest integers by rint: floor(p + 0.5) rounds p + 0.5 first (up, for p just below
+    # 1/2), and the remainder is then a half cycle off exact
+    u = p - numpy.rint(p)
+    k = numpy.rint({steps:.1f} * u)
+    y = TWO_PI * ((u - k * {step!r}) + e)
+    z = y * y
+    s = y + (y * z) * (CYCLE_S3 + z * (CYCLE_S5 + z * CYCLE_S7))
+    c = 1.0 + z * (-0.5 + z * (CYCLE_C4 + z * (CYCLE_C6 + z * CYCLE_C8)))
+    j = int(k) & {mask}
+    sin_k = CYCLE_SIN[j]
+    cos_k = CYCLE_COS[j]
+    return sin_k * c + cos_k * s, cos_k * c - sin_k * s'''
+
+
+def _cycle_constants() -> list[str]:
+    """The Taylor coefficients (rounded from the exact 1/n!) and the table of 2 pi k/64."""
+    taylor = {"CYCLE_S3": -sp.Rational(1, 6), "CYCLE_S5": sp.Rational(1, 120),
+              "CYCLE_S7": -sp.Rational(1, 5040), "CYCLE_C4": sp.Rational(1, 24),
+              "CYCLE_C6": -sp.Rational(1, 720), "CYCLE_C8": sp.Rational(1, 40320)}
+    lines = [f"{name} = {float(value)!r}" for name, value in taylor.items()]
+    for name, fn in (("CYCLE_SIN", sp.sin), ("CYCLE_COS", sp.cos)):
+        values = [float(fn(2 * sp.pi * k / CYCLE_STEPS).evalf(30)) for k in range(CYCLE_STEPS)]
+        # an array, not a tuple: Numba indexes a global array by a load, a tuple by a switch
+        lines.append(f"{name} = numpy.array(({', '.join(repr(v) for v in values)}))")
+    return lines
 
 
 def cycle_sincos_source(inline: str) -> str:
     """The sincos of the cycle phases 2 pi a b (after :func:`sincos_source`)."""
-    return f"TWO_PI = {2 * math.pi!r}\n\n\n" + inline + _CYCLE_SINCOS_BODY
+    constants = [f"TWO_PI = {2 * math.pi!r}", *_cycle_constants()]
+    body = _CYCLE_SINCOS_BODY.format(steps=CYCLE_STEPS, step=1.0 / CYCLE_STEPS,
+                                     mask=CYCLE_STEPS - 1)
+    return "\n".join(constants) + "\n\n\n" + inline + body
 
 
 def sincos_source(plain: str, inline: str) -> str:

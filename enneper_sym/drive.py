@@ -26,7 +26,6 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.constants import mu_0
 
-from enneper_sym import floquet
 from enneper_sym.generated import magnet as _magnet
 from enneper_sym.generated import mathieu as _mathieu
 
@@ -254,6 +253,8 @@ def growth_rate_multiple_scales(coef: MathieuCoefficients, w) -> float:
 
 def tongue_floquet(coef: MathieuCoefficients, **options) -> Tongue:
     """Floquet edges of the principal tongue (see :func:`floquet.tongue_edges`)."""
+    from enneper_sym import floquet  # scipy.optimize: not for every user of the drive
+
     w_m, w_p = floquet.tongue_edges(coef.eps_mu, coef.eps_gamma, **options)
     return Tongue(w_m, w_p, coef.f0, "Floquet", 4 * coef.mu)
 
@@ -262,6 +263,8 @@ def regions_floquet(coef: MathieuCoefficients, orders=(1, 2, 3, 4),
                     **options) -> list[floquet.Region]:
     """The Floquet instability regions of the given orders, each labelled by the resonance
     it is born from (see :func:`floquet.instability_regions`); Hz = w f0."""
+    from enneper_sym import floquet
+
     return floquet.instability_regions(coef.eps_mu, coef.eps_gamma, orders, **options)
 
 
@@ -278,6 +281,8 @@ def instability_map_fd(f, d, placement: Placement, *, I, beta, k, steps=1024) ->
     if np.any(~np.isfinite(d)) or np.any(d <= 0):
         raise ValueError("d must be finite and > 0 (m)")
     from dataclasses import replace
+
+    from enneper_sym import floquet
 
     coefs = [coefficients(replace(placement, d=float(x)), I=I, beta=beta, k=k) for x in d]
     f0 = coefs[0].f0

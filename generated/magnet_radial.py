@@ -2,13 +2,14 @@
 
 GENERATED FILE: DO NOT EDIT. Regenerate with `enneper-sym regenerate`.
 Derivation: derive/magnet.py derive(moment='radial')
-Sources sha256: 1bab1e735911f335 (derive/__init__.py, derive/codegen.py, derive/geometry.py, derive/magnet.py, derive/phases.py, derive/record.py, derive/unit_phases.py)
+Sources sha256: cd7963d551bb0d0a (derive/__init__.py, derive/codegen.py, derive/geometry.py, derive/magnet.py, derive/phases.py, derive/record.py, derive/unit_phases.py)
 SymPy 1.14.0; CodegenConfig(cse=True, cancellation_free=True, fastmath=False, contract=False, error_model='numpy', unit_phases=('theta', 'phi_m', 'theta_bar'), cycle_phases=(('omega_D_t', 'f', 't'),), sqrt_powers=True, array_loops='plain', parallel_min=16384, nonnegative=())
 """
 
 import math
 
 import numba
+import numpy
 
 DIPOLE_ENERGY_P = ('f', 'r_m', 'phi_m', 'theta_bar', 'c', 'R', 'd', 'm1', 'm2', 'mu0', 'a_h', 'a_t', 'a_z', 'b_h', 'b_t', 'b_z')
 DIPOLE_TORQUE_P = ('f', 'r_m', 'phi_m', 'theta_bar', 'c', 'R', 'd', 'm1', 'm2', 'mu0', 'a_h', 'a_t', 'a_z', 'b_h', 'b_t', 'b_z')
@@ -82,13 +83,22 @@ def _sincos(x):
 
 
 TWO_PI = 6.283185307179586
+CYCLE_S3 = -0.16666666666666666
+CYCLE_S5 = 0.008333333333333333
+CYCLE_S7 = -0.0001984126984126984
+CYCLE_C4 = 0.041666666666666664
+CYCLE_C6 = -0.001388888888888889
+CYCLE_C8 = 2.48015873015873e-05
+CYCLE_SIN = numpy.array((0.0, 0.0980171403295606, 0.19509032201612828, 0.2902846772544624, 0.3826834323650898, 0.47139673682599764, 0.5555702330196022, 0.6343932841636455, 0.7071067811865476, 0.773010453362737, 0.8314696123025452, 0.881921264348355, 0.9238795325112867, 0.9569403357322088, 0.9807852804032304, 0.9951847266721969, 1.0, 0.9951847266721969, 0.9807852804032304, 0.9569403357322088, 0.9238795325112867, 0.881921264348355, 0.8314696123025452, 0.773010453362737, 0.7071067811865476, 0.6343932841636455, 0.5555702330196022, 0.47139673682599764, 0.3826834323650898, 0.2902846772544624, 0.19509032201612828, 0.0980171403295606, 0.0, -0.0980171403295606, -0.19509032201612828, -0.2902846772544624, -0.3826834323650898, -0.47139673682599764, -0.5555702330196022, -0.6343932841636455, -0.7071067811865476, -0.773010453362737, -0.8314696123025452, -0.881921264348355, -0.9238795325112867, -0.9569403357322088, -0.9807852804032304, -0.9951847266721969, -1.0, -0.9951847266721969, -0.9807852804032304, -0.9569403357322088, -0.9238795325112867, -0.881921264348355, -0.8314696123025452, -0.773010453362737, -0.7071067811865476, -0.6343932841636455, -0.5555702330196022, -0.47139673682599764, -0.3826834323650898, -0.2902846772544624, -0.19509032201612828, -0.0980171403295606))
+CYCLE_COS = numpy.array((1.0, 0.9951847266721969, 0.9807852804032304, 0.9569403357322088, 0.9238795325112867, 0.881921264348355, 0.8314696123025452, 0.773010453362737, 0.7071067811865476, 0.6343932841636455, 0.5555702330196022, 0.47139673682599764, 0.3826834323650898, 0.2902846772544624, 0.19509032201612828, 0.0980171403295606, 0.0, -0.0980171403295606, -0.19509032201612828, -0.2902846772544624, -0.3826834323650898, -0.47139673682599764, -0.5555702330196022, -0.6343932841636455, -0.7071067811865476, -0.773010453362737, -0.8314696123025452, -0.881921264348355, -0.9238795325112867, -0.9569403357322088, -0.9807852804032304, -0.9951847266721969, -1.0, -0.9951847266721969, -0.9807852804032304, -0.9569403357322088, -0.9238795325112867, -0.881921264348355, -0.8314696123025452, -0.773010453362737, -0.7071067811865476, -0.6343932841636455, -0.5555702330196022, -0.47139673682599764, -0.3826834323650898, -0.2902846772544624, -0.19509032201612828, -0.0980171403295606, 0.0, 0.0980171403295606, 0.19509032201612828, 0.2902846772544624, 0.3826834323650898, 0.47139673682599764, 0.5555702330196022, 0.6343932841636455, 0.7071067811865476, 0.773010453362737, 0.8314696123025452, 0.881921264348355, 0.9238795325112867, 0.9569403357322088, 0.9807852804032304, 0.9951847266721969))
 
 
 @numba.njit(cache=True, error_model="numpy", inline='always')
 def _cycle_sincos(a, b):
-    """(sin, cos) of 2 pi a b, reduced in whole cycles: a b = p + e exactly (Dekker's
-    product, Numba's math has no fma), p - round(p) is exact, so the angle handed on is
-    2 pi ((p - round(p)) + e), within 2 u pi of the exact reduced angle for any a b."""
+    """(sin, cos) of 2 pi a b, reduced in whole cycles and 64ths of one, exactly: a b = p + e
+    (Dekker's product, Numba's math has no fma), u = p - rint(p), r = u - k/64, so the angle
+    2 pi (r + e), |.| <= pi/64, is within 2 u of the exact reduced one for any a b; Taylor's
+    polynomials there, then the angle sum with the table's 2 pi k/64 (< 3 u)."""
     p = a * b
     x = 134217729.0 * a  # 2^27 + 1: splits a and b into 26-bit halves
     a_hi = x - (x - a)
@@ -97,7 +107,18 @@ def _cycle_sincos(a, b):
     b_hi = x - (x - b)
     b_lo = b - b_hi
     e = ((a_hi * b_hi - p) + a_hi * b_lo + a_lo * b_hi) + a_lo * b_lo
-    return _sincos_reduced(TWO_PI * ((p - math.floor(p + 0.5)) + e))
+    # nearest integers by rint: floor(p + 0.5) rounds p + 0.5 first (up, for p just below
+    # 1/2), and the remainder is then a half cycle off exact
+    u = p - numpy.rint(p)
+    k = numpy.rint(64.0 * u)
+    y = TWO_PI * ((u - k * 0.015625) + e)
+    z = y * y
+    s = y + (y * z) * (CYCLE_S3 + z * (CYCLE_S5 + z * CYCLE_S7))
+    c = 1.0 + z * (-0.5 + z * (CYCLE_C4 + z * (CYCLE_C6 + z * CYCLE_C8)))
+    j = int(k) & 63
+    sin_k = CYCLE_SIN[j]
+    cos_k = CYCLE_COS[j]
+    return sin_k * c + cos_k * s, cos_k * c - sin_k * s
 
 
 @numba.njit(cache=True, error_model="numpy")

@@ -121,14 +121,16 @@ def test_failed_run_reports_its_failure_and_no_regime(tmp_path):
 
 
 def test_one_sample_after_the_transient_gives_no_locking_ratio(tmp_path):
-    """output_step 5 s with transient 9.5 s: one sample (t = 10 s) after the transient. The
+    """output_step 5 s with transient 8 s: one sample (t = 10 s) after the transient. The
     regime read off the samples used to say "bounded" for a spinning run; it now counts the
     crossings over the top on the solution itself, whatever the output grid, so the run is
-    spinning as at 1 ms; the locking ratio (a fit to the samples) is null with the reason."""
-    fine = json.loads(cli("run", "paper-spinning", "--set", "time.transient=9.5", "--out",
+    spinning as at 1 ms; the locking ratio (a fit to the samples) is null with the reason.
+    (paper-spinning is chaotic: the 8 s leave ~6 crossings, where a transient of 9.5 s left
+    one or two as the rounding of the rotor's phase moved the trajectory.)"""
+    fine = json.loads(cli("run", "paper-spinning", "--set", "time.transient=8.0", "--out",
                           str(tmp_path / "fine"), "--json").stdout)
     done = cli("run", "paper-spinning", "--set", "time.output_step=5", "--set",
-               "time.transient=9.5", "--out", str(tmp_path / "o"), "--json")
+               "time.transient=8.0", "--out", str(tmp_path / "o"), "--json")
     assert done.returncode == 0, done.stderr
     summary = json.loads(done.stdout)
     assert summary["regime"] == fine["regime"] == "spinning"

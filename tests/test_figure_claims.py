@@ -22,17 +22,28 @@ def locking_at(f):
     return locking.of_scene("paper-spinning", [f"effects.magnet.f={f!r}"])
 
 
-#: The settings the ledger's phase-diagram numbers were computed at (derive/figures.py).
-CLAIMS_SETTINGS = ["solver.rtol=1e-8", "solver.atol=1e-10", 'effects.magnet.drive_model="exact"',
-                   "sweep.settle=0.0"]
+#: The ledger's phase-diagram numbers are the tight reference's labels (rtol 1e-11, the
+#: exact drive, every point run through), with the points where the four references
+#: disagree (chaotic) counted apart (derive/figures.py): at rtol 1e-8 two of the 143 labels
+#: moved with the rounding of the rotor's phase.
+RUN_THROUGH = ['effects.magnet.drive_model="exact"', "sweep.settle=0.0"]
 
 
 @functools.cache
 def phase_diagram():
-    """The shipped paper-phase-diagram sweep (13 x 11 points) at the claims' settings."""
-    base = scene.load("paper-phase-diagram", CLAIMS_SETTINGS)
-    plan = sweep.plan("paper-phase-diagram", list(base.sweep["over"]), CLAIMS_SETTINGS)
-    return plan.keys, sweep.run(plan, progress=False).rows(), base
+    """The shipped paper-phase-diagram grid (13 x 11 points) at the four references: the
+    reference's rows of the points they agree on, the base scene, the chaotic count."""
+    base = scene.load("paper-phase-diagram", RUN_THROUGH)
+    over = list(base.sweep["over"])
+    runs = {name: sweep.run(sweep.plan("paper-phase-diagram", over, sets + RUN_THROUGH),
+                            progress=False)
+            for name, sets in locking.reference_settings().items()}
+    reference = runs.pop("reference")
+    chaotic = np.zeros(reference.regime.size, bool)
+    for other in runs.values():
+        chaotic |= other.regime != reference.regime
+    rows = [row for row, c in zip(reference.rows(), chaotic) if not c]
+    return reference.plan.keys, rows, base, int(np.count_nonzero(chaotic))
 
 
 def test_locking_ratio_of_the_bonnet_angle():
@@ -56,7 +67,7 @@ def test_locking_ratio_of_the_orientation_angle():
 
 
 def test_boundary_distance():
-    (d_key, f_key), rows, _ = phase_diagram()
+    (d_key, f_key), rows, _, _ = phase_diagram()
     ds = sorted({r[d_key] for r in rows})
     share = np.array([np.mean([r["regime"] == "spinning" for r in rows if r[d_key] == d])
                       for d in ds])
@@ -72,7 +83,8 @@ def test_boundary_distance():
 
 
 def test_spinning_points_and_the_principal_tongue():
-    (d_key, f_key), rows, base = phase_diagram()
+    (d_key, f_key), rows, base, chaotic = phase_diagram()
+    assert chaotic == figures.CHAOTIC_POINTS
     sheet, placement = base.sheet, engine.placement(base)
     counts = dict.fromkeys(("spinning", "in principal", "unstable", "bounded",
                             "bounded unstable"), 0)

@@ -45,9 +45,11 @@ def test_derive_imports_only_sympy_and_itself():
                 f"{path.name} imports {module}"
 
 
-def test_generated_kernels_import_only_math_and_numba():
+def test_generated_kernels_import_only_math_numba_and_numpy():
+    """numpy for constant tables only (the rotor phase's: Numba compiles a global array in
+    as a constant, loaded by index, where a tuple indexed at run time is a switch)."""
     for path in sorted((ROOT / "generated").glob("*.py")):
-        assert {m for m, _ in _imports(path)} <= {"math", "numba"}, path.name
+        assert {m for m, _ in _imports(path)} <= {"math", "numba", "numpy"}, path.name
 
 
 def test_emitted_integrators_import_numerics_and_their_system_only():

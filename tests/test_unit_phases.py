@@ -260,3 +260,28 @@ def test_dipole_torque_at_hard_points_against_mpmath(moment):
             err = abs(mpmath.mpf(got) - exact(*args))
             worst = max(worst, float(err / (scale(*args) * U)))
     assert worst <= 16, worst  # observed 1e-3 (normal); libm of a rounded 2 pi f t: 1.6e6
+
+
+def test_cycle_sincos_is_within_three_u():
+    """The rotor's sin, cos(2 pi f t) reduced in cycles and 64ths of one (derive/
+    unit_phases.py) within 3 u of sin, cos of the exact 2 pi f t of the same doubles: next to
+    each 64th of a cycle (where the table entry changes), next to whole cycles, at large t,
+    and spread."""
+    from enneper_sym.generated import magnet
+
+    rng = np.random.default_rng(5)
+    points = []
+    for f in (1.0, 4.0, 3.7, 5.99):
+        for k in [*range(-70, 130), *rng.integers(0, 10**9, 60)]:
+            t = float(k) / (64 * f)
+            points += [(f, t), (f, math.nextafter(t, 0)), (f, math.nextafter(t, math.inf)),
+                       (f, (k + 0.5) / (64 * f))]
+    points += [(float(f), float(t)) for f, t in zip(rng.uniform(0.1, 60, 2000),
+                                                     np.exp(rng.uniform(-30, 22, 2000)))]
+    mpmath.mp.dps = 40
+    worst = 0.0
+    for f, t in points:
+        s, c = magnet._cycle_sincos(f, t)
+        x = 2 * mpmath.pi * mpmath.mpf(f) * mpmath.mpf(t)
+        worst = max(worst, float(abs(s - mpmath.sin(x))) / U, float(abs(c - mpmath.cos(x))) / U)
+    assert worst <= 3, worst  # observed 1.5; the reduction it replaced: pi (below p = 1/2)

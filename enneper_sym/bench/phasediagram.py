@@ -2,11 +2,15 @@
 
 The d-f grid of ``paper-phase-diagram`` (N x N over its d and f ranges) swept by the sweep
 engine (in this process, its compiled loop on every core; compile excluded) at rtol 1e-4 ..
-1e-10 (atol = rtol / 100, the scene's ratio), with the exact and the tabulated drive (at
-the scene's drive_tolerance), each with every point run until its label is decided by its
-crossings (settle 0) and with the points that settle on a periodic orbit stopped there
-(``sweep.settle``, 1e-6 rad): the fraction of points whose regime label differs from a
-tight reference (rtol 1e-11, exact drive, settle 0), against wall time. Locking ratios (their n/m,
+1e-10 by decades and 3e-8 (the half decade where 99 % of the labels are first right; atol =
+rtol / 100, the scene's ratio), with the exact and the tabulated drive (at the scene's
+drive_tolerance), each with every point run until its label is decided by its crossings
+(settle 0) and with the points that settle on a periodic orbit stopped there
+(``sweep.settle``, 1e-6 and 1e-3 rad): the fraction of points whose regime label differs
+from a tight reference (rtol 1e-11, exact drive, settle 0), against wall time. The cheapest
+setting with 99 % right is ranked by its evaluations a point times its drive's median
+seconds an evaluation over the grid's rows: the wall time of one sweep swings by tens of
+percent on a shared machine, its evaluations not at all. Locking ratios (their n/m,
 denominator <= 8) the same way, on every other point of the grid in each direction (they
 need the whole run; a label stops at its second crossing).
 
@@ -28,11 +32,11 @@ from enneper_sym import analysis, locking, scene, sweep
 from enneper_sym.sweep_kernel import SETTLED
 
 SCENE = "paper-phase-diagram"
-RTOLS = (1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10)
-QUICK_RTOLS = (1e-6, 1e-8)
+RTOLS = (1e-4, 1e-5, 1e-6, 1e-7, 3e-8, 1e-8, 1e-9, 1e-10)
+QUICK_RTOLS = (1e-6, 3e-8)
 MODELS = ("exact", "tabulated")
-SETTLES = (0.0, 1e-6)  # rad (sweep.settle): off, and the setting measured for shipping
-QUICK_SETTLES = (1e-6,)
+SETTLES = (0.0, 1e-6, 1e-3)  # rad (sweep.settle): off, tight, and the one shipped
+QUICK_SETTLES = (1e-3,)
 #: What a user needs: this share of the non-chaotic labels right, within this wall time.
 AGREEMENT, SECONDS = 0.99, 10.0
 
@@ -114,8 +118,14 @@ def run(quick=False, log=print, n=None, rtols=None) -> dict:
                    model=scene_.effects["magnet"]["drive_model"],
                    drive_tolerance=scene_.effects["magnet"]["drive_tolerance"],
                    settle=scene_.sweep["settle"])
+    for model in MODELS:
+        mine = [r for r in rows if r["model"] == model]
+        per_evaluation = float(np.median([r["seconds"] / (r["nfev"] * r["points"])
+                                          for r in mine]))
+        for r in mine:
+            r["cost_s"] = r["nfev"] * r["points"] * per_evaluation
     ok = [r for r in rows if 1 - r["differ_share"] >= AGREEMENT]
-    choice = min(ok, key=lambda r: r["seconds"]) if ok else None
+    choice = min(ok, key=lambda r: r["cost_s"]) if ok else None
     return dict(grid=f"{n}x{n}", locking_grid=f"{lock_ref.size} points", rows=rows,
                 points=ref.size, chaotic=int(np.count_nonzero(chaotic)),
                 chaotic_tolerance=int(np.count_nonzero(by_tolerance)),
@@ -131,7 +141,7 @@ def plot(res, out) -> str:
     fig = figure(figsize=(10, 4.2))
     axes = fig.subplots(1, 2)
     for (model, settle), style in zip([(m, s) for m in MODELS for s in SETTLES],
-                                      ("o-", "o:", "s--", "s-.")):
+                                      ("o-", "o:", "o--", "s-", "s:", "s--")):
         sel = [r for r in res["rows"] if r["model"] == model and r["settle"] == settle]
         label = f"{model} drive" + (f", settle {settle:g}" if settle else "")
         axes[0].semilogy([r["seconds"] for r in sel],

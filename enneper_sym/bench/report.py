@@ -606,10 +606,12 @@ def _phasediagram_section(pd, png) -> list[str]:
              f"Locking ratios on {pd['locking_grid']}: {pd['locking_chaotic']} chaotic.", ""]
     if png:
         lines += [f"![{png}]({png})", ""]
-    lines += [_table(pd["rows"], ["model", "rtol", "settle", "seconds", "nfev", "settled",
+    lines += [_table(pd["rows"], ["model", "rtol", "settle", "seconds", "cost_s", "nfev",
+                                  "settled",
                                   "differ", "differ_share", "differ_strict_share", "failed",
                                   "locking_seconds", "locking_differ_share"],
-                     ["drive", "rtol", "settle (rad)", "wall (s)", "evaluations a point",
+                     ["drive", "rtol", "settle (rad)", "wall (s)", "ranked by (s)",
+                      "evaluations a point",
                       "points settled",
                       "labels differing (non-chaotic)", "share", "share, chaotic by "
                       "tolerance only", "failed", "locking: wall (s)",
@@ -618,7 +620,8 @@ def _phasediagram_section(pd, png) -> list[str]:
         lines.append(f"The cheapest setting with >= {100 * phasediagram.AGREEMENT:g} % of the "
                      f"non-chaotic labels right: rtol {choice['rtol']:g} with the "
                      f"{choice['model']} drive, settle {choice.get('settle', 0.0):g} rad "
-                     f"({choice['seconds']:.1f} s, "
+                     f"({choice['seconds']:.1f} s measured, {choice['cost_s']:.1f} s as "
+                     "ranked, "
                      f"{100 * (1 - choice['differ_share']):.2f} %).")
     else:
         lines.append(f"No measured setting has >= {100 * phasediagram.AGREEMENT:g} % of the "

@@ -2,7 +2,7 @@
 
 GENERATED FILE: DO NOT EDIT. Regenerate with `enneper-sym regenerate`.
 Template: enneper_sym/integrators/template.py, inlining enneper_sym/integrators/_core.py; see the template for the methods.
-Sources sha256: 5c222180b709b056 (enneper_sym/integrators/_core.py, enneper_sym/integrators/_tableaus.py, enneper_sym/integrators/template.py, generated/mathieu.py)
+Sources sha256: 766f15f7f5c05af7 (enneper_sym/integrators/_core.py, enneper_sym/integrators/_tableaus.py, enneper_sym/integrators/template.py, generated/mathieu.py)
 """
 
 
@@ -595,6 +595,16 @@ def _start(t0, y0, t1, h0, args, atol, rtol, max_step, order):
 
 
 @numba.njit(cache=True, error_model="numpy")
+def _power(err, q):
+    """err ** -q; by three square roots for q = 1/8 (DOP853's I controller): ~80 ns less a
+    step than a pow call (7 % of a sweep point of the two-state pendulum), within 2 ulp of
+    the exact power (pow: 1 ulp; a step size needs no more)."""
+    if q == 0.125:
+        return 1.0 / math.sqrt(math.sqrt(math.sqrt(err)))
+    return err ** (-q)
+
+
+@numba.njit(cache=True, error_model="numpy")
 def _next_step(err, hh, rejected, err_old, alpha, exponent, pi_beta):
     """The step-size controller: (accepted, next h, err_old) after a step hh with scaled
     error err (see the module doc)."""
@@ -602,14 +612,14 @@ def _next_step(err, hh, rejected, err_old, alpha, exponent, pi_beta):
         if err == 0.0:
             factor = MAX_FACTOR
         else:
-            factor = SAFETY * err ** (-alpha)
+            factor = SAFETY * _power(err, alpha)
             if pi_beta != 0.0:  # the plain I controller (the default) needs no second pow
                 factor *= err_old ** pi_beta
             factor = min(MAX_FACTOR, factor)
         if rejected:
             factor = min(1.0, factor)
         return True, hh * factor, max(err, 1e-4)
-    return False, hh * max(MIN_FACTOR, SAFETY * err ** (-exponent)), err_old
+    return False, hh * max(MIN_FACTOR, SAFETY * _power(err, exponent)), err_old
 
 
 @numba.njit(cache=True, error_model="numpy")
