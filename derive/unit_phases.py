@@ -129,7 +129,7 @@ def _cycle_sincos(a, b):
     b_lo = b - b_hi
     e = ((a_hi * b_hi - p) + a_hi * b_lo + a_lo * b_hi) + a_lo * b_lo
     # nearest integers by rint: floor(p + 0.5) rounds p + 0.5 first (up, for p just below
-    # 1/2), and the remainder is then a half cycle off exact
+    # 1/2), and the remainder is then 2^-54 of a cycle off exact
     u = p - numpy.rint(p)
     k = numpy.rint({steps:.1f} * u)
     y = TWO_PI * ((u - k * {step!r}) + e)

@@ -2,7 +2,7 @@
 
 GENERATED FILE: DO NOT EDIT. Regenerate with `enneper-sym regenerate`.
 Derivation: derive/geometry.py derive(order=2)
-Sources sha256: 6c070ff3fcd5b98d (derive/codegen.py, derive/geometry.py, derive/phases.py, derive/record.py, derive/unit_phases.py)
+Sources sha256: 749c4d56505b0153 (derive/codegen.py, derive/geometry.py, derive/phases.py, derive/record.py, derive/unit_phases.py)
 SymPy 1.14.0; CodegenConfig(cse=True, cancellation_free=True, fastmath=False, contract=True, error_model='numpy', unit_phases=('phi', 'theta'), cycle_phases=(), sqrt_powers=False, array_loops='parallel', parallel_min=16384, nonnegative=('r',))
 """
 

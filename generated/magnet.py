@@ -2,7 +2,7 @@
 
 GENERATED FILE: DO NOT EDIT. Regenerate with `enneper-sym regenerate`.
 Derivation: derive/magnet.py derive()
-Sources sha256: cd7963d551bb0d0a (derive/__init__.py, derive/codegen.py, derive/geometry.py, derive/magnet.py, derive/phases.py, derive/record.py, derive/unit_phases.py)
+Sources sha256: 02b67ebd4fd9ee06 (derive/__init__.py, derive/codegen.py, derive/geometry.py, derive/magnet.py, derive/phases.py, derive/record.py, derive/unit_phases.py)
 SymPy 1.14.0; CodegenConfig(cse=True, cancellation_free=True, fastmath=False, contract=False, error_model='numpy', unit_phases=('theta', 'phi_m', 'theta_bar'), cycle_phases=(('omega_D_t', 'f', 't'),), sqrt_powers=True, array_loops='plain', parallel_min=16384, nonnegative=())
 """
 
@@ -108,7 +108,7 @@ def _cycle_sincos(a, b):
     b_lo = b - b_hi
     e = ((a_hi * b_hi - p) + a_hi * b_lo + a_lo * b_hi) + a_lo * b_lo
     # nearest integers by rint: floor(p + 0.5) rounds p + 0.5 first (up, for p just below
-    # 1/2), and the remainder is then a half cycle off exact
+    # 1/2), and the remainder is then 2^-54 of a cycle off exact
     u = p - numpy.rint(p)
     k = numpy.rint(64.0 * u)
     y = TWO_PI * ((u - k * 0.015625) + e)
