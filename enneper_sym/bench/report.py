@@ -37,17 +37,25 @@ def machine() -> dict:
     import scipy
     import sympy
 
-    cpu = "unknown"
+    from llvmlite import binding
+
+    info = {}
     try:
         for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                cpu = line.split(":", 1)[1].strip()
-                break
+            key, _, value = line.partition(":")
+            info.setdefault(key.strip(), value.strip())
     except OSError:
         pass
     from enneper_sym import __version__ as ours
 
-    return {"nproc": os.cpu_count(), "cpu": cpu, "platform": platform.platform(),
+    # A virtual machine's model name is often only the vendor's ("AMD EPYC"): the core LLVM
+    # compiles for and the clock tell such machines apart (seen here: 2x apart in the time of
+    # a sweep's evaluation).
+    mhz = info.get("cpu MHz")
+    return {"nproc": os.cpu_count(), "cpu": info.get("model name", "unknown"),
+            "llvm cpu": binding.get_host_cpu_name(),
+            "clock": f"{float(mhz) / 1e3:.2f} GHz" if mhz else "unknown",
+            "platform": platform.platform(),
             "python": sys.version.split()[0], "numpy": numpy.__version__,
             "scipy": scipy.__version__, "sympy": sympy.__version__, "numba": numba.__version__,
             "numba SVML": bool(getattr(numba.config, "USING_SVML", False)),
