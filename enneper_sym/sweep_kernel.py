@@ -43,6 +43,8 @@ import math
 
 import numba
 import numpy as np
+from numba.core import types
+from numba.extending import overload
 
 from enneper_sym import integrators
 from enneper_sym.analysis import MIN_SAMPLES, least_squares_slope
@@ -57,24 +59,36 @@ SETTLED = 3
 SETTLE_LAGS = 8
 
 
-@numba.njit(cache=True, error_model="numpy")
 def _row(a, i):
-    """Row i of an effect's parameters, or None for an effect not called for (compiled
-    out, as in a single run)."""
-    if a is None:
-        return None
-    return a[i]
+    """Row i of an effect's parameters, or None for an effect not called for."""
 
 
-@numba.njit(cache=True, error_model="numpy")
+@overload(_row)
+def _row_typed(a, i):
+    # Chosen by type, not by an `is None` branch (Numba types that as Optional(array)):
+    # a point's effects then have the types of a single run's, so the sweep compiles the
+    # single run's integrators (shared through the cache) with the absent effects compiled
+    # out, not a copy of them that tests for None at every evaluation.
+    if isinstance(a, types.NoneType):
+        return lambda a, i: None
+    return lambda a, i: a[i]
+
+
 def _table(tables, table_start, table_of, f, i):
     """Point i's tabulated drive (its table, at its frequency), or None."""
-    if tables is None:
-        return None
-    j = table_of[i]
-    out = tables[table_start[j]:table_start[j + 1]].copy()
-    out[0] = f[i]
-    return out
+
+
+@overload(_table)
+def _table_typed(tables, table_start, table_of, f, i):
+    if isinstance(tables, types.NoneType):
+        return lambda tables, table_start, table_of, f, i: None
+
+    def table(tables, table_start, table_of, f, i):
+        j = table_of[i]
+        out = tables[table_start[j]:table_start[j + 1]].copy()
+        out[0] = f[i]
+        return out
+    return table
 
 
 @numba.njit(cache=True, error_model="numpy")

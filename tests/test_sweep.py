@@ -138,6 +138,26 @@ def test_the_sweep_engine_and_single_runs_agree_bit_for_bit(model):
     assert {r["regime"] for r in full.rows()} == {"spinning", "bounded"} or model != "exact"
 
 
+@pytest.mark.parametrize("model", ["exact", "tabulated"])
+def test_a_points_effects_have_the_types_of_a_single_runs(model, monkeypatch):
+    """The effects the compiled loop hands the integrators are typed as engine.effects_of's
+    for the scene (absent effects None, not Optional arrays): the sweep runs the single
+    run's specialization of the integrators, the absent effects compiled out."""
+    import numba
+
+    sets = SHORT + [f'effects.magnet.drive_model="{model}"']
+    plan = sweep.plan("paper-phase-diagram", OVER, sets)
+    inputs = []
+    monkeypatch.setitem(sweep_kernel.KERNELS, plan.method,
+                        lambda tab, points, setup, out_i, out_f: inputs.append((points, setup)))
+    sweep.integrate(plan, np.arange(plan.size))
+    sweep_kernel._inputs(0, *inputs[0])  # the compiled typing of a point's inputs
+    typed = {r.signature.return_type[1] for r in sweep_kernel._inputs.overloads.values()}
+    single = numba.typeof(engine.effects_of(scene.load("paper-phase-diagram", sets)))
+    assert single in typed
+    assert not any(isinstance(t, numba.types.Optional) for effects in typed for t in effects)
+
+
 def test_settled_points_keep_their_whole_runs_label():
     """sweep.settle: a label-only point stops once its samples at whole drive periods
     repeat (a periodic orbit); its regime and its crossings after the transient (capped at
