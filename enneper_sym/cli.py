@@ -300,7 +300,7 @@ def render(args) -> int:
 
     import numpy as np
 
-    from enneper_sym import engine, scene
+    from enneper_sym import engine, output, scene
     from enneper_sym import render as footage
 
     source = Path(args.source or scene.DEFAULT_SCENE)
@@ -358,7 +358,10 @@ def render(args) -> int:
     rings = args.mesh or (footage.TOP_RINGS if args.camera == "top" else footage.PERSPECTIVE_RINGS)
     view = footage.TopView(args.resolution, args.blur, args.noise, args.shading == "normal",
                            args.seed)
-    out = Path(args.out or f"out/{name}-{args.camera}")
+    try:  # before the frames: they are the long part
+        out = output.check_folder(Path(args.out or f"out/{name}-{args.camera}"))
+    except scene.SceneError as err:
+        return _refused(err)
     try:
         if shell is not None:
             film = footage.of_shell(name, t, shell["theta"], shell["positions"],
@@ -427,7 +430,7 @@ def fit(args) -> int:
     import json
 
     from enneper_sym import fit as fitting
-    from enneper_sym import scene
+    from enneper_sym import output, scene
 
     window = None
     if args.methods_window:
@@ -439,11 +442,11 @@ def fit(args) -> int:
             return _refused(f"--methods-window {args.methods_window}: expected START:STOP "
                             "in seconds, START < STOP")
     try:
+        out = output.check_folder(Path(args.out or f"out/{Path(args.trace).stem}-fit"))
         sc = scene.load(args.scene, args.set)
         result = fitting.fit(Path(args.trace), sc, args.angle, window)
     except (scene.SceneError, fitting.FitError) as err:
         return _refused(err)
-    out = Path(args.out or f"out/{Path(args.trace).stem}-fit")
     written = fitting.write(result, sc, out)
     summary = fitting.summary(result, sc)
     if args.json:
@@ -485,7 +488,7 @@ def bench(args) -> int:
                                    "only the --only parts: write it from a whole run"))
     try:
         out = output.check_folder(Path(args.out or ("out/bench-quick" if args.quick
-                                                    else "out/bench")))
+                                                    else "out/bench")), whole=False)
     except SceneError as err:
         return _refused(err)
     command = ("enneper-sym bench" + (" --quick" if args.quick else "") + f" --out {out}"

@@ -1,6 +1,8 @@
 """Writing results: every set of files is written to a temporary folder beside its
 destination and then swapped in whole, so that an interrupted or failed run leaves nothing
-half-written and no file of an older set behind."""
+half-written and no file of an older set behind. A folder is replaced whole only if it is
+empty or an earlier set (it holds MARK): never a folder of the user's own files, nor the
+current folder."""
 
 from __future__ import annotations
 
@@ -19,6 +21,8 @@ from .scene import SceneError
 
 # Rows of timeseries.csv converted to text at a time (the memory of the conversion).
 CSV_BLOCK = 16384
+# In every folder staged() writes: the next set written there may replace it whole.
+MARK = ".enneper-sym-output"
 
 
 def _nearest_existing(path: Path) -> Path:
@@ -37,15 +41,18 @@ def _probe(folder: Path) -> str | None:
         return err.strerror or str(err)
 
 
-def check_folder(directory: Path, flag: str = "--out") -> Path:
+def check_folder(directory: Path, flag: str = "--out", whole: bool = True) -> Path:
     """Refuse (SceneError naming the flag) an output folder that cannot be written, before
-    anything is computed: an existing file, a folder that is not writable, or a parent
-    where the staging folder cannot go (it is made beside the destination)."""
+    anything is computed: an existing file, a folder that is not writable, a parent where
+    the staging folder cannot go (it is made beside the destination), and for a set that
+    replaces its folder ``whole`` (:func:`staged`), a folder it may not replace."""
     directory = Path(directory)
     if directory.exists() and not directory.is_dir():
         raise SceneError(flag, str(directory), "is a file, not a folder")
     if directory.is_dir() and (why := _probe(directory)):
         raise SceneError(flag, str(directory), f"the folder is not writable ({why})")
+    if whole and (why := _not_replaceable(directory)):
+        raise SceneError(flag, str(directory), why)
     parent = _nearest_existing(directory.absolute().parent)
     if not parent.is_dir():
         raise SceneError(flag, str(directory), f"{parent} is a file, not a folder")
@@ -53,6 +60,24 @@ def check_folder(directory: Path, flag: str = "--out") -> Path:
         raise SceneError(flag, str(directory), f"cannot write in {parent}, where the output "
                          f"is staged before it is moved in ({why})")
     return directory
+
+
+def _not_replaceable(directory: Path) -> str | None:
+    """Why an existing folder may not be replaced whole by an output set, or None."""
+    if not directory.is_dir():
+        return None
+    here = Path.cwd().resolve()
+    if directory.resolve() in (here, *here.parents):
+        return ("is the current folder or holds it: an output set replaces its folder "
+                "whole; give it a folder of its own (e.g. --out out)")
+    if (directory / MARK).exists():
+        return None
+    foreign = sorted(p.name for p in directory.iterdir())
+    if not foreign:
+        return None
+    shown = ", ".join(foreign[:3]) + (f" and {len(foreign) - 3} more" if len(foreign) > 3 else "")
+    return (f"holds files enneper-sym did not write ({shown}): an output set replaces its "
+            "folder whole; give a new or empty folder")
 
 
 def check_figure(path: Path, flag: str = "--out") -> Path:
@@ -113,11 +138,15 @@ def staged(directory: Path):
     the old set is moved aside first, so a process that dies in between leaves it as
     ``.NAME.old-*`` beside the destination, never a mixture)."""
     directory = Path(directory)
+    if why := _not_replaceable(directory):
+        raise SceneError("output", str(directory), why)
     parent = directory.absolute().parent
     parent.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(dir=parent, prefix=f".{directory.name}."))
     try:
         yield tmp
+        (tmp / MARK).write_text("Written by enneper-sym; the next output written here "
+                                "replaces this folder whole.\n")
         os.chmod(tmp, 0o777 & ~_umask())  # as an ordinary new folder, not mkdtemp's 0700
         if not directory.exists():
             os.rename(tmp, directory)

@@ -65,8 +65,7 @@ def test_run_default_scene_writes_series_plot_and_summary(tmp_path):
     for key in ("regime", "locking_ratio", "final_theta", "max_abs_theta"):
         assert key in summary
     assert summary["regime"] == "bounded" and summary["scene"] == "paper-free-aged"
-    assert sorted(p.name for p in out.iterdir()) == [
-        "summary.json", "theta.png", "timeseries.csv", "timeseries.npz"]
+    assert sorted(p.name for p in out.iterdir()) == RUN_SET
     header = (out / "timeseries.csv").read_text().splitlines()[0].split(",")
     assert header == ["t", "theta", "omega", "orientation", "orientation_eccentricity",
                       "kinetic_energy", "elastic_energy"]
@@ -168,17 +167,40 @@ def test_unwritable_out_is_refused_before_computing(tmp_path, command, cases):
     assert afile.read_text() == "keep" and sorted(p.name for p in tmp_path.iterdir()) == ["afile"]
 
 
+RUN_SET = [".enneper-sym-output", "summary.json", "theta.png", "timeseries.csv",
+           "timeseries.npz"]
+
+
 def test_run_replaces_the_whole_output_set(tmp_path):
-    """A folder holding an older, different set (here mode-03.png left by `modes --count 8`
-    before `--count 2`): after the run only the run's own files are there."""
+    """A folder holding an older, different set (here as if mode-03.png were left by
+    `modes --count 8` before `--count 2`): after the run only the run's own files are
+    there; an empty folder is written into."""
     out = tmp_path / "out"
     out.mkdir()
+    assert cli("run", "--out", str(out), "--set", "time.duration=0.1").returncode == 0
     (out / "mode-03.png").write_text("stale")
     done = cli("run", "--out", str(out), "--set", "time.duration=0.1")
     assert done.returncode == 0, done.stderr
-    assert sorted(p.name for p in out.iterdir()) == [
-        "summary.json", "theta.png", "timeseries.csv", "timeseries.npz"]
+    assert sorted(p.name for p in out.iterdir()) == RUN_SET
     assert sorted(p.name for p in tmp_path.iterdir()) == ["out"]  # no staging left behind
+
+
+def test_a_folder_of_the_users_own_files_is_refused_and_kept(tmp_path):
+    """An output set replaces its folder whole, so a folder holding files enneper-sym did
+    not write, and the current folder, are refused before computing: exit 2, one line
+    naming --out, nothing touched."""
+    mine = tmp_path / "mine"
+    mine.mkdir()
+    (mine / "thesis.tex").write_text("keep")
+    for out, cwd, reason in [(str(mine), None, "holds files enneper-sym did not write "
+                              "(thesis.tex)"), (".", mine, "is the current folder")]:
+        done = subprocess.run(CLI + ["run", "--out", out], capture_output=True, text=True,
+                              timeout=600, cwd=cwd)
+        assert done.returncode == 2, done.stderr
+        assert done.stderr.startswith(f"enneper-sym: --out: {out}: {reason}")
+        assert len(done.stderr.strip().splitlines()) == 1
+        assert [(p.name, p.read_text()) for p in mine.iterdir()] == [("thesis.tex", "keep")]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["mine"]
 
 
 @pytest.mark.parametrize("args,flag,reason", [

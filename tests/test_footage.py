@@ -160,7 +160,7 @@ def test_fit_recovers_a_users_pendulum_csv(tmp_path, angle, capsys):
     assert abs(ls["f0_hz"] - 5.3) < 5 * ls["errors"]["f0_hz"]
     assert abs(ls["t_relax_s"] - 0.21) < 5 * ls["errors"]["t_relax_s"]
     assert sorted(p.name for p in out.iterdir()) == [
-        "fit.csv", "fit.png", "fitted-scene.toml", "summary.json"]
+        ".enneper-sym-output", "fit.csv", "fit.png", "fitted-scene.toml", "summary.json"]
     fitted = scene.load(str(out / "fitted-scene.toml"))
     assert fitted.sheet.natural_frequency == pytest.approx(ls["f0_hz"], rel=1e-10)
     assert fitted.sheet.relaxation_time == pytest.approx(ls["t_relax_s"], rel=1e-10)
@@ -178,8 +178,8 @@ def test_round_trip_free_decay_through_the_cli(tmp_path, capsys):
     assert cli.main(["render", "paper-free-aged", "--set", "time.duration=1", "--fps",
                      str(FPS), "--resolution", str(PIXELS), "--mesh", str(RINGS), "--out",
                      str(out), "--quiet"]) == 0
-    assert sorted(p.name for p in out.iterdir()) == ["footage.json", "footage.mp4",
-                                                     "truth.csv"]
+    assert sorted(p.name for p in out.iterdir()) == [".enneper-sym-output", "footage.json",
+                                                     "footage.mp4", "truth.csv"]
     trace = tmp_path / "trace.csv"
     assert cli.main(["track", str(out / "footage.mp4"), "--out", str(trace), "--quiet"]) == 0
     header = trace.read_text().splitlines()[0].split(",")

@@ -188,22 +188,32 @@ def test_a_local_folder_named_like_a_shipped_scene_does_not_shadow_it(tmp_path, 
 
 def test_staged_set_replaces_the_old_one_whole_or_not_at_all(tmp_path):
     """output.staged: the new set replaces the old as a whole (stale files gone); if the
-    writer dies midway the old set is untouched and no staging folder is left."""
+    writer dies midway the old set is untouched and no staging folder is left; a folder
+    that is not an earlier set is refused, its files kept."""
     from enneper_sym import output
 
     out = tmp_path / "set"
-    out.mkdir()
-    for name in ("mode-01.png", "mode-02.png", "mode-03.png"):
-        (out / name).write_text("old")
+    with output.staged(out) as tmp:
+        for name in ("mode-01.png", "mode-02.png", "mode-03.png"):
+            (tmp / name).write_text("old")
     with pytest.raises(RuntimeError):
         with output.staged(out) as tmp:
             (tmp / "mode-01.png").write_text("new")
             raise RuntimeError("killed midway")
-    assert sorted(p.read_text() for p in out.iterdir()) == ["old"] * 3
+    assert sorted(p.read_text() for p in out.glob("mode-*")) == ["old"] * 3
     with output.staged(out) as tmp:
         (tmp / "mode-01.png").write_text("new")
-    assert [(p.name, p.read_text()) for p in out.iterdir()] == [("mode-01.png", "new")]
+    assert sorted(p.name for p in out.iterdir()) == [output.MARK, "mode-01.png"]
+    assert (out / "mode-01.png").read_text() == "new"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["set"]
+    mine = tmp_path / "mine"
+    mine.mkdir()
+    (mine / "notes.txt").write_text("keep")
+    with pytest.raises(scene.SceneError, match=r"did not write \(notes.txt\)"):
+        with output.staged(mine) as tmp:
+            (tmp / "mode-01.png").write_text("new")
+    assert [(p.name, p.read_text()) for p in mine.iterdir()] == [("notes.txt", "keep")]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["mine", "set"]
 
 
 def test_units_without_a_usable_user_cache(tmp_path):
