@@ -16,6 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .output import mark
 from .scene import SceneError
 
 
@@ -75,6 +76,7 @@ class Store:
         if not resume and self.folder.exists():
             shutil.rmtree(self.folder)
         self.folder.mkdir(parents=True, exist_ok=True)
+        mark(self.folder.parent)  # the sweep's output folder, whose final set replaces it
         (self.folder / "manifest.json").write_text(json.dumps(
             {"digest": self.digest, "scene": self.plan.name, "over": self.plan.over,
              "chunks": self.plan.chunks, "points": self.plan.size}) + "\n")

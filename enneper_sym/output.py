@@ -80,6 +80,12 @@ def _not_replaceable(directory: Path) -> str | None:
             "folder whole; give a new or empty folder")
 
 
+def mark(directory: Path):
+    """Mark a folder as an output of enneper-sym's (staged() may replace it whole)."""
+    (Path(directory) / MARK).write_text("Written by enneper-sym; the next output written here "
+                                        "replaces this folder whole.\n")
+
+
 def check_figure(path: Path, flag: str = "--out") -> Path:
     """A figure's path: refused if it is a folder, its format is not one matplotlib writes,
     or its folder cannot be written."""
@@ -145,8 +151,7 @@ def staged(directory: Path):
     tmp = Path(tempfile.mkdtemp(dir=parent, prefix=f".{directory.name}."))
     try:
         yield tmp
-        (tmp / MARK).write_text("Written by enneper-sym; the next output written here "
-                                "replaces this folder whole.\n")
+        mark(tmp)
         os.chmod(tmp, 0o777 & ~_umask())  # as an ordinary new folder, not mkdtemp's 0700
         if not directory.exists():
             os.rename(tmp, directory)

@@ -15,7 +15,7 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from enneper_sym import analysis, cli, engine, scene, sweep, sweep_kernel
+from enneper_sym import analysis, cli, engine, output, scene, sweep, sweep_kernel
 from enneper_sym.scene import SceneError
 
 OVER = ["effects.magnet.d=4 cm:7 cm:2", "effects.magnet.f=1:6:2"]
@@ -354,6 +354,7 @@ def test_resume_refuses_the_chunks_of_another_sweep(capsys, tmp_path):
     out = tmp_path / "o"
     (out / "chunks").mkdir(parents=True)
     (out / "chunks" / "manifest.json").write_text(json.dumps({"digest": "another"}))
+    output.mark(out)  # as another sweep's store marks its output folder
     code, _, err = _main(capsys, "--over", OVER[0], "--resume", "--out", str(out),
                          *[a for s in SHORT for a in ("--set", s)])
     assert code == 2 and "--resume: " in err and "of another sweep" in err
