@@ -76,8 +76,8 @@ def _not_replaceable(directory: Path) -> str | None:
     if not foreign:
         return None
     shown = ", ".join(foreign[:3]) + (f" and {len(foreign) - 3} more" if len(foreign) > 3 else "")
-    return (f"holds files enneper-sym did not write ({shown}): an output set replaces its "
-            "folder whole; give a new or empty folder")
+    return (f"is not empty and not an earlier output (no {MARK}; it holds {shown}): an "
+            "output set replaces its folder whole, so give a new or empty folder")
 
 
 def mark(directory: Path):

@@ -192,8 +192,9 @@ def test_a_folder_of_the_users_own_files_is_refused_and_kept(tmp_path):
     mine = tmp_path / "mine"
     mine.mkdir()
     (mine / "thesis.tex").write_text("keep")
-    for out, cwd, reason in [(str(mine), None, "holds files enneper-sym did not write "
-                              "(thesis.tex)"), (".", mine, "is the current folder")]:
+    for out, cwd, reason in [(str(mine), None, "is not empty and not an earlier output "
+                              "(no .enneper-sym-output; it holds thesis.tex)"),
+                             (".", mine, "is the current folder")]:
         done = subprocess.run(CLI + ["run", "--out", out], capture_output=True, text=True,
                               timeout=600, cwd=cwd)
         assert done.returncode == 2, done.stderr

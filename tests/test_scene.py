@@ -209,7 +209,7 @@ def test_staged_set_replaces_the_old_one_whole_or_not_at_all(tmp_path):
     mine = tmp_path / "mine"
     mine.mkdir()
     (mine / "notes.txt").write_text("keep")
-    with pytest.raises(scene.SceneError, match=r"did not write \(notes.txt\)"):
+    with pytest.raises(scene.SceneError, match=r"not an earlier output .*it holds notes.txt\)"):
         with output.staged(mine) as tmp:
             (tmp / "mode-01.png").write_text("new")
     assert [(p.name, p.read_text()) for p in mine.iterdir()] == [("notes.txt", "keep")]
