@@ -11,6 +11,7 @@ from __future__ import annotations
 import math
 import os
 import re
+import sys
 import tomllib
 from dataclasses import dataclass, field
 from importlib import resources
@@ -45,6 +46,7 @@ class Field:
 
 
 Q = Field
+RTOL_MIN = 100 * sys.float_info.epsilon
 # The integrators' methods and aliases ("symplectic" is yoshida4), and "auto" (see engine).
 METHODS = ("auto", *integrators.METHODS, *integrators.ALIASES)
 
@@ -101,7 +103,10 @@ SCHEMA: dict[str, dict[str, Field]] = {
     },
     "solver": {
         "method": Q("choice", default="auto", choices=METHODS),
-        "rtol": Q("quantity", "", 1e-9, 0, 1, low_open=True, high_open=True),
+        # From 100 eps, as SciPy's solve_ivp: below it a step's rounding floors the error
+        # and a smaller rtol only costs steps (1e-20 with atol 1e-30: 7 million evaluations
+        # for what 1e-9 does in 3827).
+        "rtol": Q("quantity", "", 1e-9, RTOL_MIN, 1, high_open=True),
         "atol": Q("quantity", "", 1e-12, 0, None, low_open=True),
         "dt": Q("quantity", "s", None, 0, None, low_open=True),
         "max_steps": Q("int", "", 10_000_000, 1, None),

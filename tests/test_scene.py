@@ -1,6 +1,7 @@
 """Scenes: units, defaults, overrides, and every refusal with its file, key and reason."""
 
 import math
+import sys
 
 import pytest
 
@@ -89,6 +90,9 @@ REFUSALS = [
     ("fixed step without dt", BASE, ["solver.method='rk4'"], "solver.dt", "fixed-step"),
     ("unknown method", BASE, ["solver.method='euler'"], "solver.method", "not one of"),
     ("rtol out of range", BASE, ["solver.rtol=2"], "solver.rtol", "out of range"),
+    # below 100 eps a step's rounding floors the error: 1e-20 only costs steps
+    ("rtol below rounding", BASE, ["solver.rtol=1e-20"], "solver.rtol",
+     f"must be >= {100 * sys.float_info.epsilon:g}"),
     ("output step too long", BASE, ["time.output_step=5"], "time.output_step", "longer"),
     ("missing duration", BASE.replace('duration = "1 s"', ""), [], "time.duration",
      "required"),
