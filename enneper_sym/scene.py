@@ -364,6 +364,8 @@ def parse_override(text: str, source: str = "--set") -> tuple[list[str], Any]:
 
 def apply_overrides(raw: dict, overrides, source="--set") -> dict:
     raw = _deep_copy(raw)
+    if isinstance(overrides, str):  # one override, not its characters
+        overrides = [overrides]
     for text in overrides:
         path, value = parse_override(text, source)
         node = raw

@@ -44,6 +44,12 @@ def test_units_and_defaults(tmp_path):
     assert s.solver["method"] == "auto" and s.time["output_step"] == 1e-3
 
 
+def test_one_override_may_be_given_as_a_string():
+    one = scene.load("paper-free-aged", "time.duration=0.25")
+    assert one.time["duration"] == 0.25
+    assert one == scene.load("paper-free-aged", ["time.duration=0.25"])
+
+
 def test_overrides_are_validated_like_the_file(tmp_path):
     path = write(tmp_path, BASE)
     s = scene.load(path, ["sheet.aging=0.5", "effects.magnet.m1=0.2", "effects.magnet.m2=30",
