@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import difflib
 import importlib
+import inspect
 import multiprocessing
 import os
 import tempfile
@@ -41,7 +42,10 @@ def _run(name: str, keep: bool = False):
     module_name, kwargs = DERIVATIONS[name]
     start = time.perf_counter()
     module = importlib.import_module(f"{__package__}.{module_name}")
-    record = module.derive(**kwargs)
+    # Positionally, as the derivations that build on another call it (geometry's derive(1)
+    # in energy, magnet, ...): functools.cache keys derive(order=1) apart from derive(1),
+    # and the process would derive the same record twice.
+    record = module.derive(*inspect.signature(module.derive).bind(**kwargs).args)
     args = ", ".join(f"{k}={v!r}" for k, v in sorted(kwargs.items()))
     source = None
     if record.kernels:  # a derivation of claims alone emits no module

@@ -63,6 +63,15 @@ def test_header_names_source_versions_config_and_hash(geometry_files):
     assert "operations." in geometry_files["geometry_n1.py"]
 
 
+def test_a_derivation_others_build_on_is_derived_once_a_process(geometry_files):
+    """regenerate runs geometry_n1 as derive(order=1), and energy, dynamics, magnet call
+    derive(1): one record a process (functools.cache keys the two calls apart unless the
+    registry's keywords are bound to positions)."""
+    from enneper_sym.derive import geometry
+
+    assert build._run("geometry_n1", keep=True)[-1] is geometry.derive(1)
+
+
 def test_hash_follows_every_imported_derivation_module():
     """The transitive hash: editing a module the derivation imports changes the header."""
     sources = build.derivation_sources("mathieu")
