@@ -6,10 +6,9 @@ which `regenerate` wrote under whatever seed it had (byte-identical output acros
 Every kernel of every module is evaluated at random points against a lambdify of the
 record's expressions (SymPy's NumPy printer, stages as assignments in order), without CSE,
 the cancellation-free rewrite or the generator's printer: what the generator adds must not
-change the values beyond roundoff. tests/conftest.py sends the byte-identity test and the
-shell's kernel test to the worker of the shell tests (the shell's record comes from the
-former's run of every derivation); a worker running the other kernel tests derives just
-those.
+change the values beyond roundoff. tests/conftest.py sends this file to the worker of the
+shell tests, first: the kernel tests take their records from the byte-identity test's run of
+every derivation (derived once), and the shell's compiles the shell for the tests after it.
 """
 
 from __future__ import annotations
