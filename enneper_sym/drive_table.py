@@ -17,11 +17,15 @@ relative to the largest |Q|), measured with the compiled evaluator on CHECK_PER_
 equispaced angles per interval (at least CHECK_POINTS in all), is at most the tolerance.
 The error a table reports is that maximum. (A Fourier series in theta converges as fast,
 ~2.8x per harmonic here, but its evaluation costs one sine and cosine plus ~2.5 ns a
-harmonic, 80 ns for the ~23 harmonics of 1e-9; a polynomial piece costs ~15 ns.)
+harmonic, 80 ns for the ~23 harmonics of 1e-9; a polynomial piece costs ~12 ns.)
 
 Evaluation (:func:`tabulated_harmonics`, the pendulum's ``drive_table`` effect): the
 interval of theta (a power of two: a mask, whatever the turns), Horner's rule for both
-functions, then the generated ``torque_of_harmonics`` for the time dependence.
+functions, then the generated ``torque_of_harmonics`` for the time dependence. The degree is
+the compiled constant DEGREE (a table of another is refused, ``equation``), so the loops
+unroll, and M / (2 pi) is M times 1 / (2 pi) (the same double for M a power of two): a third
+of the time of the loops over a degree read from the table (12 ns against 36 ns an
+evaluation on a 2 GHz core), the same bits (the 100 x 100 phase diagram's every step count).
 
 Layout of a table array (the ``drive_table`` effect): ``(f, M, DEGREE, then for each
 interval i and each of Qc, Qs the coefficients c_0 .. c_DEGREE)`` (N m) with ``x = 2 (u -
@@ -42,6 +46,7 @@ from enneper_sym.generated import magnet_radial as _radial
 
 HEAD = 3  # f, M, degree
 DEGREE = 7
+_INV_TWO_PI = 1.0 / (2.0 * math.pi)
 MIN_INTERVALS = 8
 MAX_INTERVALS = 2**14
 CHECK_PER_INTERVAL = 64
@@ -86,17 +91,16 @@ class Table:
 @numba.njit(cache=True, error_model="numpy", _nrt=False, fastmath={"contract"})
 def tabulated_harmonics(theta, table):
     """(Qc, Qs) at theta from a table (layout in the module doc)."""
-    m = int(table[1])
-    n = int(table[2])
-    u = theta * (m / (2.0 * math.pi))
+    m = table[1]
+    u = theta * (m * _INV_TWO_PI)
     whole = math.floor(u)
     x = 2.0 * (u - whole) - 1.0
-    base = HEAD + (int(whole) & (m - 1)) * 2 * (n + 1)  # m is a power of two
-    q_cos = table[base + n]
-    q_sin = table[base + 2 * n + 1]
-    for k in range(n - 1, -1, -1):
+    base = HEAD + (int(whole) & (int(m) - 1)) * 2 * (DEGREE + 1)  # m is a power of two
+    q_cos = table[base + DEGREE]
+    q_sin = table[base + 2 * DEGREE + 1]
+    for k in range(DEGREE - 1, -1, -1):
         q_cos = q_cos * x + table[base + k]
-        q_sin = q_sin * x + table[base + n + 1 + k]
+        q_sin = q_sin * x + table[base + DEGREE + 1 + k]
     return q_cos, q_sin
 
 

@@ -48,6 +48,7 @@ import math
 import numba
 import numpy as np
 
+from enneper_sym.drive_table import DEGREE as TABLE_DEGREE
 from enneper_sym.drive_table import HEAD as TABLE_HEAD
 from enneper_sym.drive_table import table_size, tabulated_torque
 from enneper_sym.generated.dynamics import kinetic_energy, pendulum_rhs
@@ -131,8 +132,8 @@ def _as_params(name, value):
         raise ValueError(f"effect {name!r}: parameters must be a 1-D array, got shape {arr.shape}")
     if name == "drive_table":
         m, n = (arr[1], arr[2]) if arr.size >= TABLE_HEAD else (0.0, -1.0)
-        if not (m >= 1 and m == 2 ** round(math.log2(m)) and n >= 0 and n == round(n)
-                and arr.size == table_size(int(m), int(n))):
+        if not (m >= 1 and m == 2 ** round(math.log2(m)) and n == TABLE_DEGREE
+                and arr.size == table_size(int(m))):
             raise ValueError("effect 'drive_table': not a table (drive_table.build makes one)")
         if not np.all(np.isfinite(arr)):
             raise ValueError("effect 'drive_table': entries must be finite")

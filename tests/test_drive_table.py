@@ -104,6 +104,9 @@ def test_the_effect_in_the_equation_of_motion():
         equation.make_effects((inertia, k), drive=drive, drive_table=table.array)
     with pytest.raises(ValueError, match="not a table"):
         equation.make_effects((inertia, k), drive_table=table.array[:-1])
+    other_degree = np.r_[table.array[:2], 5.0, np.zeros(table.intervals * 2 * 6)]
+    with pytest.raises(ValueError, match="not a table"):  # evaluated at DEGREE only
+        equation.make_effects((inertia, k), drive_table=other_degree)
     assert any(str(sig[2]).endswith("none, array(float64, 1d, C))")
                for sig in equation.rhs.signatures)
 
