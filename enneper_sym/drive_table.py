@@ -56,8 +56,8 @@ CHECK_POINTS = 4096
 TOLERANCE_RANGE = (1e-13, 0.1)
 
 
-def table_size(intervals: int, degree: int = DEGREE) -> int:
-    return HEAD + intervals * 2 * (degree + 1)
+def table_size(intervals: int) -> int:
+    return HEAD + intervals * 2 * (DEGREE + 1)
 
 
 class TableError(ValueError):
