@@ -31,15 +31,12 @@ _OPERATORS = frozenset(id(v) for v in vars(operator).values() if callable(v))
 _installed = False
 
 
-def install() -> bool:
-    """Install both shortcuts (once per process); False if this Numba is not the one they
-    were read against."""
+def install() -> None:
+    """Install both shortcuts (once per process), on the Numba they were read against."""
     global _installed
     import numba
 
-    if numba.__version__ != NUMBA_VERSION:
-        return False
-    if not _installed:
+    if numba.__version__ == NUMBA_VERSION and not _installed:
         from numba.core.types import functions
         from numba.core.typing import npydecl
 
@@ -47,7 +44,6 @@ def install() -> bool:
             npydecl.NumpyRulesArrayOperator.generic)
         functions.BaseFunction.get_call_type = _remembered(functions.BaseFunction.get_call_type)
         _installed = True
-    return True
 
 
 def _scalars(args) -> bool:

@@ -145,14 +145,14 @@ def _interpolation(degree: int):
     return x, chebyshev.chebvander(x, degree), to_monomial
 
 
-def _pieces(p, moment, intervals, degree=DEGREE) -> np.ndarray:
-    """Monomial coefficients (intervals, 2, degree + 1) of the interpolants at the Chebyshev
-    points of the second kind of each interval."""
-    x, vander, to_monomial = _interpolation(degree)
+def _pieces(p, moment, intervals) -> np.ndarray:
+    """Monomial coefficients (intervals, 2, DEGREE + 1) of the interpolants at the Chebyshev
+    points of the second kind of each interval (the degree the evaluator is compiled for)."""
+    x, vander, to_monomial = _interpolation(DEGREE)
     theta = (np.arange(intervals)[:, None] + 0.5 * (x[None, :] + 1)) * (2 * np.pi / intervals)
-    values = exact_harmonics(theta.ravel(), p, moment).reshape(intervals, degree + 1, 2)
-    cheb = np.linalg.solve(vander, values.transpose(1, 0, 2).reshape(degree + 1, -1))
-    return (to_monomial @ cheb).reshape(degree + 1, intervals, 2).transpose(1, 2, 0)
+    values = exact_harmonics(theta.ravel(), p, moment).reshape(intervals, DEGREE + 1, 2)
+    cheb = np.linalg.solve(vander, values.transpose(1, 0, 2).reshape(DEGREE + 1, -1))
+    return (to_monomial @ cheb).reshape(DEGREE + 1, intervals, 2).transpose(1, 2, 0)
 
 
 def build(p, moment: str, tolerance: float) -> Table:
