@@ -167,6 +167,29 @@ def test_phase_diagram_and_drive_parts_on_a_tiny_grid(tmp_path, monkeypatch):
                                 phasediagram_png=phasediagram.plot(res, tmp_path), drive=dr))
     assert "## Phase diagram: what accuracy costs" in text and "## Tabulated drive" in text
     assert (tmp_path / "phasediagram.png").exists()
+    # the labels target is judged on the 100 x 100 grid only
+    shipped = dict(res["shipped"], rtol=1e-5, model="exact", settle=0.0)
+    row = next(r for r in res["rows"] if (r["model"], r["settle"]) == ("exact", 0.0))
+    for grid, verdict in (("4x4", "not judged on this grid"),
+                          ("100x100", "met" if row["differ_share"] <= 0.01 else "MISSED")):
+        text = report.markdown(dict(machine=report.machine(), quick=True,
+                                    phasediagram=dict(res, shipped=shipped, grid=grid)))
+        line = next(t for t in text.splitlines() if t.startswith("- phase-diagram labels"))
+        assert f"(target >= 99 % on 100x100: {verdict})" in line
+
+
+def test_quick_sweep_line_scales_the_integration_alone():
+    """A 20 x 20 sweep of 4.0 s wall whose integration took 0.3 s: 100 x 100 is
+    4.0 + 0.3 (10^4 / 400 - 1) = 11.2 s, not 4.0 x 25 = 100 s."""
+    sweep = dict(points=400, grid="20x20", seconds=4.0, runs=[4.0], returncode=0,
+                 per_point_ms=10.0, command="enneper-sym sweep paper-phase-diagram")
+    breakdown = dict(points=400, plan_s=0.02, load_s=0.1, run_s=0.3, cpu_s=0.6, write_s=0.3,
+                     nfev=13000.0, ns_per_rhs=110.0, threads=2, method="dop853", stopped=1,
+                     settled=2)
+    text = report.markdown(dict(machine=report.machine(), quick=True, sweep=sweep,
+                                sweep_breakdown=breakdown))
+    line = next(t for t in text.splitlines() if t.startswith("- `enneper-sym sweep"))
+    assert "scaled to 10^4 points: ~11.2 s" in line and "MISSED by ~1.2 s" in line
 
 
 def test_codegen_option_rows_emit_and_agree_with_the_shipped_module():

@@ -18,6 +18,8 @@ import numpy as np
 from enneper_sym.bench.workprecision import INTERPOLANTS, best_time, errors, numba_rhs
 
 SCIPY_METHODS = ("RK45", "DOP853", "LSODA", "Radau")
+#: --quick: without Radau (1.6 s a run on the free scene, 16 s with its repeats)
+QUICK_SCIPY_METHODS = SCIPY_METHODS[:3]
 OURS = {"RK45": "dopri5", "DOP853": "dop853"}
 #: The trajectory target's scenes at their shipped durations (paper-free-aged 2 s,
 #: paper-spinning 10 s); the spinning one is chaotic, so its errors are compared over the

@@ -21,7 +21,7 @@ import numpy as np
 from enneper_sym.bench.workprecision import best_time
 
 KERNELS = (("surface_rigid", 3), ("curvatures", 4), ("second_fundamental_form", 3))
-QUICK_KERNELS = KERNELS[:2]
+QUICK_KERNELS = KERNELS[:1]  # the one the unit phases change most (each compile ~2-5 s)
 #: (label, changes to the shipped CodegenConfig)
 OPTIONS = (
     ("shipped: unit phases, parallel spans", {}),

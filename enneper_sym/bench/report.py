@@ -81,7 +81,9 @@ def plot_workprecision(rows, out: Path, panels=WP_PANELS) -> list[str]:
 
     files = []
     for case in dict.fromkeys(r["case"] for r in rows):
+        # fixed margins: tight_layout's extra draw was ~40 % of a figure's 1.2 s (log axes)
         fig = figure(figsize=(11, 4.5))
+        fig.subplots_adjust(left=0.07, right=0.985, bottom=0.12, top=0.87, wspace=0.22)
         axes = fig.subplots(1, 2, sharey=False)
         mine = [r for r in rows if r["case"] == case]
         for solver in dict.fromkeys(r["solver"] for r in mine):
@@ -103,7 +105,6 @@ def plot_workprecision(rows, out: Path, panels=WP_PANELS) -> list[str]:
         axes[0].legend(fontsize=7)
         fig.suptitle(f"work-precision: {case}" + (f"  (refused/failed: {', '.join(failed)})"
                                                    if failed else ""), fontsize=10)
-        fig.tight_layout()
         name = "workprecision-" + re.sub(r"[^A-Za-z0-9_.-]+", "-", case).strip("-") + ".png"
         fig.savefig(out / name, dpi=110)
         files.append(name)
@@ -161,7 +162,7 @@ def run(out: Path, quick=False, log=print, command=None, parts=None, report=None
     started = time.perf_counter()
     res: dict = {"machine": machine(), "quick": quick, "command": command,
                  "load_before": os.getloadavg()}
-    repeats = 2 if quick else 3
+    repeats = 1 if quick else 3  # repeats after the first call, which counts too
     points = 2 * 10**5 if quick else 10**6
 
     def run_workprecision():
@@ -178,7 +179,9 @@ def run(out: Path, quick=False, log=print, command=None, parts=None, report=None
             TRAJECTORY_PANELS)
         c = workprecision.case("paper-free-aged")  # always the shipped 2 s
         theta_ref, _, _ = workprecision.reference(c)
-        res["alt"] = alternatives.measure(c, theta_ref, repeats=repeats + 2)
+        res["alt"] = alternatives.measure(
+            c, theta_ref, repeats=repeats + 2,
+            methods=alternatives.QUICK_SCIPY_METHODS if quick else alternatives.SCIPY_METHODS)
         ladder = {"dop853": [("rtol", 10.0 ** -k) for k in range(6, 13)],
                   "dopri5": [("rtol", 10.0 ** -k) for k in range(6, 13)]}
         res["alt_ours"] = workprecision.measure(c, theta_ref, methods=("dopri5", "dop853"),
@@ -288,19 +291,23 @@ def _targets(res) -> list[str]:
         lines.append(_trajectory_line(tr))
     sw = res.get("sweep")
     if sw:
-        extrap = sw["seconds"] * 10000 / sw["points"]
+        # the integration scales with the points, the rest (interpreter, imports, planning,
+        # writing) hardly: extrapolate the breakdown's integration alone
+        b = res.get("sweep_breakdown")
+        extrap = sw["seconds"] + (b["run_s"] * (10000 / sw["points"] - 1) if b else math.inf)
         runs = ", ".join(f"{t:.1f}" for t in sw["runs"])
         line = (f"- `{sw['command']}` (the shipped settings): {sw['seconds']:.1f} s wall for "
                 f"{sw['grid']} points, the best of runs of {runs} s "
                 f"({sw['per_point_ms']:.2f} ms/point")
         if sw["points"] != 10000:
-            line += f"; 100x100 extrapolated linearly: ~{extrap:.0f} s"
+            line += (f"; 100x100 extrapolated, its integration ({b['run_s']:.2f} s in one "
+                     f"process) scaled to 10^4 points: ~{extrap:.1f} s" if b else
+                     "; 100x100 not extrapolated (no breakdown)")
         total = sw["seconds"] if sw["points"] == 10000 else extrap
         line += (f"). Target 100x100 <= 10 s: "
                  f"{'met' if total <= 10 else f'MISSED by ~{total - 10:.1f} s'}"
                  + ("" if sw["returncode"] == 0 else f" (exit {sw['returncode']})") + ".")
         lines.append(line)
-        b = res.get("sweep_breakdown")
         if b:
             lines.append(
                 f"  Where its time goes (in one process, {b['threads']} threads, "
@@ -324,13 +331,15 @@ def _targets(res) -> list[str]:
                          "measured ladder.")
         else:
             share = 1 - row["differ_share"]
+            verdict = ("met" if share >= 0.99 else "MISSED") if pd["grid"] == "100x100" else \
+                "not judged on this grid"
             lines.append(
                 f"- phase-diagram labels at the shipped settings (rtol {shipped['rtol']:g}, "
                 f"{shipped['model']} drive, settle {shipped.get('settle', 0.0):g} rad), "
                 f"{pd['grid']}: {100 * share:.2f} % of the "
                 f"{pd['points'] - pd['chaotic']} non-chaotic points as the reference (rtol "
-                f"1e-11, exact) labels them (target >= 99 %: "
-                f"{'met' if share >= 0.99 else 'MISSED'}), in {row['seconds']:.1f} s of "
+                f"1e-11, exact) labels them (target >= 99 % on 100x100: {verdict}), in "
+                f"{row['seconds']:.1f} s of "
                 "sweep (in one process, compile excluded); see the phase-diagram section.")
     sh = res.get("shell")
     if sh:
@@ -439,8 +448,10 @@ def markdown(res) -> str:
              "# Benchmarks", ""]
     if res.get("quick"):
         parts += ["**These are `--quick` figures** (shortened scenes, fewer tolerances, "
-                  f"options and repeats, a {QUICK_SWEEP}x{QUICK_SWEEP} sweep extrapolated to "
-                  "100x100, the memory of two scenes, no cold regenerate). "
+                  "options and repeats, no Radau among the solve_ivp alternatives, a "
+                  f"{QUICK_SWEEP}x{QUICK_SWEEP} sweep with its integration extrapolated to "
+                  "100x100, a 12x12 phase diagram, the shell timed over a few steps and its "
+                  "accuracy at 5 rings, the memory of two scenes, no cold regenerate). "
                   "The full run is `enneper-sym bench --out DIR`.", ""]
     times = ", ".join(f"{k} {v:.0f} s" for k, v in res.get("part_seconds", {}).items())
     parts += [f"Produced by `{res.get('command') or 'enneper-sym bench'}` in "

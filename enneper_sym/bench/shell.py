@@ -7,7 +7,7 @@ its first ``QUICK_STEPS`` steps, the 1 s extrapolated linearly and said so); wal
 ``ShellDynamics.run`` in a process whose kernels are loaded (the statics, once per shell, and
 the observables apart). Accuracy: ``shell_dynamics.free_release`` from the same theta0 over
 0.6 s, the damped pendulum fitted to the Bonnet angle: its f0 and t_relax against the step
-(at 10 rings; 5, at 4 and 2 ms, with --quick), with the limit dt -> 0 by Richardson at
+(at 10 rings; 5, at 8 and 4 ms, with --quick), with the limit dt -> 0 by Richardson at
 order 2 from the two finest steps (an assumption: the orders say whether it holds) and the
 observed order from three consecutive steps (no limit assumed), and against the mesh (5, 10, 20
 rings; 5 alone with --quick) at ``DT``, beside the Bonnet mode's values extrapolated in the
@@ -35,8 +35,8 @@ RINGS = 20
 DT = 4e-3  # s, the target's step; what it costs in accuracy: the step table
 DURATION = 1.0  # s of simulated time, the target's
 TARGET_S = 60.0
-QUICK_STEPS = 10
-STEPS = (8e-3, 4e-3, 2e-3, 1e-3)  # s, the step study (--quick: 4 and 2 ms)
+QUICK_STEPS = 4
+STEPS = (8e-3, 4e-3, 2e-3, 1e-3)  # s, the step study (--quick: 8 and 4 ms)
 RELEASE = (math.pi / 2, 0.6)  # theta0 (rad, the scene's) and duration (s), accuracy runs
 SMALL_THETA0 = 0.3  # rad, the small-angle release
 
@@ -52,7 +52,7 @@ def timing(quick=False, log=print) -> dict:
     dynamics = sd.ShellDynamics(shell)
     q0 = sd.released(shell, sc.state["theta"], statics)
     v0 = np.zeros_like(q0)
-    dynamics.run(q0, v0, 2 * DT, dt=DT, t_eval=[2 * DT])  # kernels loaded, nothing timed
+    dynamics.run(q0, v0, DT, dt=DT, t_eval=[DT])  # kernels loaded, nothing timed
     steps = QUICK_STEPS if quick else round(DURATION / DT)
     log(f"  shell: {RINGS} rings, {dynamics.free.size} dofs, {steps} steps of {DT * 1e3:g} ms")
     begun = time.perf_counter()
@@ -87,7 +87,7 @@ def accuracy(quick=False, log=print) -> dict:
     sheet = scene.load("paper-free-aged").sheet
     rings = 5 if quick else 10
     by_step = []
-    for dt in STEPS[1:-1] if quick else STEPS:
+    for dt in STEPS[:2] if quick else STEPS:
         by_step.append(_release(sheet, rings, dt, log))
     fine, finer = by_step[-2], by_step[-1]
     ratio = fine["dt"] / finer["dt"]

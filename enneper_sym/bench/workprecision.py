@@ -5,8 +5,9 @@ sizes (fixed step); the error is measured against a reference computed independe
 (SciPy's own DOP853 implementation at rtol 1e-13, atol 1e-16, with the right-hand side
 evaluated through the compiled ``equation.rhs``), at the final time and as the maximum over
 the dense output ``t_eval``; the time is the minimum over repeated runs, the first call
-(Numba compile or cache load) timed and reported apart; a method that fails or refuses a
-case is a row with its status and message, never dropped. dopri5 and dop853 run with each
+(Numba compile or cache load) timed and reported apart (and among the runs: it is the
+minimum only if it compiled nothing); a method that fails or refuses a case is a row with
+its status and message, never dropped. dopri5 and dop853 run with each
 interpolant (``SaveAt(interpolant=...)``): their own continuous extension and the cubic
 Hermite one (no extra evaluations).
 """
@@ -25,8 +26,9 @@ from enneper_sym.integrators import ADAPTIVE, INTERPOLANTS, METHODS, SaveAt, sol
 
 TOLERANCES = tuple(10.0 ** -k for k in range(3, 13))           # 1e-3 .. 1e-12
 QUICK_TOLERANCES = (1e-3, 1e-5, 1e-7, 1e-9, 1e-11, 1e-12)
-#: SciPy's Radau, stepped from Python, takes seconds a run at tight tolerances.
-QUICK_RADAU_TOLERANCES = (1e-3, 1e-5, 1e-7)
+#: SciPy's Radau, stepped from Python, takes seconds a run at tight tolerances (at 1e-7,
+#: 2 s of the 2 s spinning case: 12 s of the quick bench with its repeats).
+QUICK_RADAU_TOLERANCES = (1e-3, 1e-5)
 STEPS_PER_PERIOD = (8, 16, 32, 64, 128, 256, 512, 1024, 2048, 4096)
 QUICK_STEPS_PER_PERIOD = (10, 30, 100, 300, 1000)
 #: The spinning trajectory is chaotic: over the shipped 10 s the reference at rtol 1e-13 and
@@ -116,11 +118,13 @@ def reference(c: Case, window=None):
 
 
 def best_time(fn, repeats, budget=np.inf):
-    """(first call s, min over repeats s, last result); stop repeating once over budget s."""
+    """(first call s, min over it and the repeats s, last result); stop repeating once over
+    budget s. A first call that compiles (or loads the cache) is never the minimum, one that
+    does not is a sample like the others."""
     start = time.perf_counter()
     result = fn()
     first = time.perf_counter() - start
-    best, spent = np.inf, 0.0
+    best, spent = first, 0.0
     for _ in range(repeats):
         start = time.perf_counter()
         result = fn()
