@@ -292,33 +292,31 @@ def _targets(res) -> list[str]:
     sw = res.get("sweep")
     if sw:
         # the integration scales with the points, the rest (interpreter, imports, planning,
-        # writing) hardly: extrapolate the breakdown's integration alone
-        b = res.get("sweep_breakdown")
-        extrap = sw["seconds"] + (b["run_s"] * (10000 / sw["points"] - 1) if b else math.inf)
+        # writing) hardly: extrapolate the breakdown's integration alone (the sweep part
+        # measures both)
+        b = res["sweep_breakdown"]
+        total = sw["seconds"] + b["run_s"] * (10000 / sw["points"] - 1)
         runs = ", ".join(f"{t:.1f}" for t in sw["runs"])
         line = (f"- `{sw['command']}` (the shipped settings): {sw['seconds']:.1f} s wall for "
                 f"{sw['grid']} points, the best of runs of {runs} s "
                 f"({sw['per_point_ms']:.2f} ms/point")
         if sw["points"] != 10000:
             line += (f"; 100x100 extrapolated, its integration ({b['run_s']:.2f} s in one "
-                     f"process) scaled to 10^4 points: ~{extrap:.1f} s" if b else
-                     "; 100x100 not extrapolated (no breakdown)")
-        total = sw["seconds"] if sw["points"] == 10000 else extrap
+                     f"process) scaled to 10^4 points: ~{total:.1f} s")
         line += (f"). Target 100x100 <= 10 s: "
                  f"{'met' if total <= 10 else f'MISSED by ~{total - 10:.1f} s'}"
                  + ("" if sw["returncode"] == 0 else f" (exit {sw['returncode']})") + ".")
         lines.append(line)
-        if b:
-            lines.append(
-                f"  Where its time goes (in one process, {b['threads']} threads, "
-                f"{b['points']} points, {b['method']}): planning (every axis value validated) "
-                f"{b['plan_s']:.2f} s, loading the compiled loop {b['load_s']:.2f} s, "
-                f"integration {b['run_s']:.2f} s wall ({b['cpu_s']:.2f} s of the threads; "
-                f"{b['nfev']:.0f} evaluations a point, {b['ns_per_rhs']:.0f} ns each with the "
-                f"loop's work; {b['stopped']} points stopped at their deciding crossing, "
-                f"{b.get('settled', 0)} settled on a periodic orbit), "
-                f"writing {b['write_s']:.2f} s; the rest of the command's wall time is the "
-                "interpreter and imports.")
+        lines.append(
+            f"  Where its time goes (in one process, {b['threads']} threads, "
+            f"{b['points']} points, {b['method']}): planning (every axis value validated) "
+            f"{b['plan_s']:.2f} s, loading the compiled loop {b['load_s']:.2f} s, "
+            f"integration {b['run_s']:.2f} s wall ({b['cpu_s']:.2f} s of the threads; "
+            f"{b['nfev']:.0f} evaluations a point, {b['ns_per_rhs']:.0f} ns each with the "
+            f"loop's work; {b['stopped']} points stopped at their deciding crossing, "
+            f"{b.get('settled', 0)} settled on a periodic orbit), "
+            f"writing {b['write_s']:.2f} s; the rest of the command's wall time is the "
+            "interpreter and imports.")
     pd = res.get("phasediagram")
     if pd:
         shipped = pd["shipped"]

@@ -119,8 +119,8 @@ def reference(c: Case, window=None):
 
 def best_time(fn, repeats, budget=np.inf):
     """(first call s, min over it and the repeats s, last result); stop repeating once over
-    budget s. A first call that compiles (or loads the cache) is never the minimum, one that
-    does not is a sample like the others."""
+    budget s. A first call that compiles (or loads the cache) is slower than the repeats, so
+    not their minimum; one that does not is a sample like the others."""
     start = time.perf_counter()
     result = fn()
     first = time.perf_counter() - start
