@@ -240,14 +240,35 @@ def _phase_arguments(kernel: Kernel, form, cycles) -> list[str]:
     itself kept where it also enters outside trig functions; then the cycle phases'."""
     free = set().union(*(e.free_symbols for e in form.expressions),
                        *(v.free_symbols for _, v in form.lines))
+    summed = {a for _, terms in form.sums for a, _ in terms}
     names = []
     for symbol in kernel.symbols:
         if symbol in form.angles:
             names += [str(symbol)] if symbol in free else []
             names += [str(x) for x in cos_sin(symbol)]
+        elif symbol in summed:
+            names += [str(symbol)] if symbol in free else []
         else:
             names.append(_identifier(symbol))
-    return names + [str(x) for w in cycles if w in form.angles for x in cos_sin(w)]
+    extra = [*(w for w in cycles if w in form.angles), *(w for w, _ in form.sums)]
+    return names + [str(x) for w in extra for x in cos_sin(w)]
+
+
+def _terms(form, angle, index: str) -> list[str] | None:
+    """A summed angle's two exact terms (k a, k a power of two) as printed; None if it is an
+    angle of its own."""
+    terms = dict(form.sums).get(angle)
+    if terms is None:
+        return None
+    sign = {1: "", -1: "-"}
+    return [f"{sign[k]}{a}{index}" if k in sign else f"{float(k)!r} * {a}{index}"
+            for a, k in terms]
+
+
+def _far(form, index: str) -> list[str]:
+    """What must be within SINCOS_LIMIT for the branch-free sincos: each angle read, or a
+    summed angle's rounded sum."""
+    return [" + ".join(_terms(form, a, index) or [f"{a}{index}"]) for a in form.angles]
 
 
 def _sincos_lines(form, cycles, indent: str, reduced: bool, index: str = "") -> list[str]:
@@ -255,9 +276,13 @@ def _sincos_lines(form, cycles, indent: str, reduced: bool, index: str = "") -> 
     lines = []
     for angle in form.angles:
         cos, sin = cos_sin(angle)
+        terms = _terms(form, angle, index)
         if angle in cycles:
             a, b = cycles[angle]
             lines.append(f"{indent}{sin}, {cos} = _cycle_sincos({a}, {b})")
+        elif terms:
+            sums = "_sincos_sum_reduced" if reduced else "_sincos_sum"
+            lines.append(f"{indent}{sin}, {cos} = {sums}({', '.join(terms)})")
         else:
             lines.append(f"{indent}{sin}, {cos} = {call}({angle}{index})")
     return lines
@@ -265,7 +290,7 @@ def _sincos_lines(form, cycles, indent: str, reduced: bool, index: str = "") -> 
 
 def kernel_source(kernel: Kernel, printer: NumbaPrinter, config: CodegenConfig = DEFAULT):
     """(source of the scalar kernel and of its array loop if ``kernel.array``, (whether it
-    calls the unit phases' sincos, whether it calls the cycle phases')))."""
+    calls the unit phases' sincos, the cycle phases', the sincos of a sum))."""
     for symbol in kernel.symbols:
         _identifier(symbol)
     args = _signature(kernel)
@@ -348,7 +373,7 @@ def kernel_source(kernel: Kernel, printer: NumbaPrinter, config: CodegenConfig =
                                         [a for a in config.nonnegative
                                          if a in _per_point(kernel, args)])
     cycled = form is not None and any(w in form.angles for w in cycles)
-    return "\n".join(lines), (form is not None, cycled)
+    return "\n".join(lines), (form is not None, cycled, bool(form is not None and form.sums))
 
 
 def _per_point(kernel: Kernel, args: list[str]) -> list[str]:
@@ -413,7 +438,7 @@ def _span_loops(kernel: Kernel, args: list[str], width: int, config: CodegenConf
     """
     points = _per_point(kernel, args)
     span = f"_{kernel.name}_span"
-    far = "(not abs({0}[i]) <= SINCOS_LIMIT)"
+    far = "(not abs({0}) <= SINCOS_LIMIT)"
     negative = [a for a in config.nonnegative if a in points]
     # what a span counts: far points (with unit phases), negative ones (nonnegative)
     counts = (["far"] if form else []) + (["negative"] if negative else [])
@@ -439,7 +464,7 @@ def _span_loops(kernel: Kernel, args: list[str], width: int, config: CodegenConf
     else:
         lines.append(f"        out[i] = {call}")
     if form:
-        lines.append("        far += " + " | ".join(far.format(a) for a in form.angles))
+        lines.append("        far += " + " | ".join(far.format(a) for a in _far(form, "[i]")))
     if negative:
         lines.append("        negative += " + " | ".join(f"({a}[i] < 0.0)" for a in negative))
     if counts:
@@ -474,7 +499,7 @@ def _span_loops(kernel: Kernel, args: list[str], width: int, config: CodegenConf
     else:
         lines.append(f"    {assign}{run}")
     if form:
-        inside = " and ".join(f"abs({a}[i]) <= SINCOS_LIMIT" for a in form.angles)
+        inside = " and ".join(f"abs({a}) <= SINCOS_LIMIT" for a in _far(form, "[i]"))
         lines += ["    if far:", "        for i in range(n):", f"            if not ({inside}):"]
         lines += _store(f"{kernel.name}({_indexed(kernel, args)})", width, " " * 16)
     if negative:
@@ -523,11 +548,12 @@ def module_source(derivation: Derivation, origin: str, sources: dict[str, str],
     if config.array_loops == "parallel" and any(k.array for k in derivation.kernels):
         constants += [f"PARALLEL_MIN = {config.parallel_min}",
                       f"PARALLEL_SPAN = {max(1, config.parallel_min // 2)}  # points per task"]
-    if any(cycles for _, (_, cycles) in emitted):
+    if any(cycles for _, (_, cycles, _) in emitted):
         body.insert(0, cycle_sincos_source(config.decorator(inline=True)))
         header.append("import numpy")  # the cycle table: a constant array to Numba
-    if any(phases for _, (phases, _) in emitted):
-        body.insert(0, sincos_source(config.decorator(), config.decorator(inline=True)))
+    if any(phases for _, (phases, _, _) in emitted):
+        sums = any(summed for _, (_, _, summed) in emitted)
+        body.insert(0, sincos_source(config.decorator(), config.decorator(inline=True), sums))
     head = "\n".join(header)
     if constants:
         head += "\n\n" + "\n".join(constants)

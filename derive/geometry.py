@@ -371,7 +371,8 @@ def derive(order: int = 1) -> Derivation:
     d = Derivation(
         name=f"geometry_n{order}",
         title=f"Enneper associate family of order n = {order} and its constrained motion",
-        # one sincos of phi and of theta per point, vectorized array loops on every core
+        # one sincos of phi and of theta per point (or of one exact sum), vectorized array
+        # loops on every core
         codegen=dict(unit_phases=("phi", "theta"), array_loops="parallel", contract=True,
                      nonnegative=("r",)),
     )

@@ -25,6 +25,18 @@ forms, < 1 ulp on ``[-pi/4, pi/4]`` with the reduction's tail). It holds for
 ``|x| <= SINCOS_LIMIT = 2^20`` (the multiples of pi/2 are then exact products); the array
 loops count the points beyond, or not finite, and recompute them through ``math.sin``.
 
+Sums. Where every combination a kernel needs is a multiple of one, ``g . angles`` with
+coefficients +-powers of two (the normal's ``phi + theta``, the second form's
+``2 phi + theta``), :func:`unit_phase_form` makes that sum the kernel's one angle: a single
+sincos per point instead of one per angle. The sum is taken exactly: the products by powers
+of two are exact and Knuth's TwoSum gives ``x + y = s + e``; ``s`` is reduced by pi/2 as
+above, ``e`` is added exactly to the reduced head (``h + l``) and the reduced tail to ``l``,
+so the kernels see the reduced angle of the exact sum to about ``2^-106 |s|`` plus the
+reduction's own error: within one ulp of the result (tests/test_unit_phases.py: 0.71 ulp),
+also next to multiples of pi/2 where ``s`` and ``e`` cancel (``e`` added to the reduced
+tail instead is rounded at ``|e| u``: 113 ulp of such a result). Beyond SINCOS_LIMIT the
+head goes to libm and the tail enters by the angle sum with its own sincos.
+
 Cycle phases. A phase ``2 pi a b`` of two arguments (a rotor's ``2 pi f t``) is reduced in
 whole cycles and then in 64ths of a cycle, both exactly, and needs no reduction by pi/2:
 ``a b = p + e`` exactly (Dekker's two-product), ``u = p - rint(p)`` and ``r = u - k/64``
@@ -67,8 +79,8 @@ _CONSTANTS = (
 )
 
 _SINCOS_BODY = '''
-def _sincos_reduced(x):
-    """(sin x, cos x) for |x| <= SINCOS_LIMIT, branch-free (LLVM vectorizes it); < 1 ulp."""
+def _reduce_pio2(x):
+    """x = fn pi/2 + y0 + y1 for |x| <= SINCOS_LIMIT, branch-free: (fn, y0, y1)."""
     fn = math.floor(x * INVPIO2 + 0.5)
     t = x - fn * PIO2_1
     w = fn * PIO2_2
@@ -84,7 +96,12 @@ def _sincos_reduced(x):
     r = r3 if deep else r
     w = w3 if deep else w
     y0 = y3 if deep else y0
-    y1 = (r - y0) - w
+    return fn, y0, (r - y0) - w
+
+
+{inline}
+def _sincos_pio2(fn, y0, y1):
+    """(sin, cos) of fn pi/2 + y0 + y1, |y0| <= pi/4 and |y1| <= ulp(y0)/2: fdlibm's kernels."""
     z = y0 * y0
     zz = z * z
     v = z * y0
@@ -103,12 +120,52 @@ def _sincos_reduced(x):
     return sin_x, cos_x
 
 
+{inline}
+def _sincos_reduced(x):
+    """(sin x, cos x) for |x| <= SINCOS_LIMIT, branch-free (LLVM vectorizes it); < 1 ulp."""
+    fn, y0, y1 = _reduce_pio2(x)
+    return _sincos_pio2(fn, y0, y1)
+
+
 {plain}
 def _sincos(x):
     """(sin x, cos x) for every x: _sincos_reduced within SINCOS_LIMIT, libm beyond."""
     if abs(x) <= SINCOS_LIMIT:
         return _sincos_reduced(x)
     return math.sin(x), math.cos(x)'''
+
+_SUM_BODY = '''
+{inline}
+def _two_sum(x, y):
+    """x + y = s + e exactly (Knuth's TwoSum)."""
+    s = x + y
+    b = s - x
+    return s, (x - (s - b)) + (y - b)
+
+
+{inline}
+def _sincos_sum_reduced(x, y):
+    """(sin, cos) of the exact x + y for |x + y| <= SINCOS_LIMIT, branch-free: its rounded
+    head s reduced by pi/2, then the tail e added exactly to the reduced head (near a multiple
+    of pi/2 the two cancel: e added to the reduced tail instead would be rounded at |e| u,
+    far more than the result's ulp) and the sum renormalized."""
+    s, e = _two_sum(x, y)
+    fn, y0, y1 = _reduce_pio2(s)
+    h, l = _two_sum(y0, e)
+    y0, y1 = _two_sum(h, l + y1)
+    return _sincos_pio2(fn, y0, y1)
+
+
+{plain}
+def _sincos_sum(x, y):
+    """(sin, cos) of the exact x + y for every x, y: _sincos_sum_reduced within SINCOS_LIMIT;
+    beyond, libm's of the head and the angle sum with the tail's."""
+    s, e = _two_sum(x, y)
+    if abs(s) <= SINCOS_LIMIT:
+        return _sincos_sum_reduced(x, y)
+    sin_e, cos_e = _sincos(e)
+    sin_s, cos_s = math.sin(s), math.cos(s)
+    return sin_s * cos_e + cos_s * sin_e, cos_s * cos_e - sin_s * sin_e'''
 
 
 #: The cycle is cut in this many steps (a power of two: the remainder r is exact).
@@ -163,11 +220,13 @@ def cycle_sincos_source(inline: str) -> str:
     return "\n".join(constants) + "\n\n\n" + inline + body
 
 
-def sincos_source(plain: str, inline: str) -> str:
-    """The constants and the two sincos functions, under the given decorators."""
+def sincos_source(plain: str, inline: str, sums: bool = False) -> str:
+    """The constants and the sincos functions, under the given decorators; with ``sums``,
+    also the sincos of an exact sum of two doubles."""
     lines = [f"SINCOS_LIMIT = {SINCOS_LIMIT!r}"]
     lines += [f"{name} = {float.fromhex(value)!r}" for name, value in _CONSTANTS]
-    return "\n".join(lines) + "\n\n\n" + inline + _SINCOS_BODY.format(plain=plain)
+    body = _SINCOS_BODY + ("\n\n" + _SUM_BODY if sums else "")
+    return "\n".join(lines) + "\n\n\n" + inline + body.format(plain=plain, inline=inline)
 
 
 def cos_sin(angle) -> tuple[sp.Symbol, sp.Symbol]:
@@ -190,10 +249,35 @@ def combination(arg, angles) -> tuple[int, ...] | None:
 
 
 def _name(combo, angles) -> str:
-    """3 phi - theta -> '3phi_mtheta'."""
-    parts = [("m" if k < 0 else "") + (str(abs(k)) if abs(k) != 1 else "") + str(a)
+    """3 phi - theta -> '3phi_mtheta' (and 2 x '2phi_theta' -> '2x2phi_theta')."""
+    parts = [("m" if k < 0 else "") + (str(abs(k)) if abs(k) != 1 else "")
+             + ("x" if abs(k) != 1 and str(a)[0].isdigit() else "") + str(a)
              for k, a in zip(combo, angles) if k]
     return "_".join(parts)
+
+
+def _power_of_two(k: int) -> bool:
+    return k != 0 and abs(k) & (abs(k) - 1) == 0
+
+
+def common_sum(combos) -> tuple[int, ...] | None:
+    """The combination g of two angles, coefficients +-powers of two (so g . angles is an
+    exact sum of two doubles), of which every combination in ``combos`` is a multiple; None
+    if there is none, or if g is one angle (its own phase serves)."""
+    combos = {c for c in combos if any(c)}
+    if not combos:
+        return None
+    first = next(iter(combos))
+    divisor = math.gcd(*first)
+    g = tuple(k // divisor for k in first)
+    g = g if next(k for k in g if k) > 0 else tuple(-k for k in g)
+    if sum(k != 0 for k in g) != 2 or not all(_power_of_two(k) for k in g if k):
+        return None
+    for c in combos:  # parallel to g: c = m g with m an integer
+        m = next(ck // gk for ck, gk in zip(c, g) if gk)
+        if tuple(m * k for k in g) != c:
+            return None
+    return g
 
 
 @dataclass(frozen=True)
@@ -203,6 +287,8 @@ class PhaseForm:
     angles: tuple[sp.Symbol, ...]  # the angles whose (cos, sin) the expressions need
     lines: tuple[tuple[sp.Symbol, sp.Expr], ...]  # powers and products, in order
     expressions: tuple[sp.Expr, ...]
+    # an angle of ``angles`` that is a sum of two: {its symbol: ((angle, coefficient), x2)}
+    sums: tuple[tuple[sp.Symbol, tuple[tuple[sp.Symbol, int], ...]], ...] = ()
 
 
 class _Builder:
@@ -240,17 +326,27 @@ def unit_phase_form(expressions, angles) -> PhaseForm:
     """Replace every sin/cos of an integer combination of ``angles`` by a phase component.
 
     Other trig functions (e.g. a half angle) are left as they are. Only the powers and
-    products something uses are kept.
+    products something uses are kept. Where every combination is a multiple of one sum
+    (:func:`common_sum`), that sum is the one angle (``form.sums`` says of what).
     """
     angles = tuple(angles)
-    builder = _Builder(angles)
     expressions = [sp.sympify(e) for e in expressions]
     atoms = set().union(*(e.atoms(sp.sin, sp.cos) for e in expressions))
+    combos = {atom: combination(atom.args[0], angles)
+              for atom in sorted(atoms, key=sp.default_sort_key)}
+    combos = {atom: combo for atom, combo in combos.items() if combo is not None and any(combo)}
+    g = common_sum(combos.values())
+    sums = ()
+    if g is not None:  # one sincos of the sum, its multiples as powers of its phase
+        summed = sp.Symbol(_name(g, angles), real=True)
+        sums = ((summed, tuple((a, k) for a, k in zip(angles, g) if k)),)
+        builder = _Builder((summed,))
+        at = next(j for j, k in enumerate(g) if k)
+        combos = {atom: (combo[at] // g[at],) for atom, combo in combos.items()}
+    else:
+        builder = _Builder(angles)
     mapping = {}
-    for atom in sorted(atoms, key=sp.default_sort_key):
-        combo = combination(atom.args[0], angles)
-        if combo is None:
-            continue
+    for atom, combo in combos.items():
         sign = 1 if next(k for k in combo if k) > 0 else -1
         c, s = builder.unit(tuple(sign * k for k in combo))
         mapping[atom] = c if isinstance(atom, sp.cos) else sign * s
@@ -261,5 +357,6 @@ def unit_phase_form(expressions, angles) -> PhaseForm:
         if symbol in needed:
             kept.append((symbol, value))
             needed |= value.free_symbols
-    used = tuple(a for a in angles if set(cos_sin(a)) & needed)
-    return PhaseForm(used, tuple(reversed(kept)), replaced)
+    used = tuple(a for a in builder.angles if set(cos_sin(a)) & needed)
+    return PhaseForm(used, tuple(reversed(kept)), replaced,
+                     tuple(entry for entry in sums if entry[0] in used))

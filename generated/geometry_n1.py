@@ -2,7 +2,7 @@
 
 GENERATED FILE: DO NOT EDIT. Regenerate with `enneper-sym regenerate`.
 Derivation: derive/geometry.py derive(order=1)
-Sources sha256: 749c4d56505b0153 (derive/codegen.py, derive/geometry.py, derive/phases.py, derive/record.py, derive/unit_phases.py)
+Sources sha256: 74c388eda116613c (derive/codegen.py, derive/geometry.py, derive/phases.py, derive/record.py, derive/unit_phases.py)
 SymPy 1.14.0; CodegenConfig(cse=True, cancellation_free=True, fastmath=False, contract=True, error_model='numpy', unit_phases=('phi', 'theta'), cycle_phases=(), sqrt_powers=False, array_loops='parallel', parallel_min=16384, nonnegative=('r',))
 """
 
@@ -36,8 +36,8 @@ C6 = -1.1359647557788195e-11
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath={"contract"}, inline='always')
-def _sincos_reduced(x):
-    """(sin x, cos x) for |x| <= SINCOS_LIMIT, branch-free (LLVM vectorizes it); < 1 ulp."""
+def _reduce_pio2(x):
+    """x = fn pi/2 + y0 + y1 for |x| <= SINCOS_LIMIT, branch-free: (fn, y0, y1)."""
     fn = math.floor(x * INVPIO2 + 0.5)
     t = x - fn * PIO2_1
     w = fn * PIO2_2
@@ -53,7 +53,12 @@ def _sincos_reduced(x):
     r = r3 if deep else r
     w = w3 if deep else w
     y0 = y3 if deep else y0
-    y1 = (r - y0) - w
+    return fn, y0, (r - y0) - w
+
+
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract"}, inline='always')
+def _sincos_pio2(fn, y0, y1):
+    """(sin, cos) of fn pi/2 + y0 + y1, |y0| <= pi/4 and |y1| <= ulp(y0)/2: fdlibm's kernels."""
     z = y0 * y0
     zz = z * z
     v = z * y0
@@ -72,12 +77,52 @@ def _sincos_reduced(x):
     return sin_x, cos_x
 
 
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract"}, inline='always')
+def _sincos_reduced(x):
+    """(sin x, cos x) for |x| <= SINCOS_LIMIT, branch-free (LLVM vectorizes it); < 1 ulp."""
+    fn, y0, y1 = _reduce_pio2(x)
+    return _sincos_pio2(fn, y0, y1)
+
+
 @numba.njit(cache=True, error_model="numpy", fastmath={"contract"})
 def _sincos(x):
     """(sin x, cos x) for every x: _sincos_reduced within SINCOS_LIMIT, libm beyond."""
     if abs(x) <= SINCOS_LIMIT:
         return _sincos_reduced(x)
     return math.sin(x), math.cos(x)
+
+
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract"}, inline='always')
+def _two_sum(x, y):
+    """x + y = s + e exactly (Knuth's TwoSum)."""
+    s = x + y
+    b = s - x
+    return s, (x - (s - b)) + (y - b)
+
+
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract"}, inline='always')
+def _sincos_sum_reduced(x, y):
+    """(sin, cos) of the exact x + y for |x + y| <= SINCOS_LIMIT, branch-free: its rounded
+    head s reduced by pi/2, then the tail e added exactly to the reduced head (near a multiple
+    of pi/2 the two cancel: e added to the reduced tail instead would be rounded at |e| u,
+    far more than the result's ulp) and the sum renormalized."""
+    s, e = _two_sum(x, y)
+    fn, y0, y1 = _reduce_pio2(s)
+    h, l = _two_sum(y0, e)
+    y0, y1 = _two_sum(h, l + y1)
+    return _sincos_pio2(fn, y0, y1)
+
+
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract"})
+def _sincos_sum(x, y):
+    """(sin, cos) of the exact x + y for every x, y: _sincos_sum_reduced within SINCOS_LIMIT;
+    beyond, libm's of the head and the angle sum with the tail's."""
+    s, e = _two_sum(x, y)
+    if abs(s) <= SINCOS_LIMIT:
+        return _sincos_sum_reduced(x, y)
+    sin_e, cos_e = _sincos(e)
+    sin_s, cos_s = math.sin(s), math.cos(s)
+    return sin_s * cos_e + cos_s * sin_e, cos_s * cos_e - sin_s * sin_e
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath={"contract"}, inline='always')
@@ -274,10 +319,8 @@ def unit_normal_bare_array(r, phi, theta, c, R, out):
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath={"contract"}, inline='always')
-def _unit_normal_rigid_phases(r, cos_phi, sin_phi, cos_theta, sin_theta, c, R):
-    """unit_normal_rigid of the unit phases e^(i angle) of phi, theta."""
-    cos_phi_theta = cos_phi*cos_theta - sin_phi*sin_theta
-    sin_phi_theta = cos_phi*sin_theta + cos_theta*sin_phi
+def _unit_normal_rigid_phases(r, c, R, cos_phi_theta, sin_phi_theta):
+    """unit_normal_rigid of the unit phases e^(i angle) of phi_theta."""
     t0 = (1.0/((R*R) + (r*r)))
     t1 = 2.0*R*r*t0
     return (cos_phi_theta*t1, sin_phi_theta*t1, t0*(-R + r)*(R + r),)
@@ -285,10 +328,9 @@ def _unit_normal_rigid_phases(r, cos_phi, sin_phi, cos_theta, sin_theta, c, R):
 
 @numba.njit(cache=True, error_model="numpy", fastmath={"contract"})
 def unit_normal_rigid(r, phi, theta, c, R):
-    """Unit normal of the constrained motion. Returns (x, y, z). 19 operations."""
-    sin_phi, cos_phi = _sincos(phi)
-    sin_theta, cos_theta = _sincos(theta)
-    return _unit_normal_rigid_phases(r, cos_phi, sin_phi, cos_theta, sin_theta, c, R)
+    """Unit normal of the constrained motion. Returns (x, y, z). 13 operations."""
+    sin_phi_theta, cos_phi_theta = _sincos_sum(phi, theta)
+    return _unit_normal_rigid_phases(r, c, R, cos_phi_theta, sin_phi_theta)
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath={"contract"})
@@ -298,13 +340,12 @@ def _unit_normal_rigid_span(r, phi, theta, c, R, out):
     far = 0
     negative = 0
     for i in range(r.shape[0]):
-        sin_phi, cos_phi = _sincos_reduced(phi[i])
-        sin_theta, cos_theta = _sincos_reduced(theta[i])
-        v = _unit_normal_rigid_phases(r[i], cos_phi, sin_phi, cos_theta, sin_theta, c, R)
+        sin_phi_theta, cos_phi_theta = _sincos_sum_reduced(phi[i], theta[i])
+        v = _unit_normal_rigid_phases(r[i], c, R, cos_phi_theta, sin_phi_theta)
         flat[3 * i] = v[0]
         flat[3 * i + 1] = v[1]
         flat[3 * i + 2] = v[2]
-        far += (not abs(phi[i]) <= SINCOS_LIMIT) | (not abs(theta[i]) <= SINCOS_LIMIT)
+        far += (not abs(phi[i] + theta[i]) <= SINCOS_LIMIT)
         negative += (r[i] < 0.0)
     return far, negative
 
@@ -326,7 +367,7 @@ def unit_normal_rigid_array(r, phi, theta, c, R, out):
             negative += negative_k
     if far:
         for i in range(n):
-            if not (abs(phi[i]) <= SINCOS_LIMIT and abs(theta[i]) <= SINCOS_LIMIT):
+            if not (abs(phi[i] + theta[i]) <= SINCOS_LIMIT):
                 v = unit_normal_rigid(r[i], phi[i], theta[i], c, R)
                 out[i, 0] = v[0]
                 out[i, 1] = v[1]
@@ -520,12 +561,8 @@ def metric_array(r, phi, theta, c, R, out):
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath={"contract"}, inline='always')
-def _second_fundamental_form_phases(r, cos_phi, sin_phi, cos_theta, sin_theta, c, R):
-    """second_fundamental_form of the unit phases e^(i angle) of phi, theta."""
-    cos_2phi = (cos_phi*cos_phi) - (sin_phi*sin_phi)
-    sin_2phi = 2.0*cos_phi*sin_phi
-    cos_2phi_theta = cos_2phi*cos_theta - sin_2phi*sin_theta
-    sin_2phi_theta = cos_2phi*sin_theta + cos_theta*sin_2phi
+def _second_fundamental_form_phases(r, c, R, cos_2phi_theta, sin_2phi_theta):
+    """second_fundamental_form of the unit phases e^(i angle) of 2phi_theta."""
     t0 = 2.0*c/R
     t1 = cos_2phi_theta*t0
     return (-t1, r*sin_2phi_theta*t0, (r*r)*t1,)
@@ -533,10 +570,9 @@ def _second_fundamental_form_phases(r, cos_phi, sin_phi, cos_theta, sin_theta, c
 
 @numba.njit(cache=True, error_model="numpy", fastmath={"contract"})
 def second_fundamental_form(r, phi, theta, c, R):
-    """b_rr, b_rphi, b_phiphi in the paper's polar coordinates. Returns (b_rr, b_rphi, b_phiphi). 19 operations."""
-    sin_phi, cos_phi = _sincos(phi)
-    sin_theta, cos_theta = _sincos(theta)
-    return _second_fundamental_form_phases(r, cos_phi, sin_phi, cos_theta, sin_theta, c, R)
+    """b_rr, b_rphi, b_phiphi in the paper's polar coordinates. Returns (b_rr, b_rphi, b_phiphi). 8 operations."""
+    sin_2phi_theta, cos_2phi_theta = _sincos_sum(2.0 * phi, theta)
+    return _second_fundamental_form_phases(r, c, R, cos_2phi_theta, sin_2phi_theta)
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath={"contract"})
@@ -546,13 +582,12 @@ def _second_fundamental_form_span(r, phi, theta, c, R, out):
     far = 0
     negative = 0
     for i in range(r.shape[0]):
-        sin_phi, cos_phi = _sincos_reduced(phi[i])
-        sin_theta, cos_theta = _sincos_reduced(theta[i])
-        v = _second_fundamental_form_phases(r[i], cos_phi, sin_phi, cos_theta, sin_theta, c, R)
+        sin_2phi_theta, cos_2phi_theta = _sincos_sum_reduced(2.0 * phi[i], theta[i])
+        v = _second_fundamental_form_phases(r[i], c, R, cos_2phi_theta, sin_2phi_theta)
         flat[3 * i] = v[0]
         flat[3 * i + 1] = v[1]
         flat[3 * i + 2] = v[2]
-        far += (not abs(phi[i]) <= SINCOS_LIMIT) | (not abs(theta[i]) <= SINCOS_LIMIT)
+        far += (not abs(2.0 * phi[i] + theta[i]) <= SINCOS_LIMIT)
         negative += (r[i] < 0.0)
     return far, negative
 
@@ -574,7 +609,7 @@ def second_fundamental_form_array(r, phi, theta, c, R, out):
             negative += negative_k
     if far:
         for i in range(n):
-            if not (abs(phi[i]) <= SINCOS_LIMIT and abs(theta[i]) <= SINCOS_LIMIT):
+            if not (abs(2.0 * phi[i] + theta[i]) <= SINCOS_LIMIT):
                 v = second_fundamental_form(r[i], phi[i], theta[i], c, R)
                 out[i, 0] = v[0]
                 out[i, 1] = v[1]

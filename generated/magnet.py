@@ -2,7 +2,7 @@
 
 GENERATED FILE: DO NOT EDIT. Regenerate with `enneper-sym regenerate`.
 Derivation: derive/magnet.py derive()
-Sources sha256: 02b67ebd4fd9ee06 (derive/__init__.py, derive/codegen.py, derive/geometry.py, derive/magnet.py, derive/phases.py, derive/record.py, derive/unit_phases.py)
+Sources sha256: f5eb1eaf22b9f1dc (derive/__init__.py, derive/codegen.py, derive/geometry.py, derive/magnet.py, derive/phases.py, derive/record.py, derive/unit_phases.py)
 SymPy 1.14.0; CodegenConfig(cse=True, cancellation_free=True, fastmath=False, contract=False, error_model='numpy', unit_phases=('theta', 'phi_m', 'theta_bar'), cycle_phases=(('omega_D_t', 'f', 't'),), sqrt_powers=True, array_loops='plain', parallel_min=16384, nonnegative=())
 """
 
@@ -38,8 +38,8 @@ C6 = -1.1359647557788195e-11
 
 
 @numba.njit(cache=True, error_model="numpy", inline='always')
-def _sincos_reduced(x):
-    """(sin x, cos x) for |x| <= SINCOS_LIMIT, branch-free (LLVM vectorizes it); < 1 ulp."""
+def _reduce_pio2(x):
+    """x = fn pi/2 + y0 + y1 for |x| <= SINCOS_LIMIT, branch-free: (fn, y0, y1)."""
     fn = math.floor(x * INVPIO2 + 0.5)
     t = x - fn * PIO2_1
     w = fn * PIO2_2
@@ -55,7 +55,12 @@ def _sincos_reduced(x):
     r = r3 if deep else r
     w = w3 if deep else w
     y0 = y3 if deep else y0
-    y1 = (r - y0) - w
+    return fn, y0, (r - y0) - w
+
+
+@numba.njit(cache=True, error_model="numpy", inline='always')
+def _sincos_pio2(fn, y0, y1):
+    """(sin, cos) of fn pi/2 + y0 + y1, |y0| <= pi/4 and |y1| <= ulp(y0)/2: fdlibm's kernels."""
     z = y0 * y0
     zz = z * z
     v = z * y0
@@ -72,6 +77,13 @@ def _sincos_reduced(x):
     sin_x = -sin_x if quadrant >= 2 else sin_x
     cos_x = -cos_x if (quadrant == 1) | (quadrant == 2) else cos_x
     return sin_x, cos_x
+
+
+@numba.njit(cache=True, error_model="numpy", inline='always')
+def _sincos_reduced(x):
+    """(sin x, cos x) for |x| <= SINCOS_LIMIT, branch-free (LLVM vectorizes it); < 1 ulp."""
+    fn, y0, y1 = _reduce_pio2(x)
+    return _sincos_pio2(fn, y0, y1)
 
 
 @numba.njit(cache=True, error_model="numpy")

@@ -1,7 +1,8 @@
 """The unit-phase emission keeps its accuracy where it is hard.
 
 The geometry kernels are emitted through the unit phases (one sincos of phi and of theta,
-their powers and products as complex multiplications, see derive/unit_phases.py) and run as
+their powers and products as complex multiplications, or one sincos of an exact sum such as
+2 phi + theta where it is the kernel's only combination, see derive/unit_phases.py) and run as
 vectorized, threaded array loops. Here, against mpmath at 40 digits on the same double
 inputs: the branch-free sincos (< 1 ulp, also next to multiples of pi/2 and at 2^20), and
 every geometry kernel of both orders, evaluated from its derivation record (the trig form),
@@ -64,6 +65,62 @@ def test_sincos_is_within_one_ulp():
     assert worst <= 1.0, worst
     s, c = sincos(math.inf)
     assert math.isnan(s) and math.isnan(c)
+
+
+def _sum_points():
+    """Pairs (x, y) whose exact sum sits next to k pi/2 (its rounded sum does not: the tail
+    decides the small result), spread pairs, and sums at and beyond the sincos's range."""
+    rng = np.random.default_rng(7)
+    pairs = []
+    for k in [*range(1, 200), *rng.integers(200, int(SINCOS_LIMIT / np.pi), 200)]:
+        y = float(rng.uniform(-1, 1))
+        x = float(mpmath.mpf(int(k)) * mpmath.pi / 2 - y)  # x + y = k pi/2 to 2^-53 |x|
+        pairs += [(x, y), (math.nextafter(x, 0), y), (math.nextafter(x, math.inf), y)]
+    pairs += [tuple(p) for p in rng.uniform(-10, 10, (500, 2))]
+    return pairs + [(1e5 + 0.3, 1e5 + 0.25), (1e5, -1e5 + 1e-12), (SINCOS_LIMIT, 0.5),
+                    (3e7, 0.4), (-1e15, 3.0)]
+
+
+def test_sincos_of_a_sum_is_within_one_ulp_of_the_exact_sum():
+    """sin, cos of x + y taken exactly (the head reduced by pi/2, the tail added to it) for
+    the kernels whose angles enter as one sum (cos(2 phi + theta) alone): within one ulp of
+    the result, also where the exact sum is next to a multiple of pi/2 and the result is
+    tiny (a tail added to the reduced tail instead: 113 ulp there), and beyond the range."""
+    module = _module(1)
+    mpmath.mp.dps = 50
+    worst = 0.0
+    for x, y in _sum_points():
+        exact = mpmath.mpf(x) + mpmath.mpf(y)
+        results = [module._sincos_sum(x, y)]
+        if abs(x + y) <= SINCOS_LIMIT:
+            results.append(module._sincos_sum_reduced(x, y))
+        for s, c in results:
+            for got, want in ((s, mpmath.sin(exact)), (c, mpmath.cos(exact))):
+                err = abs(mpmath.mpf(got) - want)
+                worst = max(worst, float(err) / _ulp(float(want)))
+    assert worst <= 1.0, worst  # observed 0.71
+
+
+def test_kernels_of_one_sum_take_one_sincos():
+    """A kernel whose trig is of one combination with power-of-two coefficients (the normal:
+    phi + theta; the second form: 2 phi + theta) takes the sincos of that exact sum, once."""
+    from enneper_sym.derive.unit_phases import common_sum, unit_phase_form
+
+    phi, theta = sp.symbols("phi theta", real=True)
+    assert common_sum([(1, 1), (2, 2), (-3, -3)]) == (1, 1)
+    assert common_sum([(2, 1)]) == (2, 1)
+    assert common_sum([(-1, 2)]) == (1, -2)
+    for combos in ([(1, 1), (2, 1)], [(3, 1)], [(1, 0), (2, 0)], []):
+        assert common_sum(combos) is None, combos
+    form = unit_phase_form([sp.cos(2 * phi + theta) * sp.sin(4 * phi + 2 * theta)],
+                           (phi, theta))
+    (summed, terms), = form.sums
+    assert form.angles == (summed,) and terms == ((phi, 2), (theta, 1))
+    source = open(_module(1).__file__).read()
+    for kernel, call in (("unit_normal_rigid", "_sincos_sum(phi, theta)"),
+                         ("second_fundamental_form", "_sincos_sum(2.0 * phi, theta)")):
+        body = source.split(f"def {kernel}(")[1].split("\n\n\n")[0]
+        assert call in body and "_sincos(" not in body, kernel
 
 
 def _absolute(expr):
@@ -144,27 +201,31 @@ def test_outputs_vanishing_at_theta_m_pi_keep_relative_accuracy(order):
     assert checked >= 9
 
 
-def test_threaded_loop_equals_the_one_thread_loop_and_far_points_the_scalar_kernel():
+@pytest.mark.parametrize("kernel", ["surface_rigid", "unit_normal_rigid"])
+def test_threaded_loop_equals_the_one_thread_loop_and_far_points_the_scalar_kernel(kernel):
     """From PARALLEL_MIN points the loop runs in spans on numba's threads: every point as
     the loop on one thread (pieces below PARALLEL_MIN) gives it, bit for bit; points beyond
-    the sincos's range are recomputed after it by the scalar kernel, bit for bit."""
+    the sincos's range (an angle, or the sum phi + theta the normal takes) are recomputed
+    after it by the scalar kernel, bit for bit."""
     module = _module(1)
+    array, scalar_kernel = getattr(module, f"{kernel}_array"), getattr(module, kernel)
     n = module.PARALLEL_MIN + 1001
     rng = np.random.default_rng(5)
     r, phi, theta = rng.uniform(0, 2 * R, n), rng.uniform(-7, 7, n), rng.uniform(-4, 4, n)
     phi[::997] = 4e7
     theta[5] = np.nan
     out = np.empty((n, 3))
-    module.surface_rigid_array(r, phi, theta, C, R, out)
+    array(r, phi, theta, C, R, out)
     one_thread = np.empty((n, 3))
     for lo in range(0, n, module.PARALLEL_MIN // 3):
         hi = min(n, lo + module.PARALLEL_MIN // 3)
-        module.surface_rigid_array(r[lo:hi], phi[lo:hi], theta[lo:hi], C, R, one_thread[lo:hi])
+        array(r[lo:hi], phi[lo:hi], theta[lo:hi], C, R, one_thread[lo:hi])
     assert np.array_equal(out, one_thread, equal_nan=True)
     far = np.flatnonzero(phi == 4e7)
-    scalar = np.array([module.surface_rigid(r[i], phi[i], theta[i], C, R) for i in far])
+    scalar = np.array([scalar_kernel(r[i], phi[i], theta[i], C, R) for i in far])
     assert far.size > 10 and np.array_equal(out[far], scalar)
-    assert np.isnan(out[5]).all() and np.isfinite(np.delete(out, 5, axis=0)).all()
+    # theta = NaN: NaN where theta enters (the normal's z does not depend on it)
+    assert np.isnan(out[5, :2]).all() and np.isfinite(np.delete(out, 5, axis=0)).all()
 
 
 def test_several_scale_values_run_once_per_pair():
