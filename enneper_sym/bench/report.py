@@ -201,7 +201,9 @@ def run(out: Path, quick=False, log=print, command=None, parts=None, report=None
         write_csv(out / "codegen_options.csv", res["codegen"])
 
     def run_kernels():
-        res["kernels"] = kernels.compare(10**6, repeats=repeats)
+        # each call takes milliseconds: the 5 repeats of compare's default cost ~2 s, and
+        # --quick's one repeat is noise (a 2.9x of a kernel that runs 8.6x)
+        res["kernels"] = kernels.compare(10**6)
         write_csv(out / "kernels.csv", res["kernels"])
 
     def run_sweep():
