@@ -400,6 +400,12 @@ def resolution(shell: Shell) -> dict:
 def warnings(spectrum: Spectrum) -> list[str]:
     """What the reader must know before trusting the table."""
     out = []
+    statics = spectrum.statics
+    if not statics.converged:
+        out.append(f"the equilibrium did not converge: Newton stopped after "
+                   f"{statics.iterations} iterations at a decrement of {statics.decrement:.2g} J "
+                   f"(residual {statics.residual:.2g}); the modes are about a state that is not "
+                   f"an equilibrium (allow more iterations)")
     facts = resolution(spectrum.shell)
     if facts["locking_ratio"] > LOCKING_ONSET:
         out.append(f"the mesh does not resolve the bending length sqrt(h/kappa) = "

@@ -201,6 +201,7 @@ class Statics:
     residual: float  # max |generalized force| on free dofs (N, N m)
     decrement: float  # last Newton decrement -g.d/2, J
     history: list = field(default_factory=list)
+    converged: bool = True  # the decrement reached the tolerance (not the iteration cap)
 
 
 class Shell:
@@ -469,12 +470,14 @@ class Shell:
         return sps.diags(weight[self.free]).tocsr()
 
     # statics ---------------------------------------------------------------------------
-    def equilibrium(self, q=None, *, max_iterations: int = 60, progress=None) -> Statics:
+    def equilibrium(self, q=None, *, max_iterations: int = 400, progress=None) -> Statics:
         """Newton's method with a backtracking (Armijo) line search, from the state ``q``
         (default the preferred surface, :meth:`rest_state`). A direction that is not a descent
         direction (indefinite Hessian) is regularized with a multiple of the mass metric
         until it is. It stops when the Newton decrement -g.d/2 is below 1e-15 Y h^3, tried
-        first with the last factorization (which saves the one that would only confirm it).
+        first with the last factorization (which saves the one that would only confirm it),
+        or at ``max_iterations`` (``converged`` False: a 10 um sheet on 10 rings takes ~200,
+        its line search halving the steps for most of them; the paper's sheet a few).
         ``progress(iteration, residual)`` is called after every step."""
         s = self.sheet
         q = (self.rest_state() if q is None else np.array(q, dtype=float)).copy()
@@ -483,11 +486,12 @@ class Shell:
         history = []
         decrement = np.inf
         lu = None
+        tolerance = 1e-15 * scale
         for iteration in range(1, max_iterations + 1):
             energy, g, k = self.assemble(q, "free")
             if lu is not None:  # converged? the last factorization tells, without a new one
                 chord = -g @ lu.solve(-g) / 2
-                if 0 <= chord <= 1e-15 * scale:
+                if 0 <= chord <= tolerance:
                     decrement = chord
                     history.append((energy, float(np.abs(g).max()), decrement, 0.0))
                     break
@@ -507,7 +511,7 @@ class Shell:
             history.append((energy, float(np.abs(g).max()), decrement, shift))
             if progress is not None:
                 progress(iteration, float(np.abs(g).max()))
-            if decrement <= 1e-15 * scale:
+            if decrement <= tolerance:
                 break
             full = np.zeros(self.n_dofs)
             full[self.free] = step
@@ -522,4 +526,5 @@ class Shell:
             q = trial
         energy, gradient, _ = self.assemble(q, "free")
         return Statics(q, self.positions(q).copy(), energy, iteration,
-                       float(np.abs(gradient).max()), float(decrement), history)
+                       float(np.abs(gradient).max()), float(decrement), history,
+                       bool(decrement <= tolerance))

@@ -281,17 +281,43 @@ def test_bonnet_mode_turns_the_principal_axes_and_flapping_does_not(refinement):
     assert flapping.frequency > 5 * bonnet.frequency
 
 
-def test_a_thin_sheet_on_a_coarse_mesh_is_flagged_and_is_wrong(refinement):
-    # h = 10 um: the bending length sqrt(h/kappa) is 0.6 mm. On 10 rings the Bonnet mode is
-    # membrane-locked (measured 7.6 f0; 20 rings: 1.07 f0, the clamp's share) and the
-    # warning says so; the default sheet is not flagged.
-    thin = SHEET.replace(thickness=1e-5)
-    coarse = modes.of_sheet(thin, 10, 6)
-    assert coarse.find("Bonnet").frequency > 3 * thin.natural_frequency
-    assert any("bending length" in w for w in modes.warnings(coarse))
-    assert modes.resolution(coarse.shell)["bending_length_m"] == pytest.approx(
+THIN = SHEET.replace(thickness=1e-5)
+
+
+@pytest.fixture(scope="module")
+def thin_coarse():
+    """The 10 um sheet on 10 rings: its equilibrium takes ~200 Newton iterations (the line
+    search halves the steps for most of them; the paper's sheet takes a few)."""
+    return modes.of_sheet(THIN, 10, 6)
+
+
+def test_a_thin_sheet_on_a_coarse_mesh_is_flagged(thin_coarse, refinement):
+    # h = 10 um: the bending length sqrt(h/kappa) is 0.6 mm, which 10 rings' edges do not
+    # resolve, and the warning says so; the default sheet is not flagged. About the converged
+    # equilibrium the Bonnet mode is 1.19 f0 (measured; 1.07 f0 on 20 rings, the clamp's
+    # share), stiffer than the reduced model: the clamp and the coarse mesh only stiffen it.
+    assert thin_coarse.statics.converged
+    assert thin_coarse.find("Bonnet").frequency > THIN.natural_frequency
+    warned = modes.warnings(thin_coarse)
+    assert any("bending length" in w for w in warned)
+    assert not any("did not converge" in w for w in warned)
+    assert modes.resolution(thin_coarse.shell)["bending_length_m"] == pytest.approx(
         np.sqrt(1e-5 * SHEET.c * SHEET.R / 2), rel=0.01)  # kappa ~ 2/(c R) at the centre
     assert not modes.warnings(refinement[10])
+
+
+def test_modes_about_an_unconverged_equilibrium_are_flagged_and_are_wrong(thin_coarse):
+    """Newton stopped by its iteration cap (60, the default before): the spectrum says so,
+    and it is wrong. About the 60th iterate of the thin sheet the mode closest to the Bonnet
+    motion is 6-8x the Bonnet frequency about the equilibrium (this file once read that as
+    a membrane-locked Bonnet mode at 7.6 f0)."""
+    shell_ = thin_coarse.shell
+    stopped = shell_.equilibrium(max_iterations=60)
+    assert not stopped.converged and stopped.iterations == 60
+    early = modes.spectrum(shell_, 6, statics=stopped)
+    assert any("did not converge" in w for w in modes.warnings(early))
+    closest = max(early.modes, key=lambda m: m.bonnet_overlap)
+    assert closest.frequency > 3 * thin_coarse.find("Bonnet").frequency
 
 
 def test_resources_estimate_grows_with_the_mesh_and_refuses_nothing_small():
