@@ -237,7 +237,8 @@ def _phase_form(kernel: Kernel, config: CodegenConfig, groups):
 
 def _phase_arguments(kernel: Kernel, form, cycles) -> list[str]:
     """The phase body's arguments: the kernel's, each angle as its (cos, sin), the angle
-    itself kept where it also enters outside trig functions; then the cycle phases'."""
+    itself kept where it also enters outside trig functions; then the cycle phases' and the
+    summed angles' (cos, sin)."""
     free = set().union(*(e.free_symbols for e in form.expressions),
                        *(v.free_symbols for _, v in form.lines))
     summed = {a for _, terms in form.sums for a, _ in terms}

@@ -624,7 +624,9 @@ RELEASE_F_HZ = (5.7834, 5.9803, 6.0416, 6.0582)
 RELEASE_T_RELAX_S = (0.18668, 0.17678, 0.17396, 0.17322)
 RELEASE_EXTRAPOLATED = (6.0638, 0.17297)  # Hz, s
 REDUCED_T_RELAX_S = 0.16695
-RELEASE_IN_TIME = {"0.3": (5.9773, 0.17666), "pi/2": (5.9628, 0.17616)}  # 10 rings
+# (From 0.3 this quoted 5.9773 Hz and 0.17666 s until 2026-12-24: the fit to the run's first
+# 0.178 s, where a 4e-15 s step to a save time stopped Newton, unreported.)
+RELEASE_IN_TIME = {"0.3": (5.9790, 0.17675), "pi/2": (5.9628, 0.17616)}  # 10 rings
 
 
 def _reduction(claims):

@@ -249,6 +249,11 @@ def free_release(sheet, rings, theta0, duration, dt, *, samples=None, progress=N
     t_eval = np.linspace(0.0, duration, samples or int(round(duration / dt / 2)) + 1)
     run = ShellDynamics(shell).run(q0, np.zeros_like(q0), duration, dt=dt, t_eval=t_eval,
                                    progress=progress)
+    sol = run.solution
+    if not sol.success:  # a fit to the part before the stop would pass for the release's
+        raise RuntimeError(f"free release ({rings} rings, theta0 {theta0:g} rad, dt {dt:g} s): "
+                           f"{sol.message} (stopped at t = {sol.t_final:.4g} s of "
+                           f"{duration:g} s)")
     angles, residuals, guess = [], [], theta0
     for q in run.q:
         guess, residual = bonnet_angle(shell, shell.positions(q), guess)
@@ -263,7 +268,7 @@ def free_release(sheet, rings, theta0, duration, dt, *, samples=None, progress=N
             "f0_error": fitted.errors["f0"], "t_relax_error": fitted.errors["t_relax"],
             "fit_rms": fitted.residual_rms, "pendulum_f0": sheet.natural_frequency,
             "pendulum_t_relax": sheet.relaxation_time,
-            "residual_max": float(max(residuals)), "steps": run.solution.nsteps,
+            "residual_max": float(max(residuals)), "steps": sol.nsteps,
             "balance": float(np.abs(total - total[0]).max() / total[0]),
             "t": run.t, "theta": angles, "residual": np.array(residuals)}
 

@@ -2,7 +2,7 @@
 
 GENERATED FILE: DO NOT EDIT. Regenerate with `enneper-sym regenerate`.
 Derivation: derive/geometry.py derive(order=1)
-Sources sha256: 74c388eda116613c (derive/codegen.py, derive/geometry.py, derive/phases.py, derive/record.py, derive/unit_phases.py)
+Sources sha256: 5232a590bf151605 (derive/codegen.py, derive/geometry.py, derive/phases.py, derive/record.py, derive/unit_phases.py)
 SymPy 1.14.0; CodegenConfig(cse=True, cancellation_free=True, fastmath=False, contract=True, error_model='numpy', unit_phases=('phi', 'theta'), cycle_phases=(), sqrt_powers=False, array_loops='parallel', parallel_min=16384, nonnegative=('r',))
 """
 
@@ -101,25 +101,31 @@ def _two_sum(x, y):
 
 
 @numba.njit(cache=True, error_model="numpy", fastmath={"contract"}, inline='always')
-def _sincos_sum_reduced(x, y):
-    """(sin, cos) of the exact x + y for |x + y| <= SINCOS_LIMIT, branch-free: its rounded
-    head s reduced by pi/2, then the tail e added exactly to the reduced head (near a multiple
+def _sincos_sum_pio2(s, e):
+    """(sin, cos) of s + e, e the exact tail of s = fl(s + e), |s| <= SINCOS_LIMIT,
+    branch-free: s reduced by pi/2, then e added exactly to the reduced head (near a multiple
     of pi/2 the two cancel: e added to the reduced tail instead would be rounded at |e| u,
     far more than the result's ulp) and the sum renormalized."""
-    s, e = _two_sum(x, y)
     fn, y0, y1 = _reduce_pio2(s)
     h, l = _two_sum(y0, e)
     y0, y1 = _two_sum(h, l + y1)
     return _sincos_pio2(fn, y0, y1)
 
 
+@numba.njit(cache=True, error_model="numpy", fastmath={"contract"}, inline='always')
+def _sincos_sum_reduced(x, y):
+    """(sin, cos) of the exact x + y for |x + y| <= SINCOS_LIMIT."""
+    s, e = _two_sum(x, y)
+    return _sincos_sum_pio2(s, e)
+
+
 @numba.njit(cache=True, error_model="numpy", fastmath={"contract"})
 def _sincos_sum(x, y):
-    """(sin, cos) of the exact x + y for every x, y: _sincos_sum_reduced within SINCOS_LIMIT;
+    """(sin, cos) of the exact x + y for every x, y: _sincos_sum_pio2 within SINCOS_LIMIT;
     beyond, libm's of the head and the angle sum with the tail's."""
     s, e = _two_sum(x, y)
     if abs(s) <= SINCOS_LIMIT:
-        return _sincos_sum_reduced(x, y)
+        return _sincos_sum_pio2(s, e)
     sin_e, cos_e = _sincos(e)
     sin_s, cos_s = math.sin(s), math.cos(s)
     return sin_s * cos_e + cos_s * sin_e, cos_s * cos_e - sin_s * sin_e

@@ -197,6 +197,18 @@ def test_free_release_from_the_papers_angle_relaxes_like_the_mode():
     assert run["f0"] == pytest.approx(bonnet.frequency, rel=1e-2)
 
 
+def test_a_release_the_stepper_did_not_finish_is_refused(monkeypatch):
+    """A run that stopped early (here at its max_steps) is not fitted as if it were the
+    release: a fit to its first part passes for one (the bench's small-angle release was
+    once such a fit, 190 steps of 1 ms of the 0.6 s, quoted in the ledger)."""
+    import functools
+
+    monkeypatch.setattr(sd, "solve_midpoint", functools.partial(sd.solve_midpoint,
+                                                                max_steps=20))
+    with pytest.raises(RuntimeError, match=r"stopped at t = 0\.08 s of 0\.4 s"):
+        sd.free_release(SHEET, 3, 0.3, 0.4, 4e-3)
+
+
 def test_the_release_in_time_the_ledger_quotes_is_the_benchmarks():
     """derive/shell.py RELEASE_IN_TIME (10 rings, 1 ms) against benchmarks/shell.csv, where
     `bench --only shell` measured it (the step study from pi/2, the amplitude study)."""

@@ -106,6 +106,7 @@ DEPTH = 8  # iterates Anderson's mixing combines
 # costs in iterations at 20 rings (~28); over the 1 s release there 8 / 16 / 24 / 32 gave
 # 9.8 / 12.4 / 14.4 / 15.4 iterations and 0.49 / 0.22 / 0.13 / 0.11 factorizations a step
 STALE = 24
+STRETCH = 1e-6  # relative: the most a step is lengthened to land on a save time
 MIN_STEP = 1e-4  # the smallest step, relative to dt, that Newton's failures may cut to
 
 
@@ -174,7 +175,12 @@ def solve_midpoint(system: SecondOrderSystem, q0, v0, t_span, *, dt, t_eval=None
         if nsteps >= max_steps:
             status = STATUS_MAX_STEPS
             break
-        step = min(h, saves[k_save] - t)
+        remaining = saves[k_save] - t
+        # a save just beyond one step is landed on by that step, stretched by at most
+        # STRETCH: else the sum of cut steps' roundoff (t 4e-15 s short of a save after
+        # steps of 3/16 and 3/32 ms) leaves a sliver step, whose inertia 2 m/h^2 no Newton
+        # iteration resolves (a 0.6 s release stopped at 0.178 s that way)
+        step = remaining if remaining <= h * (1 + STRETCH) else h
         if step <= 4 * np.spacing(max(abs(t), 1.0)):
             status = STATUS_STEP_UNDERFLOW
             break

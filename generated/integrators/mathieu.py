@@ -2,7 +2,7 @@
 
 GENERATED FILE: DO NOT EDIT. Regenerate with `enneper-sym regenerate`.
 Template: enneper_sym/integrators/template.py, inlining enneper_sym/integrators/_core.py; see the template for the methods.
-Sources sha256: ba2ebbe39250c84d (enneper_sym/integrators/_core.py, enneper_sym/integrators/_tableaus.py, enneper_sym/integrators/template.py, generated/mathieu.py)
+Sources sha256: 4bf160a30eed049a (enneper_sym/integrators/_core.py, enneper_sym/integrators/_tableaus.py, enneper_sym/integrators/template.py, generated/mathieu.py)
 """
 
 
