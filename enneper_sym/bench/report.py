@@ -28,7 +28,7 @@ SHELL_FIELDS = ("study", "rings", "theta0", "dt", "dofs", "steps", "f0", "t_rela
 #: The hand-written reading of the targets, kept beside the report in its folder.
 NOTES = "NOTES.md"
 QUICK_SWEEP = 20  # --quick: a 20x20 sweep, extrapolated to 100x100
-QUICK_MEMORY = ("paper-free-aged", "paper-spinning")  # --quick: the default and the largest
+QUICK_MEMORY = ("paper-spinning",)  # --quick: the largest (each scene a fresh process, ~4 s)
 
 
 def machine() -> dict:

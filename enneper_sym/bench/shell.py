@@ -12,8 +12,8 @@ order 2 from the two finest steps (an assumption: the orders say whether it hold
 observed order from three consecutive steps (no limit assumed), and against the mesh (5, 10, 20
 rings; 5 alone with --quick) at ``DT``, beside the Bonnet mode's values extrapolated in the
 mesh (derive/shell.py ``RELEASE_EXTRAPOLATED``); and the release from the small angle
-``SMALL_THETA0`` at the finest step, beside the Bonnet mode of the same mesh: the amplitude's
-effect. The energy balance's largest drift (kinetic + elastic + dissipated, relative to the
+``SMALL_THETA0`` at the finest step (not with --quick), beside the Bonnet mode of the same
+mesh: the amplitude's effect. The energy balance's largest drift (kinetic + elastic + dissipated, relative to the
 start's).
 """
 
@@ -110,7 +110,8 @@ def accuracy(quick=False, log=print) -> dict:
         row["f0_mesh_error"] = row["f0"] / RELEASE_EXTRAPOLATED[0] - 1
         row["t_relax_mesh_error"] = row["t_relax"] / RELEASE_EXTRAPOLATED[1] - 1
         by_mesh.append(row)
-    by_amplitude = [dict(finer), _release(sheet, rings, finer["dt"], log, SMALL_THETA0)]
+    by_amplitude = [dict(finer)] + ([] if quick else
+                                    [_release(sheet, rings, finer["dt"], log, SMALL_THETA0)])
     mode = dict(zip(RELEASE_RINGS, zip(RELEASE_F_HZ, RELEASE_T_RELAX_S)))[rings]
     for row in by_amplitude:
         row["f0_mode_error"], row["t_relax_mode_error"] = (row["f0"] / mode[0] - 1,
