@@ -68,9 +68,10 @@ plt.show()
 # with these linear values (tests/test_shell_dynamics.py). Converged: +1.06 % in f0 and
 # +3.6 % in t_relax, the clamp (it holds the plate near the mount, where -K, the density of
 # the dissipation, is largest). In time, the nonlinear shell released from 0.3 and from the
-# paper's pi/2 (10 rings, dt 1 ms, `enneper-sym bench --only shell`): the fitted t_relax is
-# the mode's to 0.4 %; from pi/2 the frequency is 0.3 % below the mode's, an amplitude
-# dependence of the shell beyond the pendulum's sin theta (the same at 5 and 20 rings).
+# paper's pi/2 (10 rings, dt 1 ms, `enneper-sym bench --only shell`): from 0.3 the fitted f0
+# and t_relax are the mode's to 2e-4; from pi/2 t_relax is 0.35 % and the frequency 0.3 %
+# below the mode's, an amplitude dependence of the shell beyond the pendulum's sin theta
+# (the same at 5 and 20 rings).
 
 # %%
 f_mode, t_mode = claims.RELEASE_F_HZ[1], claims.RELEASE_T_RELAX_S[1]
