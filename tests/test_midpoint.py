@@ -113,6 +113,7 @@ def test_bad_save_times_are_refused():
 def test_a_save_time_is_landed_on_without_a_sliver_step():
     """Steps of 0.01 to 3: their float sum (t += h) falls 2e-14 short of 3 after 300 steps,
     which the 300th takes up, stretched by < 1e-6; a sliver step of 2e-14 of its own puts
-    2 m/h^2 = 5e27 m in Newton's matrix (the shell's small-angle release failed on one)."""
+    2/h^2 = 5e27 times the mass in Newton's matrix (the shell's small-angle release failed
+    on one)."""
     sol = solve_midpoint(SYSTEM, _start(), V0, (0.0, 3.0), dt=0.01)
     assert sol.success and sol.nsteps == 300 and sol.t_final == 3.0

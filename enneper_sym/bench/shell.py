@@ -13,8 +13,8 @@ observed order from three consecutive steps (no limit assumed), and against the 
 rings; 5 alone with --quick) at ``DT``, beside the Bonnet mode's values extrapolated in the
 mesh (derive/shell.py ``RELEASE_EXTRAPOLATED``); and the release from the small angle
 ``SMALL_THETA0`` at the finest step (not with --quick), beside the Bonnet mode of the same
-mesh: the amplitude's effect. The energy balance's largest drift (kinetic + elastic + dissipated, relative to the
-start's).
+mesh: the amplitude's effect. The energy balance's largest drift (kinetic + elastic +
+dissipated, relative to the start's).
 """
 
 from __future__ import annotations
