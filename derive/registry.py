@@ -18,6 +18,7 @@ DERIVATIONS = {
 }
 
 # The order regenerate starts them in, heaviest first (measured), so that two processes
-# finish together; it does not change the output, which follows DERIVATIONS.
-SCHEDULE = ("dynamics", "magnet", "shell", "mathieu", "energy", "magnet_radial", "geometry_n1",
+# finish together: energy after the shell, so that it runs where dynamics has derived the
+# geometry it builds on. It does not change the output, which follows DERIVATIONS.
+SCHEDULE = ("dynamics", "magnet", "shell", "energy", "mathieu", "magnet_radial", "geometry_n1",
             "geometry_n2", "observables", "figures")

@@ -72,6 +72,20 @@ def test_a_derivation_others_build_on_is_derived_once_a_process(geometry_files):
     assert build._run("geometry_n1", keep=True)[-1] is geometry.derive(1)
 
 
+def test_derivation_processes_get_an_unbounded_sympy_cache(monkeypatch):
+    """The spawned derivations import sympy with SYMPY_CACHE_SIZE=none (its default 1000
+    entries evict within a derivation); the parent's environment is left as it was."""
+    probe = [sys.executable, "-c", "import sympy.core.cache as c; print(c.SYMPY_CACHE_SIZE)"]
+    monkeypatch.setenv("SYMPY_CACHE_SIZE", "123")
+    with build._unbounded_sympy_cache():
+        assert subprocess.run(probe, capture_output=True, text=True).stdout.strip() == "None"
+    assert os.environ["SYMPY_CACHE_SIZE"] == "123"
+    monkeypatch.delenv("SYMPY_CACHE_SIZE")
+    with build._unbounded_sympy_cache():
+        pass
+    assert "SYMPY_CACHE_SIZE" not in os.environ
+
+
 def test_hash_follows_every_imported_derivation_module():
     """The transitive hash: editing a module the derivation imports changes the header."""
     sources = build.derivation_sources("mathieu")
