@@ -486,9 +486,16 @@ def bench(args) -> int:
     if args.report and args.only:
         return _refused(SceneError("--report", args.report, "the report there would hold "
                                    "only the --only parts: write it from a whole run"))
+    if args.notes and args.only:
+        return _refused(SceneError("--notes", "--only", "--notes measures nothing"))
     try:
         out = output.check_folder(Path(args.out or ("out/bench-quick" if args.quick
                                                     else "out/bench")), whole=False)
+        if args.notes:
+            report.renote(out, args.report)
+            print(f"bench --notes: {out / report.NOTES} written into {out / report.REPORT}"
+                  + (f" and {args.report}" if args.report else ""))
+            return 0
     except SceneError as err:
         return _refused(err)
     command = ("enneper-sym bench" + (" --quick" if args.quick else "") + f" --out {out}"
@@ -619,6 +626,9 @@ def parser() -> argparse.ArgumentParser:
     p.add_argument("--only", nargs="+", metavar="PART",
                    choices=PARTS,
                    help="run only these parts")
+    p.add_argument("--notes", action="store_true",
+                   help="measure nothing: rewrite the section read by hand in --out's "
+                        "BENCHMARKS.md (and --report) from --out's NOTES.md")
     p.add_argument("--kernels-only", action="store_true",
                    help="the old quick print: kernels vs lambdify and the cost of each effect")
     p.add_argument("--points", type=int, default=10**6, help="points for --kernels-only")

@@ -8,6 +8,7 @@ import pytest
 
 from enneper_sym.bench import alternatives, report, workprecision
 from enneper_sym.integrators import ADAPTIVE, METHODS
+from enneper_sym.scene import SceneError
 
 
 @pytest.fixture(scope="module")
@@ -91,6 +92,26 @@ def test_report_targets_notes_and_figure_links():
     assert "## Reading the targets (by hand)" in text and "- read by hand: 7.25x" in text
     assert "](workprecision-x.png)" in text
     assert "](benchmarks/workprecision-x.png)" in report.relinked(text, "benchmarks")
+
+
+def test_notes_alone_rewrite_the_report_a_whole_run_would_write(tmp_path):
+    """`bench --notes`: DIR/BENCHMARKS.md and the copy elsewhere become what the run would
+    have written with the NOTES.md of now (changed, added, removed), measured lines kept."""
+    kernels = [dict(kernel="surface_rigid", ratio=12.5, floor_ratio=40.0, rel_diff=1e-15)]
+    res = dict(machine=report.machine(), kernels=kernels, wp_png=["workprecision-x.png"],
+               wp=[dict(case="x", status="ok")], references={})
+    out, copy = tmp_path / "benchmarks", tmp_path / "BENCHMARKS.md"
+    out.mkdir()
+    (out / report.REPORT).write_text(report.markdown(dict(res, notes="- first reading\n")))
+    for notes in ("- second reading,\n  over two lines\n", "", "- third reading\n"):
+        (out / report.NOTES).write_text(notes)
+        report.renote(out, copy)
+        expected = report.markdown(dict(res, notes=notes))
+        assert (out / report.REPORT).read_text() == expected
+        assert copy.read_text() == report.relinked(expected, "benchmarks")
+    (out / report.REPORT).unlink()
+    with pytest.raises(SceneError, match="no report to rewrite"):
+        report.renote(out)
 
 
 def test_hierarchy_mathieu_unchanged_by_the_integrator_library():

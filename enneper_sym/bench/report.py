@@ -1,7 +1,8 @@
 """`enneper-sym bench [--quick] [--out DIR] [--report FILE]`: run every measurement, write
 the tables (CSV), the work-precision PNGs and ``BENCHMARKS.md`` (machine, versions, command,
 figures) in DIR, and the report also at FILE (its figure links into DIR). DIR/NOTES.md, the
-reading of the targets by hand, is included in the report as it stands. The committed report:
+reading of the targets by hand, is included in the report as it stands (``--notes``: that
+section alone rewritten, nothing measured). The committed report:
 ``enneper-sym bench --out benchmarks --report BENCHMARKS.md``."""
 
 from __future__ import annotations
@@ -27,6 +28,8 @@ SHELL_FIELDS = ("study", "rings", "theta0", "dt", "dofs", "steps", "f0", "t_rela
                 "balance", "fit_rms", "seconds")
 #: The hand-written reading of the targets, kept beside the report in its folder.
 NOTES = "NOTES.md"
+NOTES_HEADING = "## Reading the targets (by hand)"
+REPORT = "BENCHMARKS.md"
 QUICK_SWEEP = 20  # --quick: a 20x20 sweep, extrapolated to 100x100
 QUICK_MEMORY = ("paper-spinning",)  # --quick: the largest (each scene a fresh process, ~4 s)
 
@@ -265,16 +268,45 @@ def run(out: Path, quick=False, log=print, command=None, parts=None, report=None
         log(f"  {name}: {res['part_seconds'][name]:.0f} s")
     res["seconds"] = time.perf_counter() - started
     res["load_after"] = os.getloadavg()
-    notes = out / NOTES
-    res["notes"] = notes.read_text() if notes.is_file() else ""
-    text = markdown(res)
-    (out / "BENCHMARKS.md").write_text(text)
-    if report is not None:
-        report = Path(report)
-        report.write_text(relinked(text, os.path.relpath(out.resolve(), report.resolve().parent)))
+    res["notes"] = _notes(out)
+    _write(out, markdown(res), report)
     log(f"bench: wrote {out}" + (f" and {report}" if report is not None else "")
         + f" in {res['seconds']:.0f} s")
     return res
+
+
+def _notes(out: Path) -> str:
+    notes = out / NOTES
+    return notes.read_text() if notes.is_file() else ""
+
+
+def _write(out: Path, text: str, report) -> None:
+    """DIR/BENCHMARKS.md, and the copy at ``report`` with its figure links into DIR."""
+    (out / REPORT).write_text(text)
+    if report is not None:
+        report = Path(report)
+        report.write_text(relinked(text, os.path.relpath(out.resolve(), report.resolve().parent)))
+
+
+def renote(out: Path, report=None) -> None:
+    """Rewrite the section read by hand in DIR/BENCHMARKS.md (and at ``report``) from
+    DIR/NOTES.md as it stands now, every measured line kept: the report a whole run would
+    write with these notes."""
+    from enneper_sym.scene import SceneError
+
+    out = Path(out)
+    path = out / REPORT
+    if not path.is_file():
+        raise SceneError(str(path), "bench --notes", "no report to rewrite: run the bench first")
+    text = path.read_text()
+    start = text.find(NOTES_HEADING)
+    if start < 0:  # written without notes: they go where markdown puts them, after the targets
+        start = end = text.find("\n## ", text.find("## Performance targets")) + 1 or len(text)
+    else:
+        end = text.find("\n## ", start) + 1 or len(text)
+    section = _notes_section(_notes(out))
+    _write(out, text[:start] + ("\n".join(section) + "\n" if section else "") + text[end:],
+           report)
 
 
 def _targets(res) -> list[str]:
@@ -435,6 +467,14 @@ def _loads(values):
     return "-" if not values else ", ".join(f"{v:.2f}" for v in values)
 
 
+def _notes_section(notes) -> list[str]:
+    """The report's lines for NOTES.md (none without notes)."""
+    if not notes:
+        return []
+    return [NOTES_HEADING, "", f"_{NOTES} beside this report's tables and figures, written by "
+            "hand from them, included as it stands._", "", notes.strip(), ""]
+
+
 def relinked(text: str, folder: str) -> str:
     """The report with its figure links (``](name.png)``) into ``folder``."""
     folder = Path(folder).as_posix()
@@ -464,11 +504,7 @@ def markdown(res) -> str:
               "", "## Performance targets", ""]
     parts += _targets(res)
     parts.append("")
-    if res.get("notes"):
-        parts += ["## Reading the targets (by hand)", "",
-                  f"_{NOTES} beside this report's tables and figures, written by hand from "
-                  "them, included as it stands._", "",
-                  res["notes"].strip(), ""]
+    parts += _notes_section(res.get("notes"))
     if res.get("kernels"):
         parts += ["## Generated kernels vs lambdify (10^6 points)", "",
                   _table(res["kernels"], ["kernel", "first_s", "numba_s", "numba_1thread_s",
