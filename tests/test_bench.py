@@ -109,6 +109,10 @@ def test_notes_alone_rewrite_the_report_a_whole_run_would_write(tmp_path):
         expected = report.markdown(dict(res, notes=notes))
         assert (out / report.REPORT).read_text() == expected
         assert copy.read_text() == report.relinked(expected, "benchmarks")
+    (out / report.NOTES).write_text("- a reading\n\n## a heading of its own\n")
+    with pytest.raises(SceneError, match="use ### inside the notes"):
+        report.renote(out, copy)
+    assert copy.read_text() == report.relinked(expected, "benchmarks")  # nothing written
     (out / report.REPORT).unlink()
     with pytest.raises(SceneError, match="no report to rewrite"):
         report.renote(out)

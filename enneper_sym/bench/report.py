@@ -304,7 +304,11 @@ def renote(out: Path, report=None) -> None:
         start = end = text.find("\n## ", text.find("## Performance targets")) + 1 or len(text)
     else:
         end = text.find("\n## ", start) + 1 or len(text)
-    section = _notes_section(_notes(out))
+    notes = _notes(out)
+    if re.search(r"^## ", notes, re.MULTILINE):  # it would end the section for the next rewrite
+        raise SceneError(str(out / NOTES), "## heading", "a level-2 heading ends the report's "
+                         "section: use ### inside the notes")
+    section = _notes_section(notes)
     _write(out, text[:start] + ("\n".join(section) + "\n" if section else "") + text[end:],
            report)
 
