@@ -89,22 +89,25 @@ def _inertia(order: int, claims: list):
         f"dynamics.{tag}.inertia_density_theta_free", SECTION,
         "the phi-averaged kinetic-energy density does not depend on theta: I is a constant",
         sp.cancel(avg.diff(q)), 0))
-    inertia = rho * en.disk_integral(avg * lam2)
     xt2 = en.constant_term(sp.expand(Xt.dot(Xt)), p)
-    leading = rho * h * en.disk_integral(xt2 * lam2)
     nt2 = sp.cancel(en.constant_term(sp.expand(Nt.dot(Nt)), p))
+    leading = rho * h * en.disk_integral(xt2 * lam2)
     s = (r / R) ** (2 * order)
     claims.append(identity(
         f"dynamics.{tag}.rotary", SECTION,
         "|N_theta|^2 = N_x^2 + N_y^2 = 4 s/(1 + s)^2, s = (r/R)^(2n) (N_theta = z x N)",
         nt2, 4 * s / (1 + s) ** 2))
+    # Checked on the density, where it is cheap (integrating the whole density was ~20 s);
+    # I follows term by term, by linearity, from the parts integrated below.
+    claims.append(identity(
+        f"dynamics.{tag}.inertia_parts", SECTION,
+        "the phi-averaged kinetic-energy density is (h + K h^3/12) |X_theta|^2 + (h^3/12 + "
+        "K h^5/80) |N_theta|^2 (K depends on r alone), so I = rho int dA [ (h + K h^3/12) "
+        "|X_theta|^2 + (h^3/12 + K h^5/80) |N_theta|^2 ], integrated term by term",
+        avg, (h + K * h**3 / 12) * xt2 + (h**3 / 12 + K * h**5 / 80) * nt2))
     rotary = rho * (h**3 / 12) * en.disk_integral(nt2 * lam2)
     k_h3 = rho * (h**3 / 12) * en.disk_integral(xt2 * K * lam2)
     k_h5 = rho * (h**5 / 80) * en.disk_integral(nt2 * K * lam2)
-    claims.append(identity(
-        f"dynamics.{tag}.inertia_parts", SECTION,
-        "I = rho int dA [ (h + K h^3/12) |X_theta|^2 + (h^3/12 + K h^5/80) |N_theta|^2 ]",
-        inertia, leading + rotary + k_h3 + k_h5))
     parts = [sp.factor(sp.simplify(e)) for e in (leading, rotary, k_h3, k_h5)]
     return sp.Add(*parts), leading, X, Xt, N, Nt
 

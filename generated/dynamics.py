@@ -2,7 +2,7 @@
 
 GENERATED FILE: DO NOT EDIT. Regenerate with `enneper-sym regenerate`.
 Derivation: derive/dynamics.py derive()
-Sources sha256: 4b8d2e5cd103a7bc (derive/__init__.py, derive/codegen.py, derive/dimensions.py, derive/dynamics.py, derive/energy.py, derive/geometry.py, derive/phases.py, derive/record.py, derive/unit_phases.py)
+Sources sha256: 102be90583ad57ba (derive/__init__.py, derive/codegen.py, derive/dimensions.py, derive/dynamics.py, derive/energy.py, derive/geometry.py, derive/phases.py, derive/record.py, derive/unit_phases.py)
 SymPy 1.14.0; CodegenConfig(cse=True, cancellation_free=True, fastmath=False, contract=False, error_model='numpy', unit_phases=(), cycle_phases=(), sqrt_powers=False, array_loops='plain', parallel_min=16384, nonnegative=())
 """
 
