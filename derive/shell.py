@@ -35,10 +35,13 @@ The reference forms ``abar`` (from the reference metric's edge lengths) and ``bb
 are the runtime's inputs.
 
 Gradient and Hessian: a symbolic second-order chain rule. The element energy is a short
-dataflow of small steps (:func:`formulation`: cross product, unit vector, director, forms,
-energy of the forms); each step is differentiated locally by SymPy and composed with the
-jets of its inputs, and the steps are emitted as stages of one kernel (derivatives of the
-composite are never expanded, which SymPy cannot do in reasonable time).
+dataflow of small steps (:func:`formulation`: cross product, unit vector, sum, differences,
+director, forms, energy of the forms); each step is differentiated locally by SymPy and
+composed with the jets of its inputs, and the steps are emitted as stages of one kernel
+(derivatives of the composite are never expanded, which SymPy cannot do in reasonable time).
+A step's composition costs as the square of its inputs, so linear combinations (the normals'
+sum, the edges, the directors' changes) are steps of their own, before the nonlinear step
+that takes them.
 
 The mesh must resolve the bending of the curved plate: flat facets store membrane strain in
 an isometric bending motion. :func:`locking_ratio` derives the ratio of that membrane energy
@@ -99,9 +102,14 @@ def normal_of(a, b, c):
     return (b - a).cross(c - a)
 
 
+def normal_sum(normal, other):
+    """A face normal plus its neighbour's: the mid-edge average before it is normalized."""
+    return normal + other
+
+
 def midedge_average(normal, other):
     """The mid-edge average of a face normal and its neighbour's (libshell's MidedgeAverage)."""
-    return unit(normal + other)
+    return unit(normal_sum(normal, other))
 
 
 def director(angle, average, tangent):
@@ -115,11 +123,17 @@ def boundary_director(angle, normal, tangent):
     return FREE * director(angle, normal, tangent) + (1 - FREE) * sp.Matrix(CLAMP)
 
 
-def fundamental_forms(d0, d1, d2, v0, v1, v2):
-    """(a, II) components (11, 12, 22) from the edge directors and the face's vertices."""
-    e1, e2 = v1 - v0, v2 - v0
+def differences(p0, p1, p2):
+    """(p1 - p0, p2 - p0) stacked: the face's edge vectors, or its directors' changes."""
+    return (p1 - p0).col_join(p2 - p0)
+
+
+def forms_of_differences(edges, turns):
+    """(a, II) components (11, 12, 22) from the stacked edges (e1, e2) and director changes
+    (d1 - d0, d2 - d0)."""
+    e1, e2, t1, t2 = edges[:3, 0], edges[3:, 0], turns[:3, 0], turns[3:, 0]
     return sp.Matrix([e1.dot(e1), e1.dot(e2), e2.dot(e2),
-                      2 * (d1 - d0).dot(e1), 2 * (d1 - d0).dot(e2), 2 * (d2 - d0).dot(e2)])
+                      2 * t1.dot(e1), 2 * t1.dot(e2), 2 * t2.dot(e2)])
 
 
 def energy_of_forms(forms):
@@ -151,9 +165,14 @@ def formulation(kind, leaf, step, *, with_energy=True):
         if x[c] is None:
             directors.append(step(f"d{i}", boundary_director, [phi[i], face, tangent]))
             continue
-        average = step(f"m{i}", midedge_average, [face, normal(f"o{i}", a, b, c)])
+        # midedge_average as two steps: the unit vector then has three inputs, not six (a
+        # fifth fewer operations in the interior element's Hessian)
+        pair = step(f"s{i}", normal_sum, [face, normal(f"o{i}", a, b, c)])
+        average = step(f"m{i}", unit, [pair])
         directors.append(step(f"d{i}", director, [phi[i], average, tangent]))
-    forms = step("F", fundamental_forms, directors + x[:3])
+    # the forms from the differences: 12 inputs, not the directors' and vertices' 18
+    forms = step("F", forms_of_differences,
+                 [step("e", differences, x[:3]), step("g", differences, directors)])
     return forms, (step("E", energy_of_forms, [forms]) if with_energy else None)
 
 

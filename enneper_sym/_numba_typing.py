@@ -1,7 +1,7 @@
 """Numba's typing of scalar arithmetic, made cheaper without changing what it decides.
 
 Compiling the generated kernels is Numba's Python front end, ~3 ms an operation on a 2 GHz
-core (the shell's element Hessians: 39,050 operations, ~110 s), and most of it goes on
+core (the shell's element Hessians: 30,659 operations, ~90 s), and most of it goes on
 typing operators on two floats, twice (type inference, then lowering asks again):
 
 - NumPy's operator template (``npydecl.NumpyRulesArrayOperator``) finds the ufunc loop of
