@@ -163,14 +163,15 @@ def test_every_geometry_kernel_at_hard_points_against_mpmath(order):
         exact = sp.lambdify(kernel.args, list(kernel.outputs), "mpmath", cse=True)
         scale = sp.lambdify(kernel.args, [_absolute(e) for e in kernel.outputs], "mpmath",
                             cse=True)
-        for values in (got, scalar.reshape(got.shape)):
-            worst = 0.0
-            for i, point in enumerate(zip(r, phi, theta)):
-                args = [mpmath.mpf(float(v)) for v in (*point, C, R)]
-                for k, (want, size) in enumerate(zip(exact(*args), scale(*args))):
+        both = (got, scalar.reshape(got.shape))
+        worst = [0.0, 0.0]  # the loop's, the scalar kernel's: one mpmath reference for both
+        for i, point in enumerate(zip(r, phi, theta)):
+            args = [mpmath.mpf(float(v)) for v in (*point, C, R)]
+            for k, (want, size) in enumerate(zip(exact(*args), scale(*args))):
+                for j, values in enumerate(both):
                     err = abs(mpmath.mpf(values[i, k]) - want)
-                    worst = max(worst, float(err / (size * U)) if size else float(err))
-            assert worst <= 16, (kernel.name, worst)  # observed <= 8 (libm of a rounded 3 phi + 2 theta: 1e8)
+                    worst[j] = max(worst[j], float(err / (size * U)) if size else float(err))
+        assert max(worst) <= 16, (kernel.name, worst)  # observed <= 8 (libm of a rounded 3 phi + 2 theta: 1e8)
 
 
 @pytest.mark.parametrize("order", [1, 2])
