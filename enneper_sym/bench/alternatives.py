@@ -31,6 +31,10 @@ QUICK_TRAJECTORIES = TRAJECTORIES[:1]
 #: Our dop853 tolerances for the equal-error comparison: half decades, rtol 1e-6 .. 1e-12.
 LADDER = tuple(10.0 ** (-k / 2) for k in range(12, 25))
 QUICK_LADDER = LADDER[::2]
+#: Both sides of the trajectory target sample each timing for at least this long (s): ours
+#: take 0.1-0.3 ms, and six samples of that (the earlier rule) were all slow ones in a run
+#: where 1000 in a row gave a third less.
+TARGET_MIN_TIME = 0.2
 
 
 _RECORDS: dict = {}
@@ -94,8 +98,9 @@ def lambdified_rhs(effects):
 
 
 def measure(c, theta_ref, *, rtol=1e-8, atol=1e-11, repeats=3, budget=10.0,
-            methods=SCIPY_METHODS, window=None):
-    """Rows: solve_ivp(method) with each right-hand side, at (rtol, atol)."""
+            methods=SCIPY_METHODS, window=None, min_time=0.0):
+    """Rows: solve_ivp(method) with each right-hand side, at (rtol, atol); ``min_time``:
+    see workprecision.best_time."""
     from scipy.integrate import solve_ivp
 
     rows = []
@@ -111,7 +116,8 @@ def measure(c, theta_ref, *, rtol=1e-8, atol=1e-11, repeats=3, budget=10.0,
                        err_resolved=math.nan)
             first, best, sol = best_time(
                 lambda: solve_ivp(fun, c.t_span, y0, method=method, t_eval=c.t_eval,
-                                  rtol=rtol, atol=atol), repeats, budget=budget)
+                                  rtol=rtol, atol=atol), repeats, budget=budget,
+                min_time=min_time)
             row.update(nfev=int(sol.nfev), first_s=first, time_s=best,
                        compile_s=max(0.0, first - best))
             if not sol.success:
@@ -180,13 +186,15 @@ def trajectories(quick=False, repeats=3, log=print, scenes=None):
             theta_ref, _, check = workprecision.reference(c, window)
             log(f"  {c.name} ({c.t_span[1]:g} s): reference self-check {check:.1e} rad")
             exact = theirs = measure(c, theta_ref, rtol=1e-8, atol=1e-11, repeats=repeats,
-                                     methods=("DOP853",), window=window)
+                                     methods=("DOP853",), window=window,
+                                     min_time=TARGET_MIN_TIME)
         # a cheaper drive model answers the same question: its errors against the exact
         # drive's reference, its time against the same alternative (drive_models: exact first)
         ladder = QUICK_LADDER if quick else LADDER
         ours = workprecision.measure(c, theta_ref, methods=("dop853",), repeats=max(repeats, 5),
                                      settings={"dop853": [("rtol", v) for v in ladder]},
-                                     interpolants=INTERPOLANTS, window=window)
+                                     interpolants=INTERPOLANTS, window=window,
+                                     min_time=TARGET_MIN_TIME)
         for r in theirs + ours:
             r.update(duration=c.t_span[1], window=window)
         rows += theirs + ours

@@ -599,7 +599,9 @@ TRAJECTORY_NOTE = (
     "evaluations a step) and the cubic Hermite one (`+hermite`, none). Errors against the "
     "work-precision reference at the output times: `err_resolved` over the window the reference "
     "resolves (all of it for the free scene; the first 3 s of the chaotic spinning one), which "
-    "the target compares. Time: wall clock, minimum over repeats; ours includes the Python "
+    "the target compares. Time: wall clock, minimum over the first call and the repeats (3 of "
+    "SciPy's, 5 of ours, and on both sides as many more as fill 0.2 s: "
+    "`alternatives.TARGET_MIN_TIME`); ours includes the Python "
     "front of `solve()`. Drive models measured: exact (and tabulated, once a scene offers "
     "`effects.magnet.drive_model`).")
 

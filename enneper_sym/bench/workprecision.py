@@ -117,21 +117,21 @@ def reference(c: Case, window=None):
     return ref.y[0], seconds, errors(check.y[0], ref.y[0], c.t_eval, window)["err_resolved"]
 
 
-def best_time(fn, repeats, budget=np.inf):
-    """(first call s, min over it and the repeats s, last result); stop repeating once over
-    budget s. A first call that compiles (or loads the cache) is slower than the repeats, so
-    not their minimum; one that does not is a sample like the others."""
+def best_time(fn, repeats, budget=np.inf, min_time=0.0):
+    """(first call s, min over it and the repeats s, last result): ``repeats`` repeats, more
+    until they have taken ``min_time`` s (timeit's way: a few samples of a sub-millisecond
+    call all catch some of a shared machine's stalls), none once over ``budget`` s. A first
+    call that compiles (or loads the cache) is slower than the repeats, so not their
+    minimum; one that does not is a sample like the others."""
     start = time.perf_counter()
     result = fn()
     first = time.perf_counter() - start
-    best, spent = first, 0.0
-    for _ in range(repeats):
+    best, spent, done = first, 0.0, 0
+    while (done < repeats or spent < min_time) and spent <= budget:
         start = time.perf_counter()
         result = fn()
         dt = time.perf_counter() - start
-        best, spent = min(best, dt), spent + dt
-        if spent > budget:
-            break
+        best, spent, done = min(best, dt), spent + dt, done + 1
     return first, best, result
 
 
@@ -157,20 +157,21 @@ def errors(theta, theta_ref, t_eval, window=None):
 
 
 def measure(c: Case, theta_ref, *, methods=METHODS, quick=False, repeats=3, settings=None,
-            interpolants=None, window=None):
+            interpolants=None, window=None, min_time=0.0):
     """Rows (dicts) of the work-precision set of ``c``, one per method, interpolant and
-    setting (``interpolants``: default both for WITH_HERMITE, the method's own otherwise)."""
+    setting (``interpolants``: default both for WITH_HERMITE, the method's own otherwise;
+    ``min_time``: see best_time)."""
     rows = []
     for method in methods:
         for interpolant in interpolants or (INTERPOLANTS if method in WITH_HERMITE
                                             else ("native",)):
             for kind, value in (settings or {}).get(method, _settings(method, quick)):
                 rows.append(_row(c, theta_ref, method, interpolant, kind, value, repeats,
-                                 window))
+                                 window, min_time))
     return rows
 
 
-def _row(c, theta_ref, method, interpolant, kind, value, repeats, window):
+def _row(c, theta_ref, method, interpolant, kind, value, repeats, window, min_time=0.0):
     row = dict(case=c.name, solver=solver_label(method, interpolant), method=method,
                interpolant=interpolant, setting=kind, value=value, status="ok", message="",
                nfev=0, first_s=math.nan, time_s=math.nan, compile_s=math.nan,
@@ -182,7 +183,8 @@ def _row(c, theta_ref, method, interpolant, kind, value, repeats, window):
     try:  # the output times validated in each timed call, as solve_ivp validates t_eval
         first, best, sol = best_time(
             lambda: solve(method, c.y0, c.t_span, save=SaveAt(c.t_eval, interpolant),
-                          args=c.effects, system=c.system, **kw), repeats, budget=5.0)
+                          args=c.effects, system=c.system, **kw), repeats, budget=5.0,
+            min_time=min_time)
     except ValueError as err:  # refused before running (e.g. symplectic + damping)
         row.update(status="refused", message=str(err))
         return row

@@ -66,7 +66,10 @@ Result = namedtuple("Result", "t y status nfev nsteps nrejected njev nlu t_final
                               "h_next err_old ev_t ev_y ev_kind ev_dir")
 
 
-@numba.njit(cache=True, error_model="numpy", _nrt=False)
+# inlined into its callers (Numba's IR): a call passes each array as seven values, and at
+# one call per output point and component that was 2/3 of writing t_eval (13 -> 5 ns a
+# point of a two-component state, the same values bit for bit)
+@numba.njit(cache=True, error_model="numpy", _nrt=False, inline="always")
 def interp_component(x, y_old, F, m, comp):
     """One component of the Hairer-form interpolant at x (m coefficient rows in F):
     y_old + x (F0 + (1-x) (F1 + x (F2 + (1-x) (F3 + ...)))), innermost first, the rows in

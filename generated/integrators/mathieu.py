@@ -2,7 +2,7 @@
 
 GENERATED FILE: DO NOT EDIT. Regenerate with `enneper-sym regenerate`.
 Template: enneper_sym/integrators/template.py, inlining enneper_sym/integrators/_core.py; see the template for the methods.
-Sources sha256: 4bf160a30eed049a (enneper_sym/integrators/_core.py, enneper_sym/integrators/_tableaus.py, enneper_sym/integrators/template.py, generated/mathieu.py)
+Sources sha256: 7c55ed86f81e4e69 (enneper_sym/integrators/_core.py, enneper_sym/integrators/_tableaus.py, enneper_sym/integrators/template.py, generated/mathieu.py)
 """
 
 
@@ -36,7 +36,10 @@ Result = namedtuple("Result", "t y status nfev nsteps nrejected njev nlu t_final
                               "h_next err_old ev_t ev_y ev_kind ev_dir")
 
 
-@numba.njit(cache=True, error_model="numpy", _nrt=False)
+# inlined into its callers (Numba's IR): a call passes each array as seven values, and at
+# one call per output point and component that was 2/3 of writing t_eval (13 -> 5 ns a
+# point of a two-component state, the same values bit for bit)
+@numba.njit(cache=True, error_model="numpy", _nrt=False, inline="always")
 def interp_component(x, y_old, F, m, comp):
     """One component of the Hairer-form interpolant at x (m coefficient rows in F):
     y_old + x (F0 + (1-x) (F1 + x (F2 + (1-x) (F3 + ...)))), innermost first, the rows in
