@@ -1,8 +1,10 @@
 """Generated Numba kernels against ``sympy.lambdify(..., "numpy", cse=True)``.
 
 Both evaluate the same derived expressions on the same points; time is the minimum over
-repeats (wall clock: the array loops run on numba's threads), the Numba compile (or cache
-load) excluded and reported apart; the same call on one thread is reported beside it.
+repeats, as many more as fill ``MIN_TIME`` on each side (wall clock: the array loops run on
+numba's threads, and five 5 ms samples on a shared machine can all catch a stall), the Numba
+compile (or cache load) excluded and reported apart; the same call on one thread is reported
+beside it.
 ``floor_s``: a loop that only writes an output of the kernel's width (fresh per call, as the
 wrapper's and lambdify's are), on numba's threads: no kernel with this interface is faster,
 and ``floor_ratio`` = lambdify_s / floor_s is the most any could gain.
@@ -37,6 +39,7 @@ def sample_points(points, seed=0):
 
 
 KERNELS = ("surface_rigid", "unit_normal_rigid", "second_fundamental_form", "curvatures")
+MIN_TIME = 0.25  # s of samples for each timed call (lambdify's five repeats take ~0.3 s)
 
 
 def compare(points=10**6, repeats=5, seed=0):
@@ -62,12 +65,13 @@ def compare(points=10**6, repeats=5, seed=0):
         ours = geometry._evaluate(kernel.name, width, r[:2], phi[:2], theta[:2], c, R, 1)
         first = time.perf_counter() - start
         run = lambda: geometry._evaluate(kernel.name, width, r, phi, theta, c, R, 1)  # noqa: E731
-        t_numba, t_lambdify = best_time(run, repeats)[1], best_time(reference, repeats)[1]
-        t_floor = best_time(lambda: output_floor(r, width), repeats)[1]
+        t_numba = best_time(run, repeats, min_time=MIN_TIME)[1]
+        t_lambdify = best_time(reference, repeats, min_time=MIN_TIME)[1]
+        t_floor = best_time(lambda: output_floor(r, width), repeats, min_time=MIN_TIME)[1]
         threads = numba.get_num_threads()
         numba.set_num_threads(1)
         try:
-            t_one = best_time(run, repeats)[1]
+            t_one = best_time(run, repeats, min_time=MIN_TIME)[1]
         finally:
             numba.set_num_threads(threads)
         expected = reference()
@@ -84,7 +88,8 @@ def compare(points=10**6, repeats=5, seed=0):
 def main(points=10**6):
     rows = compare(points)
     print(f"generated kernels vs sympy.lambdify(numpy, cse=True) on {points:,} points "
-          "(min of 5 runs; first call = compile or cache load, excluded)")
+          f"(min of 5 runs and more to fill {MIN_TIME} s; first call = compile or cache load, "
+          "excluded)")
     print(f"{'kernel':<26}{'first call s':>13}{'numba s':>10}{'1 thread s':>12}{'lambdify s':>12}"
           f"{'ratio':>8}{'max rel diff':>14}")
     for row in rows:

@@ -204,8 +204,8 @@ def run(out: Path, quick=False, log=print, command=None, parts=None, report=None
         write_csv(out / "codegen_options.csv", res["codegen"])
 
     def run_kernels():
-        # each call takes milliseconds: the 5 repeats of compare's default cost ~2 s, and
-        # --quick's one repeat is noise (a 2.9x of a kernel that runs 8.6x)
+        # each call takes milliseconds: compare's default 5 repeats and its 0.25 s windows
+        # cost a few s, and --quick's one repeat is noise (a 2.9x of a kernel that runs 8.6x)
         res["kernels"] = kernels.compare(10**6)
         write_csv(out / "kernels.csv", res["kernels"])
 
@@ -611,7 +611,9 @@ KERNELS_NOTE = (
     "threads); `numba_1thread_s`: the same with `numba.set_num_threads(1)`; `floor_s`: a loop "
     "that only writes a fresh output of the kernel's width (no kernel with this interface is "
     "faster; `floor_ratio` = lambdify_s / floor_s, the most any kernel could gain); "
-    "`rel_diff`: max |ours - lambdify| / max |lambdify|. What the generator does (`CodegenConfig(unit_phases="
+    "`rel_diff`: max |ours - lambdify| / max |lambdify|. Each time is the minimum over 5 "
+    "repeats and as many more as fill 0.25 s (`kernels.MIN_TIME`), the same on every side. "
+    "What the generator does (`CodegenConfig(unit_phases="
     "('phi', 'theta'), array_loops='parallel', contract=True, nonnegative=('r',))` in the "
     "geometry modules' headers): fused multiply-adds (no reassociation; 10-16 % of a loop's "
     "time), the check r >= 0 counted inside the loop (no pass of its own over r), and the angles "
