@@ -2,7 +2,7 @@
 
 Both evaluate the same derived expressions on the same points; time is the minimum over
 repeats, as many more as fill ``MIN_TIME`` on each side (wall clock: the array loops run on
-numba's threads, and five 5 ms samples on a shared machine can all catch a stall), the Numba
+numba's threads, and five samples of a few ms on a shared machine can all catch a stall), the Numba
 compile (or cache load) excluded and reported apart; the same call on one thread is reported
 beside it.
 ``floor_s``: a loop that only writes an output of the kernel's width (fresh per call, as the

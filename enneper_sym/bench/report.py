@@ -204,8 +204,8 @@ def run(out: Path, quick=False, log=print, command=None, parts=None, report=None
         write_csv(out / "codegen_options.csv", res["codegen"])
 
     def run_kernels():
-        # each call takes milliseconds: compare's default 5 repeats and its 0.25 s windows
-        # cost a few s, and --quick's one repeat is noise (a 2.9x of a kernel that runs 8.6x)
+        # each call takes milliseconds: compare's default repeats and windows cost a few s,
+        # and --quick's one repeat is noise (a 2.9x of a kernel that runs 8.6x)
         res["kernels"] = kernels.compare(10**6)
         write_csv(out / "kernels.csv", res["kernels"])
 
@@ -510,11 +510,14 @@ def markdown(res) -> str:
     parts.append("")
     parts += _notes_section(res.get("notes"))
     if res.get("kernels"):
+        from enneper_sym.bench import kernels
+
         parts += ["## Generated kernels vs lambdify (10^6 points)", "",
                   _table(res["kernels"], ["kernel", "first_s", "numba_s", "numba_1thread_s",
                                           "lambdify_s", "ratio", "floor_s", "floor_ratio",
                                           "rel_diff"]), "",
-                  KERNELS_NOTE.format(svml=m["numba SVML"], parallel_min=_parallel_min()), ""]
+                  KERNELS_NOTE.format(svml=m["numba SVML"], parallel_min=_parallel_min(),
+                                      min_time=kernels.MIN_TIME), ""]
     if res.get("wp"):
         parts += ["## Work-precision sets", "",
                   "Reference: SciPy `solve_ivp(DOP853, rtol=1e-13, atol=1e-16)` with the "
@@ -612,7 +615,7 @@ KERNELS_NOTE = (
     "that only writes a fresh output of the kernel's width (no kernel with this interface is "
     "faster; `floor_ratio` = lambdify_s / floor_s, the most any kernel could gain); "
     "`rel_diff`: max |ours - lambdify| / max |lambdify|. Each time is the minimum over 5 "
-    "repeats and as many more as fill 0.25 s (`kernels.MIN_TIME`), the same on every side. "
+    "repeats and as many more as fill {min_time} s (`kernels.MIN_TIME`), the same on every side. "
     "What the generator does (`CodegenConfig(unit_phases="
     "('phi', 'theta'), array_loops='parallel', contract=True, nonnegative=('r',))` in the "
     "geometry modules' headers): fused multiply-adds (no reassociation; 10-16 % of a loop's "
