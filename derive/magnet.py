@@ -202,8 +202,9 @@ def derive(moment: str = "normal") -> Derivation:
         claims.append(identity(
             f"{dname}.moment_normal", sec,
             "the normal moment is orthogonal to both material tangents at the magnet point",
-            sp.Matrix([m["n"].dot(m["P"].diff(r_m)), m["n"].dot(m["P"].diff(phi_m))]).applyfunc(
-                lambda e: sp.simplify(sp.expand_trig(sp.expand(e)))),
+            # identity's exact zero test decides the raw dot products (0.2 s); simplifying
+            # them first took 9 s
+            sp.Matrix([m["n"].dot(m["P"].diff(r_m)), m["n"].dot(m["P"].diff(phi_m))]),
             sp.Matrix([0, 0])))
     else:
         tangent = m["P"].diff(r_m)

@@ -2,7 +2,7 @@
 
 GENERATED FILE: DO NOT EDIT. Regenerate with `enneper-sym regenerate`.
 Derivation: derive/mathieu.py derive()
-Sources sha256: 8522fa938eb90618 (derive/__init__.py, derive/codegen.py, derive/geometry.py, derive/magnet.py, derive/mathieu.py, derive/phases.py, derive/record.py, derive/unit_phases.py)
+Sources sha256: e6ae64410eccef4c (derive/__init__.py, derive/codegen.py, derive/geometry.py, derive/magnet.py, derive/mathieu.py, derive/phases.py, derive/record.py, derive/unit_phases.py)
 SymPy 1.14.0; CodegenConfig(cse=True, cancellation_free=True, fastmath=False, contract=False, error_model='numpy', unit_phases=(), cycle_phases=(), sqrt_powers=False, array_loops='plain', parallel_min=16384, nonnegative=())
 """
 

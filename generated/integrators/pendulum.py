@@ -2,7 +2,7 @@
 
 GENERATED FILE: DO NOT EDIT. Regenerate with `enneper-sym regenerate`.
 Template: enneper_sym/integrators/template.py, inlining enneper_sym/integrators/_core.py; see the template for the methods.
-Sources sha256: d113d6b79823366e (enneper_sym/__init__.py, enneper_sym/_cache_dir.py, enneper_sym/_cache_guard.py, enneper_sym/drive_table.py, enneper_sym/equation.py, enneper_sym/integrators/_core.py, enneper_sym/integrators/_tableaus.py, enneper_sym/integrators/template.py, generated/__init__.py, generated/dynamics.py, generated/energy.py, generated/magnet.py, generated/magnet_radial.py)
+Sources sha256: f5731bccb031fe3a (enneper_sym/__init__.py, enneper_sym/_cache_dir.py, enneper_sym/_cache_guard.py, enneper_sym/drive_table.py, enneper_sym/equation.py, enneper_sym/integrators/_core.py, enneper_sym/integrators/_tableaus.py, enneper_sym/integrators/template.py, generated/__init__.py, generated/dynamics.py, generated/energy.py, generated/magnet.py, generated/magnet_radial.py)
 """
 
 
